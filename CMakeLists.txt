@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(touchdown VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(TOUCHDOWN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TOUCHDOWN_BUILD_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.71 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for our own targets only.
+add_library(touchdown_warnings INTERFACE)
+target_compile_options(touchdown_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+
+add_subdirectory(sim)
+add_subdirectory(cli)
+
+if(TOUCHDOWN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TOUCHDOWN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# ---- exported package: find_package(touchdown) gives touchdown::sim ...
+install(EXPORT touchdownTargets NAMESPACE touchdown:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/touchdown)
+configure_package_config_file(cmake/touchdownConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/touchdownConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/touchdown)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/touchdownConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/touchdownConfig.cmake ${CMAKE_BINARY_DIR}/touchdownConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/touchdown)
