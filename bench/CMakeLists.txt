@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB TOUCHDOWN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+if(TOUCHDOWN_BENCH_SOURCES)
+  add_executable(touchdown_bench ${TOUCHDOWN_BENCH_SOURCES})
+  target_link_libraries(touchdown_bench PRIVATE touchdown::sim benchmark::benchmark_main touchdown_warnings)
+  target_compile_definitions(touchdown_bench PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

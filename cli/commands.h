@@ -1,0 +1,27 @@
+#pragma once
+/// The `touchdown` subcommands. Each Register* adds one CLI11 subcommand whose callback runs
+/// the command; Run* functions return the process exit status (0 ok, 1 failed run, 2 bad input).
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace touchdown::cli {
+
+/// Options every problem-reading command shares.
+struct CommonOptions {
+  std::string problem;               ///< problem or study file
+  std::vector<std::string> sets;     ///< raw "PATH=VALUE" overrides
+  bool json = false;                 ///< machine-readable output where supported
+  bool quiet = false;                ///< no progress output
+};
+
+/// Adds `--set` (repeatable) and the positional PROBLEM to a subcommand.
+void AddCommonOptions(CLI::App* cmd, CommonOptions* options, const std::string& what);
+
+/// Every subcommand stores its exit status here.
+extern int g_exit_status;
+
+void RegisterInfo(CLI::App& app);
+void RegisterModes(CLI::App& app);
+
+}  // namespace touchdown::cli

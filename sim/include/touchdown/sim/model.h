@@ -1,0 +1,80 @@
+#pragma once
+/// The assembled, immutable model (after MuJoCo's mjModel / Pinocchio's Model): built once from a
+/// ProblemSpec by AssembleModel, validated there, then shared read-only by every simulation,
+/// modal analysis and optimizer evaluation. Per-run state lives elsewhere (simulator.h).
+///
+/// Lateral DOFs: 4 per node, index 4*node + {0: x, 1: y, 2: thx, 3: thy} (m, m, rad, rad).
+/// Axial motion is a single rigid DOF (rotor mass on the axial AMB / ABB); spin is a rigid DOF.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "touchdown/sim/problem_spec.h"
+
+namespace touchdown::sim {
+
+/// Mass properties of the whole rotor (shaft + disks).
+struct RotorMassProperties {
+  double mass = 0;    ///< kg
+  double Ip = 0;      ///< polar moment of inertia about the spin axis, kg m^2
+  double Id_cg = 0;   ///< diametral moment of inertia about the centre of gravity, kg m^2
+  double cg = 0;      ///< axial position of the centre of gravity, m
+  double length = 0;  ///< shaft length, m
+};
+
+/// Free-free undamped modes of the non-rotating rotor, mass-normalised (Phi^T M Phi = I),
+/// ascending. The first `rigid` columns are the rigid-body modes (2 translations, 2 tilts).
+struct FreeFreeModes {
+  Eigen::VectorXd omega;   ///< natural frequencies, rad/s (n_modes)
+  Eigen::MatrixXd shapes;  ///< mode shapes (n_dof x n_modes)
+  int rigid = 4;           ///< number of rigid-body modes
+};
+
+/// A component's attachment to the rotor.
+struct Attachment {
+  std::string name;
+  std::string kind;  ///< "disk", "support", "amb_radial", "amb_axial", "bb", "abb", "unbalance"
+  double at = 0;     ///< m
+  int node = 0;      ///< rotor node index
+};
+
+struct Model {
+  ProblemSpec spec;                ///< the validated problem (copy)
+  std::vector<double> node_z;      ///< node axial positions, m (n_nodes)
+  int n_nodes = 0;
+  int n_dof = 0;                   ///< 4 * n_nodes
+  int n_elements = 0;
+  RotorMassProperties rotor;
+
+  Eigen::MatrixXd M;  ///< rotor mass matrix, shaft + disks (n_dof x n_dof)
+  Eigen::MatrixXd K;  ///< rotor stiffness, free-free (n_dof x n_dof)
+  Eigen::MatrixXd G;  ///< rotor gyroscopic matrix, multiply by Omega (n_dof x n_dof, skew)
+  Eigen::MatrixXd C;  ///< rotor material damping (modal or Rayleigh) (n_dof x n_dof)
+
+  FreeFreeModes free_free;  ///< used for modal damping and reduction
+
+  std::vector<Attachment> attachments;  ///< every named component, in problem order
+
+  /// Index of the node at axial position z (within 1e-6 m); -1 if none.
+  int NodeAt(double z) const;
+  /// Attachment by component name; nullptr if absent.
+  const Attachment* Find(const std::string& name) const;
+  /// Lateral DOF index of (node, k), k = 0..3 (x, y, thx, thy).
+  static int Dof(int node, int k) { return 4 * node + k; }
+};
+
+/// Builds and validates the model. Throws InputError for problems detectable only now (an `at`
+/// that is not on a node: the message names the nearest nodes; unsupported rotor; ...).
+std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec);
+
+/// Linear external stiffness and damping on the lateral DOFs (n_dof x n_dof each): the linear
+/// `supports` and, if `include_amb`, the radial magnetic bearings' equivalent stiffness/damping
+/// (current-stiffness AMBs: k = ki*kp + ks, c = ki*kd). Used by the modal analysis.
+void ExternalLinearMatrices(const Model& model, bool include_amb, Eigen::MatrixXd* K_ext,
+                            Eigen::MatrixXd* C_ext);
+
+/// Equivalent axial stiffness and damping of the axial magnetic bearings (N/m, N s/m).
+void AxialLinearStiffness(const Model& model, double* k_axial, double* c_axial);
+
+}  // namespace touchdown::sim

@@ -1,0 +1,180 @@
+#include "touchdown/sim/modal_analysis.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+namespace touchdown::sim {
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+Whirl ClassifyWhirl(const Eigen::VectorXcd& disp, int n_nodes, double tol) {
+  const std::complex<double> I(0, 1);
+  double max_r = 0;
+  std::vector<std::pair<double, double>> r(n_nodes);
+  for (int k = 0; k < n_nodes; ++k) {
+    const std::complex<double> X = disp(4 * k), Y = disp(4 * k + 1);
+    r[k] = {std::abs(X + I * Y) / 2, std::abs(X - I * Y) / 2};  // forward, backward radii
+    max_r = std::max({max_r, r[k].first, r[k].second});
+  }
+  bool any_forward = false, any_backward = false;
+  for (const auto& [f, b] : r) {
+    if (std::max(f, b) < 1e-3 * max_r) continue;  // a node that hardly moves does not count
+    if (f > b * (1 + tol)) any_forward = true;
+    else if (b > f * (1 + tol)) any_backward = true;
+    else any_forward = any_backward = true;  // planar at this node
+  }
+  if (any_forward && !any_backward) return Whirl::kForward;
+  if (any_backward && !any_forward) return Whirl::kBackward;
+  return Whirl::kMixed;
+}
+
+Mode FromEigenvalue(std::complex<double> lambda) {
+  Mode m;
+  const double wd = lambda.imag(), wn = std::abs(lambda);
+  m.frequency_hz = wd / kTwoPi;
+  m.natural_frequency_hz = wn / kTwoPi;
+  m.damping_ratio = wn > 0 ? -lambda.real() / wn : 0;
+  m.log_dec = wd > 0 ? -kTwoPi * lambda.real() / wd : 0;
+  return m;
+}
+
+}  // namespace
+
+const char* ToString(Whirl w) {
+  switch (w) {
+    case Whirl::kForward: return "forward";
+    case Whirl::kBackward: return "backward";
+    default: return "mixed";
+  }
+}
+
+const char* ToString(ModeKind k) {
+  switch (k) {
+    case ModeKind::kAxial: return "axial";
+    case ModeKind::kTorsional: return "torsional";
+    default: return "lateral";
+  }
+}
+
+bool ModalOptions::IsValid(std::string* why) const {
+  if (max_modes < 1) return *why = "max_modes must be >= 1", false;
+  if (basis_modes < 0) return *why = "basis_modes must be >= 0", false;
+  if (rigid_hz < 0) return *why = "rigid_hz must be >= 0", false;
+  return true;
+}
+
+std::vector<Mode> ComputeModes(const Model& model, double speed_rpm, const ModalOptions& options) {
+  std::string why;
+  TD_CHECK(options.IsValid(&why), why);
+  const double omega = speed_rpm * kTwoPi / 60;
+  Eigen::MatrixXd K_ext, C_ext;
+  ExternalLinearMatrices(model, options.include_amb, &K_ext, &C_ext);
+  const Eigen::MatrixXd K = model.K + K_ext;
+  const Eigen::MatrixXd C = model.C + C_ext + omega * model.G;
+
+  // Undamped supported modes of the symmetric part: Phi^T M Phi = I, Phi^T K Phi = diag(w^2).
+  // The first-order problem is then posed in the scaled modal state x = [S q, q'] with
+  // S = diag(max(w_i, w_ref)), so that ||A|| ~ w_max rather than w_max^2: this keeps the low
+  // modes accurate to ~eps * w_max even when the mesh has very stiff high modes.
+  const Eigen::MatrixXd K_sym = 0.5 * (K + K.transpose());
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped(K_sym, model.M);
+  TD_CHECK(undamped.info() == Eigen::Success, "supported eigenproblem failed");
+  const bool reduced = options.basis_modes > 0 && options.basis_modes < model.n_dof;
+  const int n = reduced ? options.basis_modes : model.n_dof;
+  const Eigen::MatrixXd basis = undamped.eigenvectors().leftCols(n);
+  const Eigen::VectorXd w = undamped.eigenvalues().head(n).cwiseMax(0.0).cwiseSqrt();
+  const double w_ref = std::max(1.0, 1e-6 * w.maxCoeff());
+  const Eigen::VectorXd scale = w.cwiseMax(w_ref);
+  const Eigen::MatrixXd Kq = basis.transpose() * K * basis;
+  const Eigen::MatrixXd Cq = basis.transpose() * C * basis;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n) = scale.asDiagonal();
+  A.bottomLeftCorner(n, n) = -Kq * scale.cwiseInverse().asDiagonal();
+  A.bottomRightCorner(n, n) = -Cq;
+  Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/true);
+  TD_CHECK(es.info() == Eigen::Success, "modal eigenproblem failed");
+
+  std::vector<Mode> modes;
+  for (int k = 0; k < 2 * n; ++k) {
+    const std::complex<double> lambda = es.eigenvalues()(k);
+    // One of each conjugate pair; real (overdamped) roots and rigid-body modes are left out.
+    if (lambda.imag() <= 1e-9 * std::abs(lambda)) continue;
+    if (std::abs(lambda) < kTwoPi * options.rigid_hz) continue;
+    Mode m = FromEigenvalue(lambda);
+    const Eigen::VectorXcd q =
+        scale.cwiseInverse().cast<std::complex<double>>().asDiagonal() * es.eigenvectors().col(k).head(n);
+    const Eigen::VectorXcd disp = basis.cast<std::complex<double>>() * q;
+    m.whirl = ClassifyWhirl(disp, model.n_nodes, options.whirl_tolerance);
+    m.kind = ModeKind::kLateral;
+    modes.push_back(m);
+  }
+  std::sort(modes.begin(), modes.end(),
+            [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });
+  if (static_cast<int>(modes.size()) > options.max_modes) modes.resize(options.max_modes);
+
+  if (options.include_axial) {
+    double ka = 0, ca = 0;
+    AxialLinearStiffness(model, &ka, &ca);
+    const double mass = model.rotor.mass;
+    const double disc = ka / mass - 0.25 * (ca / mass) * (ca / mass);
+    if (ka > 0 && disc > 0) {
+      Mode a = FromEigenvalue({-0.5 * ca / mass, std::sqrt(disc)});
+      a.kind = ModeKind::kAxial;
+      a.whirl = Whirl::kMixed;  // no whirl for an axial mode
+      modes.push_back(a);
+      std::sort(modes.begin(), modes.end(),
+                [](const Mode& x, const Mode& y) { return x.frequency_hz < y.frequency_hz; });
+    }
+  }
+  return modes;
+}
+
+std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, int grid,
+                                          const ModalOptions& options) {
+  ModalOptions lateral = options;
+  lateral.include_axial = false;
+  auto branch_hz = [&](double rpm, int j, Whirl* whirl) {
+    const std::vector<Mode> modes = ComputeModes(model, rpm, lateral);
+    if (j >= static_cast<int>(modes.size())) return std::nan("");
+    if (whirl) *whirl = modes[j].whirl;
+    return modes[j].frequency_hz;
+  };
+  std::vector<CriticalSpeed> result;
+  if (max_rpm <= 0 || grid < 2) return result;
+  std::vector<double> rpm(grid);
+  std::vector<std::vector<Mode>> table(grid);
+  for (int i = 0; i < grid; ++i) {
+    rpm[i] = max_rpm * i / (grid - 1);
+    table[i] = ComputeModes(model, rpm[i], lateral);
+  }
+  for (int j = 0; j < lateral.max_modes; ++j) {
+    for (int i = 0; i + 1 < grid; ++i) {
+      if (j >= static_cast<int>(table[i].size()) || j >= static_cast<int>(table[i + 1].size()))
+        continue;
+      double a = rpm[i], b = rpm[i + 1];
+      double ga = table[i][j].frequency_hz - a / 60, gb = table[i + 1][j].frequency_hz - b / 60;
+      if (!(ga > 0 && gb <= 0)) continue;  // 1x line crosses the branch from below
+      for (int it = 0; it < 40 && b - a > 1e-6 * max_rpm; ++it) {
+        const double c = 0.5 * (a + b);
+        const double gc = branch_hz(c, j, nullptr) - c / 60;
+        (gc > 0 ? a : b) = c;
+        (gc > 0 ? ga : gb) = gc;
+      }
+      CriticalSpeed cs;
+      cs.speed_rpm = 0.5 * (a + b);
+      cs.branch = j;
+      branch_hz(cs.speed_rpm, j, &cs.whirl);
+      result.push_back(cs);
+    }
+  }
+  std::sort(result.begin(), result.end(),
+            [](const CriticalSpeed& x, const CriticalSpeed& y) { return x.speed_rpm < y.speed_rpm; });
+  return result;
+}
+
+}  // namespace touchdown::sim

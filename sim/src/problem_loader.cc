@@ -1,0 +1,660 @@
+// Strict YAML problem loader: problems/*.yaml (SPEC section 4) -> ProblemSpec.
+// Every reader first declares the keys its map may hold and rejects the others (so a typo is
+// reported as "unknown key, did you mean" before any "missing key"), then reads typed, checked
+// values. Units are SI; see docs/problem-format.md for every key.
+#include "touchdown/sim/problem_loader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "touchdown/sim/yaml_reader.h"
+
+namespace touchdown::sim {
+
+namespace {
+
+constexpr long kMaxElementsPerSection = 100000;
+constexpr long kMaxModes = 100000;
+constexpr long kMaxPads = 1000;
+constexpr double kPositionTolerance = 1e-9;  ///< relative to rotor length, for `at` at the ends
+
+std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s.empty() ? "none defined" : s;
+}
+
+/// The node as a map whose keys must all be in `keys`.
+YamlMap StrictMap(const YamlValue& value, const std::vector<std::string>& keys) {
+  YamlMap map = value.AsMap();
+  map.Allow(keys);
+  map.CheckNoUnknownKeys();
+  return map;
+}
+
+/// Optional child map with allowed keys; nullopt when absent.
+std::optional<YamlMap> OptionalStrictMap(const YamlMap& parent, const std::string& key,
+                                         const std::vector<std::string>& keys) {
+  auto value = parent.Find(key);
+  if (!value) return std::nullopt;
+  return StrictMap(*value, keys);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Component names: unique across all kinds, usable in --set paths and channel names.
+
+class NameRegistry {
+ public:
+  void Add(const YamlMap::Entry& entry) {
+    CheckSpelling(entry);
+    for (const auto& used : used_) {
+      if (used.name == entry.key) {
+        throw InputError(entry.key_where, entry.value.path(),
+                         "a component name not used by another component", Quote(entry.key),
+                         "already used by " + used.path + " at " + used.where.ToString());
+      }
+    }
+    used_.push_back({entry.key, entry.value.path(), entry.key_where});
+  }
+
+ private:
+  struct Used {
+    std::string name;
+    std::string path;
+    SourceLocation where;
+  };
+
+  static void CheckSpelling(const YamlMap::Entry& entry) {
+    const std::string& name = entry.key;
+    const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+      return std::isalnum(c) != 0 || c == '_' || c == '-';
+    });
+    if (!ok) {
+      throw InputError(entry.key_where, entry.value.path(),
+                       "a component name of letters, digits, '_' and '-'", Quote(name),
+                       "names appear in --set paths and channel names such as <name>.x");
+    }
+  }
+
+  std::vector<Used> used_;
+};
+
+/// Entries of a map keyed by component name (`supports`, `loads.unbalance`, ...); an absent or
+/// empty value means no components.
+std::vector<YamlMap::Entry> ComponentEntries(const YamlMap& parent, const std::string& key,
+                                             NameRegistry* names) {
+  auto value = parent.Find(key);
+  if (!value || value->IsNull()) return {};
+  if (!value->IsMap()) value->Fail("a map of components keyed by name");
+  std::vector<YamlMap::Entry> entries = value->AsMap().Entries();
+  for (const auto& e : entries) names->Add(e);
+  return entries;
+}
+
+/// `at`: axial position in [0, length] m (node placement is checked at assembly).
+double ReadAt(const YamlMap& map, double rotor_length) {
+  const YamlValue value = map.Get("at", "axial position along the rotor, m");
+  const double at = value.AsNumber();
+  const double tol = kPositionTolerance * rotor_length;
+  if (at < -tol || at > rotor_length + tol) {
+    value.Fail("a position in [0, " + FormatNumber(rotor_length) + "] m", FormatNumber(at),
+               "the rotor is " + FormatNumber(rotor_length) +
+                   " m long, z = 0 at the start of rotor.shaft[0]");
+  }
+  return at;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rotor
+
+/// `material` map; keys not given are taken from `base`. `require_all`: E, G, rho all required.
+MaterialSpec ReadMaterial(const YamlValue& value, const MaterialSpec& base, bool require_all) {
+  const YamlMap m = StrictMap(value, {"E", "G", "rho"});
+  MaterialSpec mat;
+  if (require_all) {
+    mat.E = m.Number("E", Bounds::Positive());
+    mat.G = m.Number("G", Bounds::Positive());
+    mat.rho = m.Number("rho", Bounds::Positive());
+  } else {
+    mat.E = m.Number("E", base.E, Bounds::Positive());
+    mat.G = m.Number("G", base.G, Bounds::Positive());
+    mat.rho = m.Number("rho", base.rho, Bounds::Positive());
+  }
+  return mat;
+}
+
+MaterialSpec ReadOptionalMaterial(const YamlMap& parent, const MaterialSpec& base) {
+  auto value = parent.Find("material");
+  return value ? ReadMaterial(*value, base, false) : base;
+}
+
+/// Inner diameter `id` (default 0) of something with outer diameter `od`: 0 <= id < od.
+double ReadInnerDiameter(const YamlMap& m, double od) {
+  auto value = m.Find("id");
+  if (!value) return 0.0;
+  const double id = value->AsNumber(Bounds::NonNegative());
+  if (id >= od) value->Fail("an inner diameter below od = " + FormatNumber(od) + " m");
+  return id;
+}
+
+ShaftSectionSpec ReadSection(const YamlValue& value, const MaterialSpec& rotor_material) {
+  const YamlMap m = StrictMap(value, {"length", "od", "id", "elements", "material"});
+  ShaftSectionSpec s;
+  s.where = value.where();
+  s.length = m.Number("length", Bounds::Positive());
+  s.od = m.Number("od", Bounds::Positive());
+  s.id = ReadInnerDiameter(m, s.od);
+  s.elements = static_cast<int>(m.Integer("elements", 1, 1, kMaxElementsPerSection));
+  s.material = ReadOptionalMaterial(m, rotor_material);
+  return s;
+}
+
+std::vector<ShaftSectionSpec> ReadShaft(const YamlMap& rotor, const MaterialSpec& material) {
+  const YamlValue shaft = rotor.Get("shaft", "sequence of shaft sections from z = 0");
+  const std::vector<YamlValue> items = shaft.AsSequence();
+  if (items.empty()) shaft.Fail("at least one shaft section", "an empty sequence");
+  std::vector<ShaftSectionSpec> sections;
+  for (const auto& item : items) sections.push_back(ReadSection(item, material));
+  return sections;
+}
+
+/// Disk mass properties from geometry: solid of revolution, density rho.
+void DiskFromGeometry(const YamlMap& m, const MaterialSpec& rotor_material, DiskSpec* d) {
+  const double od = m.Number("od", Bounds::Positive());
+  const double id = ReadInnerDiameter(m, od);
+  const double width = m.Number("width", Bounds::Positive());
+  const double rho = ReadOptionalMaterial(m, rotor_material).rho;
+  const double d2 = od * od + id * id;  // m^2
+  d->mass = rho * std::numbers::pi / 4.0 * (od * od - id * id) * width;  // kg
+  d->Ip = d->mass / 8.0 * d2;                                             // kg m^2
+  d->Id = d->mass / 16.0 * d2 + d->mass * width * width / 12.0;           // kg m^2
+}
+
+/// First key of `keys` present in `m`, or "".
+std::string FirstPresent(const YamlMap& m, const std::vector<std::string>& keys) {
+  for (const auto& k : keys)
+    if (m.Has(k)) return k;
+  return "";
+}
+
+DiskSpec ReadDisk(const YamlMap::Entry& entry, const MaterialSpec& material, double length) {
+  const std::vector<std::string> mass_keys{"mass", "Ip", "Id"};
+  const std::vector<std::string> geometry_keys{"od", "id", "width", "material"};
+  const YamlMap m = StrictMap(entry.value, {"at", "mass", "Ip", "Id", "od", "id", "width",
+                                            "material"});
+  DiskSpec d;
+  d.name = entry.key;
+  d.where = entry.key_where;
+  d.at = ReadAt(m, length);
+  const std::string mass_key = FirstPresent(m, mass_keys);
+  const std::string geometry_key = FirstPresent(m, geometry_keys);
+  const std::string forms = "mass properties {mass, Ip, Id} or geometry {od, id, width}";
+  if (!mass_key.empty() && !geometry_key.empty()) {
+    throw InputError(m.KeyWhere(geometry_key), m.KeyPath(geometry_key), "either " + forms + ", not both",
+                     "both " + Quote(mass_key) + " and " + Quote(geometry_key));
+  }
+  if (mass_key.empty() && geometry_key.empty()) {
+    throw InputError(m.where(), m.path(), forms, "neither");
+  }
+  if (!geometry_key.empty()) {
+    DiskFromGeometry(m, material, &d);
+  } else {
+    d.mass = m.Number("mass", Bounds::Positive());
+    d.Ip = m.Number("Ip", Bounds::NonNegative());
+    d.Id = m.Number("Id", Bounds::NonNegative());
+  }
+  return d;
+}
+
+DampingSpec ReadDamping(const YamlMap& rotor) {
+  DampingSpec damping;
+  auto m = OptionalStrictMap(rotor, "damping", {"modal_ratio", "rayleigh"});
+  if (!m) return damping;
+  const bool modal = m->Has("modal_ratio");
+  const bool rayleigh = m->Has("rayleigh");
+  if (modal && rayleigh) {
+    throw InputError(m->KeyWhere("rayleigh"), m->KeyPath("rayleigh"),
+                     "either modal_ratio or rayleigh, not both", "both");
+  }
+  if (!modal && !rayleigh) {
+    throw InputError(m->where(), m->path(), "{modal_ratio: z} or {rayleigh: {alpha, beta}}",
+                     "an empty map");
+  }
+  if (modal) {
+    damping.kind = DampingSpec::Kind::kModal;
+    damping.modal_ratio = m->Number("modal_ratio", Bounds::NonNegative());
+    return damping;
+  }
+  const YamlMap r = StrictMap(m->Get("rayleigh"), {"alpha", "beta"});
+  damping.kind = DampingSpec::Kind::kRayleigh;
+  damping.alpha = r.Number("alpha", 0.0, Bounds::NonNegative());  // 1/s
+  damping.beta = r.Number("beta", 0.0, Bounds::NonNegative());    // s
+  return damping;
+}
+
+ReductionSpec ReadReduction(const YamlMap& rotor) {
+  ReductionSpec reduction;
+  auto value = rotor.Find("reduction");
+  if (!value) return reduction;
+  const std::string forms = "full, {modes: n} or {max_frequency: Hz}";
+  if (value->IsScalar()) {
+    value->AsChoice({"full"});
+    reduction.kind = ReductionSpec::Kind::kFull;
+    return reduction;
+  }
+  if (!value->IsMap()) value->Fail(forms);
+  const YamlMap m = StrictMap(*value, {"modes", "max_frequency", "static_correction"});
+  if (m.Has("modes") && m.Has("max_frequency")) {
+    throw InputError(m.KeyWhere("max_frequency"), m.KeyPath("max_frequency"),
+                     "either modes or max_frequency, not both", "both");
+  }
+  if (m.Has("max_frequency")) {
+    reduction.kind = ReductionSpec::Kind::kMaxFrequency;
+    reduction.max_frequency = m.Number("max_frequency", Bounds::Positive());  // Hz
+  } else {
+    reduction.kind = ReductionSpec::Kind::kModes;
+    reduction.modes = static_cast<int>(m.Integer("modes", reduction.modes, 1, kMaxModes));
+  }
+  reduction.static_correction = m.Bool("static_correction", reduction.static_correction);
+  return reduction;
+}
+
+double RotorLength(const RotorSpec& rotor) {
+  double length = 0;
+  for (const auto& s : rotor.shaft) length += s.length;
+  return length;
+}
+
+RotorSpec ReadRotor(const YamlMap& root, NameRegistry* names) {
+  const YamlMap m = StrictMap(root.Get("rotor"), {"material", "shaft", "disks", "damping",
+                                                  "reduction", "shear_factor"});
+  RotorSpec rotor;
+  if (auto mat = m.Find("material")) rotor.material = ReadMaterial(*mat, rotor.material, true);
+  rotor.shaft = ReadShaft(m, rotor.material);
+  const double length = RotorLength(rotor);
+  for (const auto& e : ComponentEntries(m, "disks", names))
+    rotor.disks.push_back(ReadDisk(e, rotor.material, length));
+  rotor.damping = ReadDamping(m);
+  rotor.reduction = ReadReduction(m);
+  rotor.shear_factor = m.Number("shear_factor", 0.0, Bounds::NonNegative());
+  return rotor;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Supports and magnetic bearings
+
+SupportSpec ReadSupport(const YamlMap::Entry& entry, double length) {
+  const YamlMap m = StrictMap(entry.value, {"at", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx",
+                                            "cyy"});
+  SupportSpec s;
+  s.name = entry.key;
+  s.where = entry.key_where;
+  s.at = ReadAt(m, length);
+  // Direct terms must not be negative; cross-coupled terms may have either sign.
+  s.kxx = m.Number("kxx", 0.0, Bounds::NonNegative());  // N/m
+  s.kxy = m.Number("kxy", 0.0, Bounds::Any());
+  s.kyx = m.Number("kyx", 0.0, Bounds::Any());
+  s.kyy = m.Number("kyy", 0.0, Bounds::NonNegative());
+  s.cxx = m.Number("cxx", 0.0, Bounds::NonNegative());  // N s/m
+  s.cxy = m.Number("cxy", 0.0, Bounds::Any());
+  s.cyx = m.Number("cyx", 0.0, Bounds::Any());
+  s.cyy = m.Number("cyy", 0.0, Bounds::NonNegative());
+  return s;
+}
+
+PidSpec ReadPid(const YamlValue& value) {
+  const YamlMap m = StrictMap(value, {"kp", "ki", "kd", "tf"});
+  PidSpec pid;
+  pid.kp = m.Number("kp", Bounds::Positive());                 // A/m
+  pid.ki = m.Number("ki", pid.ki, Bounds::NonNegative());      // A/(m s)
+  pid.kd = m.Number("kd", pid.kd, Bounds::NonNegative());      // A s/m
+  pid.tf = m.Number("tf", pid.tf, Bounds::Positive());         // s
+  return pid;
+}
+
+void ReadCurrentStiffness(const YamlMap& m, MagneticBearingSpec* b) {
+  b->model = MagneticBearingSpec::Model::kCurrentStiffness;
+  b->ki = m.Number("ki", Bounds::Positive());                          // N/A
+  b->ks = m.Number("ks", Bounds::AtMost(0.0));                         // N/m, negative
+  b->gap = m.Number("gap", 0.0, Bounds::NonNegative());                // m
+  b->pid = ReadPid(m.Get("pid", "PID controller {kp, ki, kd, tf}"));
+  b->current_max = m.Number("current_max", 0.0, Bounds::NonNegative());  // A, 0 = unlimited
+}
+
+MagneticBearingSpec ReadMagneticBearing(const YamlMap::Entry& entry, double length) {
+  const std::vector<std::string> equivalent_keys{"stiffness", "damping"};
+  const std::vector<std::string> current_keys{"ki", "ks", "gap", "pid", "current_max"};
+  const YamlMap m = StrictMap(entry.value, {"type", "at", "stiffness", "damping", "ki", "ks", "gap",
+                                            "pid", "current_max"});
+  MagneticBearingSpec b;
+  b.name = entry.key;
+  b.where = entry.key_where;
+  b.type = m.Choice("type", {"radial", "axial"}) == "axial" ? MagneticBearingSpec::Type::kAxial
+                                                            : MagneticBearingSpec::Type::kRadial;
+  b.at = ReadAt(m, length);
+  const std::string equivalent_key = FirstPresent(m, equivalent_keys);
+  const std::string current_key = FirstPresent(m, current_keys);
+  if (!equivalent_key.empty() && !current_key.empty()) {
+    throw InputError(m.KeyWhere(current_key), m.KeyPath(current_key),
+                     "either the equivalent model {stiffness, damping} or the current-stiffness "
+                     "model {ki, ks, gap, pid, current_max}, not both",
+                     "both " + Quote(equivalent_key) + " and " + Quote(current_key));
+  }
+  if (!current_key.empty()) {
+    ReadCurrentStiffness(m, &b);
+    return b;
+  }
+  b.model = MagneticBearingSpec::Model::kEquivalent;
+  b.stiffness = m.Get("stiffness", "equivalent stiffness, N/m; or ki, ks, pid")
+                    .AsNumber(Bounds::Positive());
+  b.damping = m.Number("damping", 0.0, Bounds::NonNegative());  // N s/m
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Backup bearings
+
+ContactSpec ReadContact(const YamlValue& value) {
+  const YamlMap m = StrictMap(value, {"law", "stiffness", "damping"});
+  ContactSpec c;
+  c.law = m.Choice("law", {"linear", "hertz"}, "linear") == "hertz" ? ContactSpec::Law::kHertz
+                                                                      : ContactSpec::Law::kLinear;
+  c.stiffness = m.Number("stiffness", Bounds::Positive());           // N/m or N/m^1.5
+  c.damping = m.Number("damping", 0.0, Bounds::NonNegative());       // N s/m
+  return c;
+}
+
+HousingSpec ReadHousing(const YamlValue& value) {
+  const YamlMap m = StrictMap(value, {"mass", "stiffness", "damping"});
+  HousingSpec h;
+  h.present = true;
+  h.mass = m.Number("mass", Bounds::Positive());                 // kg
+  h.stiffness = m.Number("stiffness", Bounds::Positive());       // N/m
+  h.damping = m.Number("damping", 0.0, Bounds::NonNegative());   // N s/m
+  return h;
+}
+
+InnerRaceSpec ReadInnerRace(const YamlValue& value) {
+  const YamlMap m = StrictMap(value, {"inertia", "drag_torque"});
+  InnerRaceSpec r;
+  r.inertia = m.Number("inertia", Bounds::Positive());                  // kg m^2
+  r.drag_torque = m.Number("drag_torque", 0.0, Bounds::NonNegative());  // N m
+  return r;
+}
+
+BackupBearingSpec ReadBackupBearing(const YamlMap::Entry& entry, double length) {
+  const YamlMap m = StrictMap(entry.value, {"type", "at", "clearance", "journal_radius", "contact",
+                                            "friction", "friction_velocity", "housing",
+                                            "inner_race"});
+  BackupBearingSpec b;
+  b.name = entry.key;
+  b.where = entry.key_where;
+  const bool rolling = m.Choice("type", {"sliding", "rolling"}, "sliding") == "rolling";
+  b.type = rolling ? BackupBearingSpec::Type::kRolling : BackupBearingSpec::Type::kSliding;
+  b.at = ReadAt(m, length);
+  b.clearance = m.Number("clearance", Bounds::Positive());            // m
+  b.journal_radius = m.Number("journal_radius", Bounds::Positive());  // m
+  b.contact = ReadContact(m.Get("contact", "{law, stiffness, damping}"));
+  b.friction = m.Number("friction", Bounds::NonNegative());
+  b.friction_velocity = m.Number("friction_velocity", b.friction_velocity, Bounds::Positive());
+  if (auto housing = m.Find("housing")) b.housing = ReadHousing(*housing);
+  if (rolling) {
+    b.inner_race = ReadInnerRace(m.Get("inner_race", "rolling bearing {inertia, drag_torque}"));
+  } else if (m.Has("inner_race")) {
+    throw InputError(m.KeyWhere("inner_race"), m.KeyPath("inner_race"),
+                     "no inner_race on a sliding backup bearing",
+                     "inner_race", "set type: rolling for a bearing with an inner race");
+  }
+  return b;
+}
+
+AxialBackupBearingSpec ReadAxialBackupBearing(const YamlMap::Entry& entry, double length) {
+  const YamlMap m = StrictMap(entry.value, {"at", "side", "radius", "airgap", "stiffness",
+                                            "damping", "friction", "friction_velocity", "pads"});
+  AxialBackupBearingSpec b;
+  b.name = entry.key;
+  b.where = entry.key_where;
+  b.at = ReadAt(m, length);
+  const std::string side = m.Choice("side", {"+z", "-z", "both"}, "+z");
+  b.side = side == "+z"   ? AxialBackupBearingSpec::Side::kPlus
+           : side == "-z" ? AxialBackupBearingSpec::Side::kMinus
+                          : AxialBackupBearingSpec::Side::kBoth;
+  b.radius = m.Number("radius", Bounds::Positive());          // m
+  b.airgap = m.Number("airgap", Bounds::Positive());          // m
+  b.stiffness = m.Number("stiffness", Bounds::Positive());    // N/m
+  b.damping = m.Number("damping", 0.0, Bounds::NonNegative());  // N s/m
+  b.friction = m.Number("friction", Bounds::NonNegative());
+  b.friction_velocity = m.Number("friction_velocity", b.friction_velocity, Bounds::Positive());
+  if (auto pads = m.Find("pads")) {
+    b.pads = static_cast<int>(pads->AsInteger(0, kMaxPads));
+    if (b.pads == 1 || b.pads == 2)
+      pads->Fail("0 (a continuous ring) or a number of pads >= 3", FormatNumber(b.pads));
+  }
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Loads, drop, simulation, metrics
+
+void ReadAxialForce(const YamlValue& value, LoadsSpec* loads) {
+  const std::string forms = "a number (N) or {table: [[t, F], ...]}";
+  if (value.IsScalar()) {
+    loads->axial_force = value.AsNumber();
+    return;
+  }
+  if (!value.IsMap()) value.Fail(forms);
+  const YamlMap m = StrictMap(value, {"table"});
+  const YamlValue table = m.Get("table", "rows [t (s), F (N)]");
+  const std::vector<YamlValue> rows = table.AsSequence();
+  if (rows.empty()) table.Fail("at least one row [t, F]", "an empty sequence");
+  for (const auto& row : rows) {
+    const std::vector<double> tf = row.AsNumbers(2);
+    if (!loads->axial_force_table.empty() && tf[0] <= loads->axial_force_table.back()[0]) {
+      row.AsSequence()[0].Fail("a time after the previous row's " +
+                               FormatNumber(loads->axial_force_table.back()[0]) + " s");
+    }
+    loads->axial_force_table.push_back({tf[0], tf[1]});
+  }
+  loads->axial_force = 0.0;  // the table carries the whole force
+}
+
+UnbalanceSpec ReadUnbalance(const YamlMap::Entry& entry, double length) {
+  const YamlMap m = StrictMap(entry.value, {"at", "amount", "phase_deg"});
+  UnbalanceSpec u;
+  u.name = entry.key;
+  u.where = entry.key_where;
+  u.at = ReadAt(m, length);
+  u.amount = m.Number("amount", Bounds::NonNegative());         // kg m
+  u.phase_deg = m.Number("phase_deg", 0.0, Bounds::Any());      // deg
+  return u;
+}
+
+LoadsSpec ReadLoads(const YamlMap& root, double length, NameRegistry* names) {
+  LoadsSpec loads;
+  auto m = OptionalStrictMap(root, "loads", {"gravity", "axial_force", "unbalance"});
+  if (!m) return loads;
+  if (auto g = m->Find("gravity")) {
+    const std::vector<double> v = g->AsNumbers(3);  // m/s^2
+    loads.gravity = {v[0], v[1], v[2]};
+  }
+  if (auto f = m->Find("axial_force")) ReadAxialForce(*f, &loads);
+  for (const auto& e : ComponentEntries(*m, "unbalance", names))
+    loads.unbalance.push_back(ReadUnbalance(e, length));
+  return loads;
+}
+
+/// A list of component names, each one of `allowed` and given once.
+std::vector<std::string> ReadNameList(const YamlValue& value, const std::vector<std::string>& allowed,
+                                      const std::string& what) {
+  std::vector<std::string> names;
+  for (const auto& item : value.AsSequence()) {
+    const std::string name = item.AsString();
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      item.Fail("the name of " + what + " (" + JoinNames(allowed) + ")", Quote(name),
+                DidYouMeanHint(name, allowed));
+    }
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      item.Fail("each name once", Quote(name) + " again");
+    names.push_back(name);
+  }
+  return names;
+}
+
+bool IsAll(const YamlValue& value) { return value.IsScalar() && value.node().Scalar() == "all"; }
+
+DropSpec::Drive ReadDrive(const YamlValue& value) {
+  // YAML 1.1 reads `off` as a boolean; yaml-cpp keeps the text, a converted false means off too.
+  if (value.IsScalar()) {
+    const std::string& text = value.node().Scalar();
+    if (text == "off") return DropSpec::Drive::kOff;
+    if (text == "hold") return DropSpec::Drive::kHold;
+    bool b = true;
+    if (YAML::convert<bool>::decode(value.node(), b) && !b) return DropSpec::Drive::kOff;
+  }
+  value.AsChoice({"off", "hold"});  // throws with the allowed values and a hint
+  return DropSpec::Drive::kOff;
+}
+
+DropSpec ReadDrop(const YamlMap& root, const std::vector<std::string>& amb_names) {
+  DropSpec drop;
+  drop.fail = amb_names;  // absent `fail`: every magnetic bearing fails
+  auto m = OptionalStrictMap(root, "drop", {"time", "fail", "decay", "drive"});
+  if (!m) return drop;
+  drop.time = m->Number("time", drop.time, Bounds::NonNegative());  // s
+  if (auto fail = m->Find("fail"); fail && !IsAll(*fail)) {
+    if (!fail->IsSequence()) fail->Fail("a list of magnetic bearing names, [] or all");
+    drop.fail = ReadNameList(*fail, amb_names, "a magnetic bearing");
+    drop.fail_all = false;
+  }
+  drop.decay = m->Number("decay", drop.decay, Bounds::NonNegative());  // s
+  if (auto drive = m->Find("drive")) drop.drive = ReadDrive(*drive);
+  return drop;
+}
+
+SimulationSpec ReadSimulation(const YamlMap& root) {
+  SimulationSpec sim;
+  auto m = OptionalStrictMap(root, "simulation", {"duration", "sample_rate", "rtol", "atol",
+                                                  "max_step", "min_step", "max_steps"});
+  if (!m) return sim;
+  sim.duration = m->Number("duration", sim.duration, Bounds::Positive());           // s
+  sim.sample_rate = m->Number("sample_rate", sim.sample_rate, Bounds::Positive());  // Hz
+  sim.rtol = m->Number("rtol", sim.rtol, Bounds::Positive());
+  sim.atol = m->Number("atol", sim.atol, Bounds::Positive());
+  sim.max_step = m->Number("max_step", sim.max_step, Bounds::NonNegative());  // s, 0 = 1/fs
+  sim.min_step = m->Number("min_step", sim.min_step, Bounds::Positive());     // s
+  sim.max_steps = m->Integer("max_steps", sim.max_steps, 1, std::numeric_limits<long>::max());
+  return sim;
+}
+
+MetricsSpec ReadMetrics(const YamlMap& root, const std::vector<std::string>& bb_names,
+                        double sample_rate) {
+  MetricsSpec metrics;
+  auto m = OptionalStrictMap(root, "metrics", {"window", "bearings"});
+  if (!m) return metrics;
+  if (auto window = m->Find("window")) {
+    if (IsAll(*window)) {
+      metrics.window = 0.0;  // whole record
+    } else {
+      if (!window->IsScalar()) window->Fail("a window length in s (a number >= 0) or all");
+      metrics.window = window->AsNumber(Bounds::NonNegative());
+      if (metrics.window > 0 && metrics.window * sample_rate < 1.0) {
+        window->Fail("0, all, or a window of at least one sample (>= " +
+                     FormatNumber(1.0 / sample_rate) + " s)");
+      }
+    }
+  }
+  if (auto bearings = m->Find("bearings"); bearings && !IsAll(*bearings)) {
+    if (!bearings->IsSequence()) bearings->Fail("a list of backup bearing names or all");
+    metrics.bearings = ReadNameList(*bearings, bb_names, "a radial backup bearing");
+  }
+  return metrics;
+}
+
+/// drop.time must fall inside the simulated interval.
+void CheckDropInsideRun(const YamlMap& root, const DropSpec& drop, const SimulationSpec& sim) {
+  if (drop.time < sim.duration) return;
+  const std::string expected = "drop.time (" + FormatNumber(drop.time) +
+                               " s) before the end of the run (simulation.duration " +
+                               FormatNumber(sim.duration) + " s)";
+  if (auto d = root.Find("drop"); d && d->IsMap() && d->AsMap().Has("time"))
+    d->AsMap().Get("time").Fail(expected, FormatNumber(drop.time));
+  if (auto s = root.Find("simulation"); s && s->IsMap() && s->AsMap().Has("duration"))
+    s->AsMap().Get("duration").Fail(expected, FormatNumber(sim.duration));
+  throw InputError(root.where(), "drop.time", expected, FormatNumber(drop.time));
+}
+
+template <class Spec>
+std::vector<std::string> Names(const std::vector<Spec>& specs) {
+  std::vector<std::string> names;
+  for (const auto& s : specs) names.push_back(s.name);
+  return names;
+}
+
+ProblemSpec ReadProblem(const YamlDocument& doc, const std::string& source_file) {
+  const YamlValue root_value = doc.Root();
+  if (!root_value.IsMap()) root_value.Fail("a map of problem keys (rotor, supports, ...)");
+  const YamlMap root = StrictMap(root_value, {"name", "rotor", "supports", "magnetic_bearings",
+                                              "backup_bearings", "axial_backup_bearings", "loads",
+                                              "speed_rpm", "drop", "simulation", "metrics"});
+  NameRegistry names;
+  ProblemSpec p;
+  p.source_file = source_file;
+  p.name = root.String(
+      "name", source_file.empty() ? "" : std::filesystem::path(source_file).stem().string());
+  p.rotor = ReadRotor(root, &names);
+  const double length = RotorLength(p.rotor);
+  for (const auto& e : ComponentEntries(root, "supports", &names))
+    p.supports.push_back(ReadSupport(e, length));
+  for (const auto& e : ComponentEntries(root, "magnetic_bearings", &names))
+    p.magnetic_bearings.push_back(ReadMagneticBearing(e, length));
+  for (const auto& e : ComponentEntries(root, "backup_bearings", &names))
+    p.backup_bearings.push_back(ReadBackupBearing(e, length));
+  for (const auto& e : ComponentEntries(root, "axial_backup_bearings", &names))
+    p.axial_backup_bearings.push_back(ReadAxialBackupBearing(e, length));
+  p.loads = ReadLoads(root, length, &names);
+  p.speed_rpm = root.Number("speed_rpm", 0.0, Bounds::NonNegative());  // rpm
+  p.drop = ReadDrop(root, Names(p.magnetic_bearings));
+  p.simulation = ReadSimulation(root);
+  p.metrics = ReadMetrics(root, Names(p.backup_bearings), p.simulation.sample_rate);
+  CheckDropInsideRun(root, p.drop, p.simulation);
+  return p;
+}
+
+ProblemSpec LoadDocument(YamlDocument doc, const std::vector<Override>& overrides,
+                         const std::string& source_file) {
+  for (const auto& o : overrides) doc.ApplyOverride(o);
+  return ReadProblem(doc, source_file);
+}
+
+}  // namespace
+
+Override ParseOverride(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  std::string path = eq == std::string::npos ? "" : text.substr(0, eq);
+  const auto not_space = [](unsigned char c) { return std::isspace(c) == 0; };
+  path.erase(path.begin(), std::find_if(path.begin(), path.end(), not_space));
+  path.erase(std::find_if(path.rbegin(), path.rend(), not_space).base(), path.end());
+  if (path.empty()) {
+    SourceLocation where;
+    where.file = "--set";
+    throw InputError(where, "", "PATH=VALUE (e.g. backup_bearings.BB1.friction=0.2)",
+                     Quote(text));
+  }
+  return {path, text.substr(eq + 1)};
+}
+
+ProblemSpec LoadProblem(const std::string& path, const std::vector<Override>& overrides) {
+  return LoadDocument(YamlDocument::FromFile(path), overrides, path);
+}
+
+ProblemSpec LoadProblemFromString(const std::string& yaml, const std::string& file_label,
+                                  const std::vector<Override>& overrides) {
+  return LoadDocument(YamlDocument::FromString(yaml, file_label), overrides, "");
+}
+
+}  // namespace touchdown::sim

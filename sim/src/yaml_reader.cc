@@ -1,0 +1,531 @@
+#include "touchdown/sim/yaml_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace touchdown::sim {
+
+// ---------------------------------------------------------------------------------------------
+// Small text helpers
+
+std::string FormatNumber(double v) {
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, result.ptr);
+}
+
+bool Bounds::Contains(double v) const {
+  const bool above = lower_open ? v > lower : v >= lower;
+  const bool below = upper_open ? v < upper : v <= upper;
+  return above && below;
+}
+
+std::string Bounds::Describe(const std::string& noun) const {
+  const bool has_lower = std::isfinite(lower);
+  const bool has_upper = std::isfinite(upper);
+  if (has_lower && has_upper) {
+    return noun + " in " + (lower_open ? "(" : "[") + FormatNumber(lower) + ", " +
+           FormatNumber(upper) + (upper_open ? ")" : "]");
+  }
+  if (has_lower) return noun + (lower_open ? " > " : " >= ") + FormatNumber(lower);
+  if (has_upper) return noun + (upper_open ? " < " : " <= ") + FormatNumber(upper);
+  return noun;
+}
+
+int EditDistance(const std::string& a, const std::string& b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1, 0));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+namespace {
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string JoinList(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& item : items) s += (s.empty() ? "" : ", ") + item;
+  return s;
+}
+
+std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+SourceLocation ToLocation(const std::string& file, const YAML::Mark& mark) {
+  SourceLocation where;
+  where.file = file;
+  if (!mark.is_null()) {
+    where.line = mark.line + 1;
+    where.column = mark.column + 1;
+  }
+  return where;
+}
+
+/// True if `parent` is `path` or a parent of it in the dotted/indexed key path syntax.
+bool IsPathPrefix(const std::string& parent, const std::string& path) {
+  if (path.compare(0, parent.size(), parent) != 0) return false;
+  return path.size() == parent.size() || path[parent.size()] == '.' || path[parent.size()] == '[';
+}
+
+}  // namespace
+
+std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string lower = Lower(word);
+  for (const auto& c : candidates)
+    if (Lower(c) == lower) return c;
+  const int limit = std::max(1, std::min(3, static_cast<int>(word.size()) / 3));
+  std::string best;
+  int best_distance = limit + 1;
+  for (const auto& c : candidates) {
+    const int d = EditDistance(lower, Lower(c));
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+std::string DidYouMeanHint(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string best = ClosestMatch(word, candidates);
+  return best.empty() ? "" : "did you mean " + Quote(best) + "?";
+}
+
+std::string JoinKeyPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+// ---------------------------------------------------------------------------------------------
+// YamlSource
+
+void YamlSource::AddOverride(const std::string& path, const std::string& label) {
+  overrides_.push_back({path, label});
+}
+
+SourceLocation YamlSource::Locate(const std::string& path, const YAML::Mark& mark) const {
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
+    if (IsPathPrefix(it->path, path)) {
+      SourceLocation where;
+      where.file = it->label;
+      return where;
+    }
+  }
+  return ToLocation(file_, mark);
+}
+
+// ---------------------------------------------------------------------------------------------
+// YamlValue
+
+YamlValue::YamlValue(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source,
+                     YAML::Mark fallback_mark)
+    : node_(std::move(node)),
+      path_(std::move(path)),
+      source_(std::move(source)),
+      fallback_mark_(fallback_mark) {}
+
+SourceLocation YamlValue::where() const {
+  // yaml-cpp marks an empty value at the token after it; the key's mark reads better.
+  const YAML::Mark mark = node_.Mark();
+  const bool use_fallback = (node_.IsNull() || mark.is_null()) && !fallback_mark_.is_null();
+  return source_->Locate(path_, use_fallback ? fallback_mark_ : mark);
+}
+
+std::string YamlValue::Describe() const {
+  if (!node_.IsDefined()) return "nothing";
+  if (node_.IsNull()) return "an empty value";
+  if (node_.IsMap()) return "a map";
+  if (node_.IsSequence()) return "a sequence";
+  const std::string& text = node_.Scalar();
+  double v = 0;
+  if (YAML::convert<double>::decode(node_, v)) return text;
+  return Quote(text);
+}
+
+void YamlValue::Fail(const std::string& expected, const std::string& found,
+                     const std::string& hint) const {
+  throw InputError(where(), path_, expected, found.empty() ? Describe() : found, hint);
+}
+
+double YamlValue::AsNumber(const Bounds& bounds) const {
+  const std::string expected = bounds.Describe();
+  if (!IsScalar()) Fail(expected);
+  double v = 0;
+  if (!YAML::convert<double>::decode(node_, v)) Fail(expected);
+  if (!std::isfinite(v)) Fail("a finite number");
+  if (!bounds.Contains(v)) Fail(expected, FormatNumber(v));
+  return v;
+}
+
+long YamlValue::AsInteger(long min, long max) const {
+  Bounds bounds;
+  if (min != std::numeric_limits<long>::min()) bounds.lower = static_cast<double>(min);
+  if (max != std::numeric_limits<long>::max()) bounds.upper = static_cast<double>(max);
+  const std::string expected = bounds.Describe("an integer");
+  if (!IsScalar()) Fail(expected);
+  double v = 0;
+  if (!YAML::convert<double>::decode(node_, v) || !std::isfinite(v) || v != std::floor(v))
+    Fail(expected);
+  if (v < static_cast<double>(min) || v > static_cast<double>(max))
+    Fail(expected, FormatNumber(v));
+  return static_cast<long>(v);
+}
+
+bool YamlValue::AsBool() const {
+  bool b = false;
+  if (!IsScalar() || !YAML::convert<bool>::decode(node_, b)) Fail("true or false");
+  return b;
+}
+
+std::string YamlValue::AsString() const {
+  if (!IsScalar()) Fail("a string");
+  return node_.Scalar();
+}
+
+std::string YamlValue::AsChoice(const std::vector<std::string>& allowed) const {
+  const std::string expected = "one of " + JoinList(allowed);
+  if (!IsScalar()) Fail(expected);
+  const std::string& text = node_.Scalar();
+  if (std::find(allowed.begin(), allowed.end(), text) == allowed.end())
+    Fail(expected, Quote(text), DidYouMeanHint(text, allowed));
+  return text;
+}
+
+std::vector<YamlValue> YamlValue::AsSequence() const {
+  if (!IsSequence()) Fail("a sequence");
+  std::vector<YamlValue> items;
+  items.reserve(node_.size());
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    items.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", source_, node_.Mark());
+  }
+  return items;
+}
+
+std::vector<double> YamlValue::AsNumbers(std::size_t count, const Bounds& bounds) const {
+  const std::string expected =
+      count > 0 ? "a sequence of " + std::to_string(count) + " numbers" : "a sequence of numbers";
+  if (!IsSequence()) Fail(expected);
+  if (count > 0 && node_.size() != count)
+    Fail(expected, "a sequence of " + std::to_string(node_.size()) + " elements");
+  std::vector<double> values;
+  for (const auto& item : AsSequence()) values.push_back(item.AsNumber(bounds));
+  return values;
+}
+
+std::vector<std::string> YamlValue::AsStrings() const {
+  if (!IsSequence()) Fail("a sequence of names");
+  std::vector<std::string> values;
+  for (const auto& item : AsSequence()) values.push_back(item.AsString());
+  return values;
+}
+
+YamlMap YamlValue::AsMap() const { return YamlMap(*this); }
+
+// ---------------------------------------------------------------------------------------------
+// YamlMap
+
+YamlMap::YamlMap(const YamlValue& map) : map_(map), state_(std::make_shared<State>()) {
+  if (!map.IsMap()) map.Fail("a map");
+  const auto& source = map.source();
+  for (auto it = map.node().begin(); it != map.node().end(); ++it) {
+    const YAML::Node key_node = it->first;
+    if (!key_node.IsScalar()) {
+      YamlValue(key_node, map.path(), source, map.node().Mark()).Fail("a plain key (a name)");
+    }
+    const std::string key = key_node.Scalar();
+    const std::string path = JoinKeyPath(map.path(), key);
+    const SourceLocation key_where = source->Locate(path, key_node.Mark());
+    if (const Entry* first = FindEntry(key)) {
+      throw InputError(key_where, path, "each key once", "key " + Quote(key) + " again",
+                       "first given at " + first->key_where.ToString());
+    }
+    state_->entries.push_back({key, key_where, YamlValue(it->second, path, source, key_node.Mark())});
+  }
+}
+
+const YamlMap::Entry* YamlMap::FindEntry(const std::string& key) const {
+  for (const auto& e : state_->entries)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+void YamlMap::Declare(const std::string& key) const {
+  auto& known = state_->known;
+  if (std::find(known.begin(), known.end(), key) == known.end()) known.push_back(key);
+}
+
+void YamlMap::Allow(const std::vector<std::string>& keys) const {
+  for (const auto& k : keys) Declare(k);
+}
+
+bool YamlMap::Has(const std::string& key) const {
+  Declare(key);
+  return FindEntry(key) != nullptr;
+}
+
+std::optional<YamlValue> YamlMap::Find(const std::string& key) const {
+  Declare(key);
+  if (const Entry* e = FindEntry(key)) return e->value;
+  return std::nullopt;
+}
+
+YamlValue YamlMap::Get(const std::string& key, const std::string& what) const {
+  if (auto v = Find(key)) return *v;
+  // A present, not yet known key that looks like a typo of this one is the better message.
+  const auto& known = state_->known;
+  for (const auto& e : state_->entries) {
+    const bool unknown = std::find(known.begin(), known.end(), e.key) == known.end();
+    if (unknown && !ClosestMatch(e.key, {key}).empty()) FailUnknown(e);
+  }
+  const std::string expected = "required key " + Quote(key) + (what.empty() ? "" : " (" + what + ")");
+  throw InputError(where(), KeyPath(key), expected, "no such key");
+}
+
+SourceLocation YamlMap::KeyWhere(const std::string& key) const {
+  if (const Entry* e = FindEntry(key)) return e->key_where;
+  return where();
+}
+
+double YamlMap::Number(const std::string& key, const Bounds& bounds) const {
+  return Get(key).AsNumber(bounds);
+}
+
+double YamlMap::Number(const std::string& key, double fallback, const Bounds& bounds) const {
+  auto v = Find(key);
+  return v ? v->AsNumber(bounds) : fallback;
+}
+
+long YamlMap::Integer(const std::string& key, long min, long max) const {
+  return Get(key).AsInteger(min, max);
+}
+
+long YamlMap::Integer(const std::string& key, long fallback, long min, long max) const {
+  auto v = Find(key);
+  return v ? v->AsInteger(min, max) : fallback;
+}
+
+bool YamlMap::Bool(const std::string& key) const { return Get(key).AsBool(); }
+
+bool YamlMap::Bool(const std::string& key, bool fallback) const {
+  auto v = Find(key);
+  return v ? v->AsBool() : fallback;
+}
+
+std::string YamlMap::String(const std::string& key) const { return Get(key).AsString(); }
+
+std::string YamlMap::String(const std::string& key, const std::string& fallback) const {
+  auto v = Find(key);
+  return v ? v->AsString() : fallback;
+}
+
+std::string YamlMap::Choice(const std::string& key,
+                            const std::vector<std::string>& allowed) const {
+  return Get(key).AsChoice(allowed);
+}
+
+std::string YamlMap::Choice(const std::string& key, const std::vector<std::string>& allowed,
+                            const std::string& fallback) const {
+  auto v = Find(key);
+  return v ? v->AsChoice(allowed) : fallback;
+}
+
+std::vector<YamlValue> YamlMap::Sequence(const std::string& key) const {
+  return Get(key).AsSequence();
+}
+
+YamlMap YamlMap::Map(const std::string& key) const { return Get(key).AsMap(); }
+
+std::optional<YamlMap> YamlMap::OptionalMap(const std::string& key) const {
+  auto v = Find(key);
+  if (!v) return std::nullopt;
+  return v->AsMap();
+}
+
+std::vector<YamlMap::Entry> YamlMap::Entries() const {
+  for (const auto& e : state_->entries) Declare(e.key);
+  return state_->entries;
+}
+
+void YamlMap::FailUnknown(const Entry& entry) const {
+  const auto& known = state_->known;
+  const std::string owner = path().empty() ? "a top-level key" : "a key of " + path();
+  const std::string expected =
+      owner + (known.empty() ? " (none allowed here)" : " (one of: " + JoinList(known) + ")");
+  throw InputError(entry.key_where, KeyPath(entry.key), expected,
+                   "unknown key " + Quote(entry.key), DidYouMeanHint(entry.key, known));
+}
+
+void YamlMap::CheckNoUnknownKeys() const {
+  const auto& known = state_->known;
+  for (const auto& e : state_->entries)
+    if (std::find(known.begin(), known.end(), e.key) == known.end()) FailUnknown(e);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parsing and overrides
+
+YAML::Node ParseYaml(const std::string& text, const std::string& file_label) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(ToLocation(file_label, e.mark), "", "valid YAML",
+                     "a syntax error (" + e.msg + ")");
+  }
+}
+
+YamlDocument YamlDocument::FromString(const std::string& text, const std::string& file_label) {
+  return YamlDocument(ParseYaml(text, file_label), std::make_shared<YamlSource>(file_label));
+}
+
+YamlDocument YamlDocument::FromFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  SourceLocation where;
+  where.file = path;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(where, "", "an existing YAML file", "no such file");
+  if (fs::is_directory(path, ec)) throw InputError(where, "", "a YAML file", "a directory");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(where, "", "a readable YAML file", "a file that cannot be read");
+  return FromString(text.str(), path);
+}
+
+YamlValue YamlDocument::Root() const { return YamlValue(root_, "", source_, YAML::Mark()); }
+
+namespace {
+
+/// One step of an override path: a map key, or a sequence index written `[i]`.
+struct PathStep {
+  std::string key;      ///< as written (map key, or the digits of an index)
+  bool bracket = false;  ///< written as [i]: must index a sequence
+};
+
+bool IsIndex(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return std::isdigit(c) != 0;
+  });
+}
+
+std::vector<PathStep> SplitOverridePath(const std::string& path, const std::string& label) {
+  std::vector<PathStep> steps;
+  SourceLocation where;
+  where.file = label;
+  std::stringstream ss(path);
+  std::string segment;
+  auto bad = [&]() {
+    throw InputError(where, path, "a dotted key path such as loads.axial_force or rotor.shaft[0].od",
+                     Quote(path));
+  };
+  if (path.empty() || path.back() == '.') bad();
+  while (std::getline(ss, segment, '.')) {
+    const std::size_t bracket = segment.find('[');
+    const std::string head = segment.substr(0, bracket);
+    if (head.empty()) bad();
+    steps.push_back({head, false});
+    std::size_t pos = bracket;
+    while (pos != std::string::npos) {
+      const std::size_t close = segment.find(']', pos);
+      if (close == std::string::npos) bad();
+      const std::string index = segment.substr(pos + 1, close - pos - 1);
+      if (!IsIndex(index)) bad();
+      steps.push_back({index, true});
+      pos = close + 1;
+      if (pos == segment.size()) break;
+      if (segment[pos] != '[') bad();
+    }
+  }
+  return steps;
+}
+
+std::vector<std::string> MapKeys(const YAML::Node& map) {
+  std::vector<std::string> keys;
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar()) keys.push_back(it->first.Scalar());
+  return keys;
+}
+
+}  // namespace
+
+void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& value,
+                                 const std::string& label) {
+  const std::vector<PathStep> steps = SplitOverridePath(path, label);
+  SourceLocation where;
+  where.file = label;
+  YAML::Node cur = root_;  // handle into the tree; moved on with reset(), never assigned
+  std::string canonical;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const PathStep& step = steps[i];
+    const bool last = i + 1 == steps.size();
+    const std::string here = canonical.empty() ? "the file" : canonical;
+    if (cur.IsSequence() && IsIndex(step.key)) {
+      const std::size_t index = std::stoul(step.key);
+      canonical += "[" + step.key + "]";
+      if (index >= cur.size()) {
+        throw InputError(where, canonical,
+                         "an index of " + here + " below " + std::to_string(cur.size()),
+                         step.key);
+      }
+      if (last) {
+        cur[index] = value;
+      } else {
+        const YAML::Node& seq = cur;
+        cur.reset(seq[index]);
+      }
+      continue;
+    }
+    const bool can_hold_key = cur.IsMap() || (last && cur.IsNull());
+    if (step.bracket || !can_hold_key) {
+      const YamlValue at(cur, canonical, source_);
+      throw InputError(where, JoinKeyPath(canonical, step.key),
+                       step.bracket ? "a sequence at " + here : "a map at " + here,
+                       at.Describe());
+    }
+    canonical = JoinKeyPath(canonical, step.key);
+    if (last) {
+      cur[step.key] = value;  // may add a new key: the strict reader judges it
+      break;
+    }
+    const std::vector<std::string> keys = MapKeys(cur);
+    if (std::find(keys.begin(), keys.end(), step.key) == keys.end()) {
+      throw InputError(where, canonical, "an existing key of " + here + " (one of: " +
+                                             JoinList(keys) + ")",
+                       "no key " + Quote(step.key), DidYouMeanHint(step.key, keys));
+    }
+    const YAML::Node& map = cur;
+    cur.reset(map[step.key]);
+  }
+  source_->AddOverride(canonical, label);
+}
+
+void YamlDocument::ApplyOverride(const Override& override) {
+  const std::string label = "--set " + override.path + "=" + override.value;
+  YAML::Node value;
+  try {
+    value = YAML::Load(override.value);
+  } catch (const YAML::Exception& e) {
+    SourceLocation where;
+    where.file = label;
+    throw InputError(where, override.path, "a YAML value", "a syntax error (" + e.msg + ")");
+  }
+  ApplyOverride(override.path, value, label);
+}
+
+}  // namespace touchdown::sim

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(touchdown_test_util STATIC util/test_util.cc util/spec_builders.cc)
+target_include_directories(touchdown_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(touchdown_test_util PUBLIC touchdown::sim GTest::gtest GTest::gmock)
+
+# One test binary per library; ctest sees every test case (gtest_discover_tests) and runs them
+# in parallel.
+file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cc)
+add_executable(sim_tests ${SIM_TESTS})
+target_link_libraries(sim_tests PRIVATE touchdown_test_util GTest::gtest_main touchdown_warnings
+                                        yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(sim_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cc)
+if(CLI_TESTS)
+  add_executable(cli_tests ${CLI_TESTS})
+  target_link_libraries(cli_tests PRIVATE touchdown_test_util GTest::gtest_main touchdown_warnings
+                                          nlohmann_json::nlohmann_json)
+  target_compile_definitions(cli_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               TOUCHDOWN_BIN="$<TARGET_FILE:touchdown>")
+  add_dependencies(cli_tests touchdown)
+  gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
