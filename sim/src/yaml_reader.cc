@@ -183,8 +183,7 @@ long YamlValue::AsInteger(long min, long max) const {
   double v = 0;
   if (!YAML::convert<double>::decode(node_, v) || !std::isfinite(v) || v != std::floor(v))
     Fail(expected);
-  if (v < static_cast<double>(min) || v > static_cast<double>(max))
-    Fail(expected, FormatNumber(v));
+  if (v < static_cast<double>(min) || v > static_cast<double>(max)) Fail(expected, FormatNumber(v));
   return static_cast<long>(v);
 }
 
@@ -256,7 +255,8 @@ YamlMap::YamlMap(const YamlValue& map) : map_(map), state_(std::make_shared<Stat
       throw InputError(key_where, path, "each key once", "key " + Quote(key) + " again",
                        "first given at " + first->key_where.ToString());
     }
-    state_->entries.push_back({key, key_where, YamlValue(it->second, path, source, key_node.Mark())});
+    state_->entries.push_back(
+        {key, key_where, YamlValue(it->second, path, source, key_node.Mark())});
   }
 }
 
@@ -294,7 +294,8 @@ YamlValue YamlMap::Get(const std::string& key, const std::string& what) const {
     const bool unknown = std::find(known.begin(), known.end(), e.key) == known.end();
     if (unknown && !ClosestMatch(e.key, {key}).empty()) FailUnknown(e);
   }
-  const std::string expected = "required key " + Quote(key) + (what.empty() ? "" : " (" + what + ")");
+  const std::string expected =
+      "required key " + Quote(key) + (what.empty() ? "" : " (" + what + ")");
   throw InputError(where(), KeyPath(key), expected, "no such key");
 }
 
@@ -335,8 +336,7 @@ std::string YamlMap::String(const std::string& key, const std::string& fallback)
   return v ? v->AsString() : fallback;
 }
 
-std::string YamlMap::Choice(const std::string& key,
-                            const std::vector<std::string>& allowed) const {
+std::string YamlMap::Choice(const std::string& key, const std::vector<std::string>& allowed) const {
   return Get(key).AsChoice(allowed);
 }
 
@@ -368,8 +368,8 @@ void YamlMap::FailUnknown(const Entry& entry) const {
   const std::string owner = path().empty() ? "a top-level key" : "a key of " + path();
   const std::string expected =
       owner + (known.empty() ? " (none allowed here)" : " (one of: " + JoinList(known) + ")");
-  throw InputError(entry.key_where, KeyPath(entry.key), expected,
-                   "unknown key " + Quote(entry.key), DidYouMeanHint(entry.key, known));
+  throw InputError(entry.key_where, KeyPath(entry.key), expected, "unknown key " + Quote(entry.key),
+                   DidYouMeanHint(entry.key, known));
 }
 
 void YamlMap::CheckNoUnknownKeys() const {
@@ -414,14 +414,13 @@ namespace {
 
 /// One step of an override path: a map key, or a sequence index written `[i]`.
 struct PathStep {
-  std::string key;      ///< as written (map key, or the digits of an index)
+  std::string key;       ///< as written (map key, or the digits of an index)
   bool bracket = false;  ///< written as [i]: must index a sequence
 };
 
 bool IsIndex(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
-    return std::isdigit(c) != 0;
-  });
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
 }
 
 std::vector<PathStep> SplitOverridePath(const std::string& path, const std::string& label) {
@@ -431,7 +430,8 @@ std::vector<PathStep> SplitOverridePath(const std::string& path, const std::stri
   std::stringstream ss(path);
   std::string segment;
   auto bad = [&]() {
-    throw InputError(where, path, "a dotted key path such as loads.axial_force or rotor.shaft[0].od",
+    throw InputError(where, path,
+                     "a dotted key path such as loads.axial_force or rotor.shaft[0].od",
                      Quote(path));
   };
   if (path.empty() || path.back() == '.') bad();
@@ -480,8 +480,7 @@ void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& valu
       canonical += "[" + step.key + "]";
       if (index >= cur.size()) {
         throw InputError(where, canonical,
-                         "an index of " + here + " below " + std::to_string(cur.size()),
-                         step.key);
+                         "an index of " + here + " below " + std::to_string(cur.size()), step.key);
       }
       if (last) {
         cur[index] = value;
@@ -495,8 +494,7 @@ void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& valu
     if (step.bracket || !can_hold_key) {
       const YamlValue at(cur, canonical, source_);
       throw InputError(where, JoinKeyPath(canonical, step.key),
-                       step.bracket ? "a sequence at " + here : "a map at " + here,
-                       at.Describe());
+                       step.bracket ? "a sequence at " + here : "a map at " + here, at.Describe());
     }
     canonical = JoinKeyPath(canonical, step.key);
     if (last) {
@@ -505,8 +503,8 @@ void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& valu
     }
     const std::vector<std::string> keys = MapKeys(cur);
     if (std::find(keys.begin(), keys.end(), step.key) == keys.end()) {
-      throw InputError(where, canonical, "an existing key of " + here + " (one of: " +
-                                             JoinList(keys) + ")",
+      throw InputError(where, canonical,
+                       "an existing key of " + here + " (one of: " + JoinList(keys) + ")",
                        "no key " + Quote(step.key), DidYouMeanHint(step.key, keys));
     }
     const YAML::Node& map = cur;
