@@ -68,15 +68,13 @@ bool ModalOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::vector<Mode> ComputeModes(const Model& model, double speed_rpm, const ModalOptions& options) {
+ModalAnalyzer::ModalAnalyzer(const Model& model, const ModalOptions& options)
+    : model_(model), options_(options) {
   std::string why;
   TD_CHECK(options.IsValid(&why), why);
-  const double omega = speed_rpm * kTwoPi / 60;
   Eigen::MatrixXd K_ext, C_ext;
   ExternalLinearMatrices(model, options.include_amb, &K_ext, &C_ext);
   const Eigen::MatrixXd K = model.K + K_ext;
-  const Eigen::MatrixXd C = model.C + C_ext + omega * model.G;
-
   // Undamped supported modes of the symmetric part: Phi^T M Phi = I, Phi^T K Phi = diag(w^2).
   // The first-order problem is then posed in the scaled modal state x = [S q, q'] with
   // S = diag(max(w_i, w_ref)), so that ||A|| ~ w_max rather than w_max^2: this keeps the low
@@ -86,16 +84,22 @@ std::vector<Mode> ComputeModes(const Model& model, double speed_rpm, const Modal
   TD_CHECK(undamped.info() == Eigen::Success, "supported eigenproblem failed");
   const bool reduced = options.basis_modes > 0 && options.basis_modes < model.n_dof;
   const int n = reduced ? options.basis_modes : model.n_dof;
-  const Eigen::MatrixXd basis = undamped.eigenvectors().leftCols(n);
+  basis_ = undamped.eigenvectors().leftCols(n);
   const Eigen::VectorXd w = undamped.eigenvalues().head(n).cwiseMax(0.0).cwiseSqrt();
   const double w_ref = std::max(1.0, 1e-6 * w.maxCoeff());
-  const Eigen::VectorXd scale = w.cwiseMax(w_ref);
-  const Eigen::MatrixXd Kq = basis.transpose() * K * basis;
-  const Eigen::MatrixXd Cq = basis.transpose() * C * basis;
+  scale_ = w.cwiseMax(w_ref);
+  Kq_ = basis_.transpose() * K * basis_;
+  Cq_ = basis_.transpose() * (model.C + C_ext) * basis_;
+  Gq_ = basis_.transpose() * model.G * basis_;
+}
+
+std::vector<Mode> ModalAnalyzer::At(double speed_rpm) const {
+  const double omega = speed_rpm * kTwoPi / 60;
+  const int n = static_cast<int>(basis_.cols());
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  A.topRightCorner(n, n) = scale.asDiagonal();
-  A.bottomLeftCorner(n, n) = -Kq * scale.cwiseInverse().asDiagonal();
-  A.bottomRightCorner(n, n) = -Cq;
+  A.topRightCorner(n, n) = scale_.asDiagonal();
+  A.bottomLeftCorner(n, n) = -Kq_ * scale_.cwiseInverse().asDiagonal();
+  A.bottomRightCorner(n, n) = -(Cq_ + omega * Gq_);
   Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/true);
   TD_CHECK(es.info() == Eigen::Success, "modal eigenproblem failed");
 
@@ -104,23 +108,25 @@ std::vector<Mode> ComputeModes(const Model& model, double speed_rpm, const Modal
     const std::complex<double> lambda = es.eigenvalues()(k);
     // One of each conjugate pair; real (overdamped) roots and rigid-body modes are left out.
     if (lambda.imag() <= 1e-9 * std::abs(lambda)) continue;
-    if (std::abs(lambda) < kTwoPi * options.rigid_hz) continue;
+    if (std::abs(lambda) < kTwoPi * options_.rigid_hz) continue;
     Mode m = FromEigenvalue(lambda);
-    const Eigen::VectorXcd q =
-        scale.cwiseInverse().cast<std::complex<double>>().asDiagonal() * es.eigenvectors().col(k).head(n);
-    const Eigen::VectorXcd disp = basis.cast<std::complex<double>>() * q;
-    m.whirl = ClassifyWhirl(disp, model.n_nodes, options.whirl_tolerance);
+    if (omega != 0) {  // at standstill there is no spin sense to whirl against: "mixed"
+      const Eigen::VectorXcd q = scale_.cwiseInverse().cast<std::complex<double>>().asDiagonal() *
+                                 es.eigenvectors().col(k).head(n);
+      m.whirl = ClassifyWhirl(basis_.cast<std::complex<double>>() * q, model_.n_nodes,
+                              options_.whirl_tolerance);
+    }
     m.kind = ModeKind::kLateral;
     modes.push_back(m);
   }
   std::sort(modes.begin(), modes.end(),
             [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });
-  if (static_cast<int>(modes.size()) > options.max_modes) modes.resize(options.max_modes);
+  if (static_cast<int>(modes.size()) > options_.max_modes) modes.resize(options_.max_modes);
 
-  if (options.include_axial) {
+  if (options_.include_axial) {
     double ka = 0, ca = 0;
-    AxialLinearStiffness(model, &ka, &ca);
-    const double mass = model.rotor.mass;
+    AxialLinearStiffness(model_, &ka, &ca);
+    const double mass = model_.rotor.mass;
     const double disc = ka / mass - 0.25 * (ca / mass) * (ca / mass);
     if (ka > 0 && disc > 0) {
       Mode a = FromEigenvalue({-0.5 * ca / mass, std::sqrt(disc)});
@@ -134,12 +140,17 @@ std::vector<Mode> ComputeModes(const Model& model, double speed_rpm, const Modal
   return modes;
 }
 
+std::vector<Mode> ComputeModes(const Model& model, double speed_rpm, const ModalOptions& options) {
+  return ModalAnalyzer(model, options).At(speed_rpm);
+}
+
 std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, int grid,
                                           const ModalOptions& options) {
   ModalOptions lateral = options;
   lateral.include_axial = false;
+  const ModalAnalyzer analyzer(model, lateral);
   auto branch_hz = [&](double rpm, int j, Whirl* whirl) {
-    const std::vector<Mode> modes = ComputeModes(model, rpm, lateral);
+    const std::vector<Mode> modes = analyzer.At(rpm);
     if (j >= static_cast<int>(modes.size())) return std::nan("");
     if (whirl) *whirl = modes[j].whirl;
     return modes[j].frequency_hz;
@@ -150,7 +161,7 @@ std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, in
   std::vector<std::vector<Mode>> table(grid);
   for (int i = 0; i < grid; ++i) {
     rpm[i] = max_rpm * i / (grid - 1);
-    table[i] = ComputeModes(model, rpm[i], lateral);
+    table[i] = analyzer.At(rpm[i]);
   }
   for (int j = 0; j < lateral.max_modes; ++j) {
     for (int i = 0; i + 1 < grid; ++i) {

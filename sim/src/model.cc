@@ -190,6 +190,7 @@ std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec) {
       break;
     }
   }
+  BuildReduction(m.get());
   return m;
 }
 

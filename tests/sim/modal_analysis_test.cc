@@ -75,7 +75,7 @@ TEST(ModalAnalysis, StubbyPinnedBeamMatchesTimoshenkoTheory) {
     ProblemSpec p = testing::UniformShaft(L, d, elements);
     testing::AddSupport(&p, "A", 0.0, 1e16);
     testing::AddSupport(&p, "B", L, 1e16);
-    return PlanarFrequencies(*AssembleModel(p), 3, 0, 40);  // 40-mode basis: < 1e-8 here
+    return PlanarFrequencies(*AssembleModel(p), 3, 0, 40);  // 40-mode basis, see ReducedBasisMatchesFullModel
   };
   const std::vector<double> f40 = frequencies(40), f80 = frequencies(80), f160 = frequencies(160);
   const double I = kPi / 64 * std::pow(d, 4), A = kPi / 4 * d * d;

@@ -36,6 +36,22 @@ struct Mode {
   ModeKind kind = ModeKind::kLateral;
 };
 
+/// Precomputes the speed-independent part (undamped supported basis, projected matrices) once;
+/// At() then solves only the first-order eigenproblem at each speed.
+class ModalAnalyzer {
+ public:
+  ModalAnalyzer(const Model& model, const ModalOptions& options);
+  /// Modes at one spin speed (rpm), ascending in damped frequency (lateral and axial merged).
+  std::vector<Mode> At(double speed_rpm) const;
+
+ private:
+  const Model& model_;
+  ModalOptions options_;
+  Eigen::MatrixXd basis_;  // n_dof x n
+  Eigen::VectorXd scale_;  // n
+  Eigen::MatrixXd Kq_, Cq_, Gq_;
+};
+
 /// Modes at one spin speed, ascending in damped frequency (lateral and axial merged).
 std::vector<Mode> ComputeModes(const Model& model, double speed_rpm,
                                const ModalOptions& options = {});

@@ -39,6 +39,25 @@ struct Attachment {
   int node = 0;      ///< rotor node index
 };
 
+/// Reduced lateral model for the time simulation: q_full ~ basis * q, with the basis
+/// M-orthonormal and K-diagonal: the free-free rigid-body modes, the kept flexible free-free
+/// modes, then residual-flexibility (static correction) shapes at the force ports, Ritz-
+/// orthogonalised. Per-step cost depends on `n` and the ports only, not on the FE mesh.
+struct ReducedModel {
+  int n = 0;               ///< reduced coordinates
+  int rigid = 0;           ///< rigid-body modes (first columns)
+  int flexible = 0;        ///< kept free-free flexible modes
+  int static_shapes = 0;   ///< static-correction shapes (last columns)
+  Eigen::MatrixXd basis;   ///< n_dof x n, basis^T M basis = I
+  Eigen::VectorXd omega2;  ///< basis^T K basis (diagonal), rad^2/s^2 (n)
+  Eigen::MatrixXd G;       ///< basis^T G basis, multiply by Omega (n x n)
+  Eigen::MatrixXd C;       ///< basis^T C basis, material damping (n x n)
+  std::vector<int> port_nodes;  ///< nodes where forces act (static correction applied)
+  /// Rows of `basis` for the 4 lateral DOFs of `node` (4 x n).
+  Eigen::MatrixXd NodeRows(int node) const { return basis.middleRows(4 * node, 4); }
+  double max_frequency_hz = 0;  ///< highest frequency in the basis, Hz
+};
+
 struct Model {
   ProblemSpec spec;                ///< the validated problem (copy)
   std::vector<double> node_z;      ///< node axial positions, m (n_nodes)
@@ -55,6 +74,9 @@ struct Model {
   FreeFreeModes free_free;  ///< used for modal damping and reduction
 
   std::vector<Attachment> attachments;  ///< every named component, in problem order
+  ReducedModel reduced;                 ///< basis for the time simulation
+  int reduced_modes = 0;                ///< flexible free-free modes kept in `reduced`
+  int reduced_dofs = 0;                 ///< reduced coordinates (rigid + flexible + static)
 
   /// Index of the node at axial position z (within 1e-6 m); -1 if none.
   int NodeAt(double z) const;
@@ -67,6 +89,10 @@ struct Model {
 /// Builds and validates the model. Throws InputError for problems detectable only now (an `at`
 /// that is not on a node: the message names the nearest nodes; unsupported rotor; ...).
 std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec);
+
+/// Builds model->reduced from model->spec.rotor.reduction and the component nodes (called by
+/// AssembleModel; exposed for convergence studies).
+void BuildReduction(Model* model);
 
 /// Linear external stiffness and damping on the lateral DOFs (n_dof x n_dof each): the linear
 /// `supports` and, if `include_amb`, the radial magnetic bearings' equivalent stiffness/damping

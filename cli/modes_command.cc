@@ -1,0 +1,109 @@
+// `touchdown modes PROBLEM [--speed-rpm S ...] [--json]`: damped modes, Campbell table,
+// critical speeds.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "common.h"
+#include "touchdown/sim/modal_analysis.h"
+
+namespace touchdown::cli {
+namespace {
+
+struct ModesOptions {
+  CommonOptions common;
+  std::vector<double> speeds_rpm;
+  int count = 8;
+  int basis = 80;
+  bool full = false;
+  double max_rpm = 0;
+  int grid = 41;
+};
+
+int RunModes(const ModesOptions& o) {
+  const auto model = LoadModel(o.common);
+  sim::ModalOptions mo;
+  mo.max_modes = o.count;
+  mo.basis_modes = o.full ? 0 : o.basis;
+  std::string why;
+  if (!mo.IsValid(&why)) throw sim::InputError("modes: " + why);
+  std::vector<double> speeds = o.speeds_rpm;
+  if (speeds.empty()) speeds = {0.0, model->spec.speed_rpm};
+  speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
+  for (double s : speeds)
+    if (s < 0) throw sim::InputError("--speed-rpm: expected a speed >= 0, found " + std::to_string(s));
+  double max_rpm = o.max_rpm > 0 ? o.max_rpm : 1.25 * *std::max_element(speeds.begin(), speeds.end());
+
+  nlohmann::json j;
+  j["speeds_rpm"] = speeds;
+  j["modes"] = nlohmann::json::array();
+  std::vector<std::vector<sim::Mode>> table;
+  for (double s : speeds) {
+    table.push_back(sim::ComputeModes(*model, s, mo));
+    nlohmann::json row = nlohmann::json::array();
+    for (const sim::Mode& m : table.back())
+      row.push_back({{"frequency_hz", m.frequency_hz},
+                     {"natural_frequency_hz", m.natural_frequency_hz},
+                     {"log_dec", m.log_dec},
+                     {"damping_ratio", m.damping_ratio},
+                     {"whirl", sim::ToString(m.whirl)},
+                     {"kind", sim::ToString(m.kind)}});
+    j["modes"].push_back(row);
+  }
+  const std::vector<sim::CriticalSpeed> crit =
+      max_rpm > 0 ? sim::CriticalSpeeds(*model, max_rpm, o.grid, mo) : std::vector<sim::CriticalSpeed>{};
+  j["critical_speeds_rpm"] = nlohmann::json::array();
+  j["critical_speeds"] = nlohmann::json::array();
+  for (const sim::CriticalSpeed& c : crit) {
+    j["critical_speeds_rpm"].push_back(c.speed_rpm);
+    j["critical_speeds"].push_back({{"speed_rpm", c.speed_rpm}, {"whirl", sim::ToString(c.whirl)}});
+  }
+  j["critical_speed_search_max_rpm"] = max_rpm;
+  if (o.common.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  // Campbell table: one column per speed.
+  std::printf("Campbell table (damped frequency Hz / log dec / whirl), %s model\n",
+              o.full ? "full" : "modal-basis");
+  std::printf("%4s", "#");
+  for (double s : speeds) std::printf("  %22.0f rpm", s);
+  std::printf("\n");
+  size_t rows = 0;
+  for (const auto& t : table) rows = std::max(rows, t.size());
+  for (size_t r = 0; r < rows; ++r) {
+    std::printf("%4zu", r + 1);
+    for (const auto& t : table) {
+      if (r < t.size())
+        std::printf("  %10.3f %7.4f %-8s", t[r].frequency_hz, t[r].log_dec,
+                    t[r].kind == sim::ModeKind::kAxial ? "axial" : sim::ToString(t[r].whirl));
+      else
+        std::printf("  %26s", "");
+    }
+    std::printf("\n");
+  }
+  std::printf("critical speeds (1x crossings up to %.0f rpm):", max_rpm);
+  for (const auto& c : crit) std::printf(" %.1f (%s)", c.speed_rpm, sim::ToString(c.whirl));
+  std::printf("%s\n", crit.empty() ? " none" : "");
+  return 0;
+}
+
+}  // namespace
+
+void RegisterModes(CLI::App& app) {
+  auto* o = new ModesOptions;
+  CLI::App* cmd = app.add_subcommand("modes", "damped modes, Campbell table and critical speeds");
+  AddCommonOptions(cmd, &o->common, "problem file (YAML)");
+  cmd->add_option("--speed-rpm", o->speeds_rpm, "spin speeds (rpm); default: 0 and speed_rpm")
+      ->expected(1, 1000);
+  cmd->add_option("--count", o->count, "modes per speed")->capture_default_str();
+  cmd->add_option("--basis", o->basis, "undamped supported modes in the projection basis")
+      ->capture_default_str();
+  cmd->add_flag("--full", o->full, "solve on the full FE model (slow for large meshes)");
+  cmd->add_option("--max-rpm", o->max_rpm, "critical-speed search limit (default 1.25 x max speed)");
+  cmd->add_option("--grid", o->grid, "speeds scanned for the critical-speed search")->capture_default_str();
+  cmd->add_flag("--json", o->common.json, "print JSON");
+  cmd->callback([o] { RunCommand([o] { return RunModes(*o); }); });
+}
+
+}  // namespace touchdown::cli

@@ -1,0 +1,44 @@
+// `touchdown simulate PROBLEM [-o DIR] [--set PATH=VALUE ...]`: one rotor drop.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "common.h"
+#include "progress.h"
+#include "touchdown/sim/simulator.h"
+
+namespace touchdown::cli {
+namespace {
+
+struct SimulateCliOptions {
+  CommonOptions common;
+  std::string output_dir = "out/simulate";
+};
+
+int RunSimulate(const SimulateCliOptions& o) {
+  const auto model = LoadModel(o.common);
+  sim::SimulateOptions so;
+  so.output_dir = o.output_dir;
+  ProgressLine progress("simulate", o.common.quiet);
+  so.progress = [&progress](double t, double t_end) { progress.Update(t, t_end, "s simulated"); };
+  const sim::SimulationSummary s = sim::Simulate(*model, so);
+  progress.Done();
+  std::fputs(s.BriefReport().c_str(), stdout);
+  std::printf("  wrote %s/timeseries.csv and %s/summary.json\n", o.output_dir.c_str(),
+              o.output_dir.c_str());
+  return s.IsSuccess() ? 0 : 1;
+}
+
+}  // namespace
+
+void RegisterSimulate(CLI::App& app) {
+  auto* o = new SimulateCliOptions;
+  CLI::App* cmd = app.add_subcommand("simulate", "simulate one rotor delevitation event");
+  AddCommonOptions(cmd, &o->common, "problem file (YAML)");
+  cmd->add_option("-o,--output", o->output_dir, "output directory")->capture_default_str();
+  cmd->add_flag("-q,--quiet", o->common.quiet, "no progress line");
+  cmd->callback([o] { RunCommand([o] { return RunSimulate(*o); }); });
+}
+
+}  // namespace touchdown::cli

@@ -1,0 +1,424 @@
+#include "drop_dynamics.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace touchdown::sim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTiltRegularisation = 1e-7;  // rad: an untilted ring has its resultant centred
+constexpr double kRaceDragSpeed = 1.0;        // rad/s: regularisation of the race drag torque
+
+enum Account { kFriction = 0, kContactDamping = 1, kOtherDamping = 2, kInputWork = 3 };
+
+bool Fails(const DropSpec& drop, const std::string& name) {
+  return drop.fail_all || std::find(drop.fail.begin(), drop.fail.end(), name) != drop.fail.end();
+}
+
+}  // namespace
+
+DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduced) {
+  const ProblemSpec& spec = model.spec;
+  n_ = red_.n;
+  i_q_ = 0;
+  i_qd_ = n_;
+  i_phi_ = 2 * n_;
+  i_omega_ = i_phi_ + 1;
+  i_z_ = i_omega_ + 1;
+  i_zd_ = i_z_ + 1;
+  int next = i_zd_ + 1;
+  auto rows2 = [&](int node) { return Eigen::MatrixXd(red_.NodeRows(node).topRows(2)); };
+
+  for (const SupportSpec& s : spec.supports) supports_.push_back({&s, rows2(model.Find(s.name)->node)});
+  for (const MagneticBearingSpec& a : spec.magnetic_bearings) {
+    Amb amb;
+    amb.spec = &a;
+    amb.fails = Fails(spec.drop, a.name);
+    amb.bias.setZero();
+    const bool radial = a.type == MagneticBearingSpec::Type::kRadial;
+    if (radial) amb.rows = rows2(model.Find(a.name)->node);
+    if (a.model == MagneticBearingSpec::Model::kCurrentStiffness) {
+      amb.pid_state = next;
+      next += radial ? 4 : 2;
+    }
+    (radial ? radial_ambs_ : axial_ambs_).push_back(amb);
+  }
+  for (const BackupBearingSpec& b : spec.backup_bearings) {
+    Bb bb;
+    bb.spec = &b;
+    bb.rows = rows2(model.Find(b.name)->node);
+    if (b.housing.present) {
+      bb.housing_state = next;
+      next += 4;
+    }
+    if (b.type == BackupBearingSpec::Type::kRolling) bb.race_state = next++;
+    bbs_.push_back(bb);
+  }
+  for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings)
+    abbs_.push_back({&b, red_.NodeRows(model.Find(b.name)->node)});
+  for (const UnbalanceSpec& u : spec.loads.unbalance)
+    unbalances_.push_back({rows2(model.Find(u.name)->node), u.amount, u.phase_deg * kPi / 180});
+  i_energy_ = next;
+  size_ = next + 4;
+
+  // Gravity as modal force: basis^T M r g, r the rigid translation in x / y.
+  Eigen::VectorXd g_full = Eigen::VectorXd::Zero(model.n_dof);
+  for (int k = 0; k < model.n_nodes; ++k) {
+    g_full(Model::Dof(k, 0)) = spec.loads.gravity[0];
+    g_full(Model::Dof(k, 1)) = spec.loads.gravity[1];
+  }
+  gravity_modal_ = red_.basis.transpose() * (model.M * g_full);
+
+  // Static equilibrium before the drop: the radial AMBs hold their nodes centred (Lagrange
+  // multipliers = bias forces), supports deflect.
+  Eigen::MatrixXd Kr = red_.omega2.asDiagonal();
+  for (const Support& s : supports_) {
+    Eigen::Matrix2d ks;
+    ks << s.spec->kxx, s.spec->kxy, s.spec->kyx, s.spec->kyy;
+    Kr += s.rows.transpose() * ks * s.rows;
+  }
+  const int nc = 2 * static_cast<int>(radial_ambs_.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n_ + nc, n_ + nc);
+  A.topLeftCorner(n_, n_) = Kr;
+  for (size_t a = 0; a < radial_ambs_.size(); ++a) {
+    A.block(n_ + 2 * a, 0, 2, n_) = radial_ambs_[a].rows;
+    A.block(0, n_ + 2 * a, n_, 2) = radial_ambs_[a].rows.transpose();
+  }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_ + nc);
+  rhs.head(n_) = gravity_modal_;
+  q0_ = Eigen::VectorXd::Zero(n_);
+  if (rhs.norm() > 0) {
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+    lu.setThreshold(1e-12);
+    if (lu.rank() < A.rows())
+      throw InputError(SourceLocation{spec.source_file}, "magnetic_bearings / supports",
+                       "a rotor statically supported before the drop (two or more radial AMBs or "
+                       "supports)",
+                       std::to_string(radial_ambs_.size()) + " radial AMBs and " +
+                           std::to_string(supports_.size()) + " supports",
+                       "add a second radial magnetic bearing or a support, or set gravity to 0");
+    const Eigen::VectorXd sol = lu.solve(rhs);
+    q0_ = sol.head(n_);
+    for (size_t a = 0; a < radial_ambs_.size(); ++a) radial_ambs_[a].bias = -sol.segment(n_ + 2 * a, 2);
+  }
+  // Axial: the axial AMBs share the axial force and axial gravity.
+  const double axial_load = AxialForce(0.0) + model.rotor.mass * spec.loads.gravity[2];
+  for (Amb& a : axial_ambs_) a.bias(0) = -axial_load / static_cast<double>(axial_ambs_.size());
+  omega0_ = spec.speed_rpm * 2 * kPi / 60;
+}
+
+std::vector<double> DropDynamics::InitialState() const {
+  std::vector<double> x(size_, 0.0);
+  for (int i = 0; i < n_; ++i) x[i_q_ + i] = q0_(i);
+  x[i_omega_] = omega0_;
+  return x;
+}
+
+double DropDynamics::FailFactor(double t, bool failed, bool fails) const {
+  if (!failed || !fails) return 1.0;
+  const double decay = model_.spec.drop.decay;
+  return decay > 0 ? std::exp(-(t - model_.spec.drop.time) / decay) : 0.0;
+}
+
+double DropDynamics::AxialForce(double t) const {
+  const auto& table = model_.spec.loads.axial_force_table;
+  if (table.empty()) return model_.spec.loads.axial_force;
+  if (t <= table.front()[0]) return table.front()[1];
+  if (t >= table.back()[0]) return table.back()[1];
+  auto it = std::upper_bound(table.begin(), table.end(), t,
+                             [](double v, const std::array<double, 2>& e) { return v < e[0]; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  return a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0]);
+}
+
+void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
+                       DropOutputs* out) const {
+  const ProblemSpec& spec = model_.spec;
+  const Eigen::Map<const Eigen::VectorXd> q(x + i_q_, n_), qd(x + i_qd_, n_);
+  Eigen::Map<Eigen::VectorXd> dq(dxdt + i_q_, n_), dqd(dxdt + i_qd_, n_);
+  const double omega = x[i_omega_];
+  const double z = x[i_z_], zd = x[i_zd_];
+  for (int i = i_zd_ + 1; i < size_; ++i) dxdt[i] = 0.0;
+
+  Eigen::VectorXd f = gravity_modal_;  // modal force
+  double p_in = qd.dot(gravity_modal_), p_friction = 0, p_contact = 0, p_other = 0;
+  double torque = 0;                                        // on the spin, N m
+  double fz = AxialForce(t) + model_.rotor.mass * spec.loads.gravity[2];  // axial, N
+  p_in += fz * zd;
+
+  // Linear supports.
+  for (const Support& s : supports_) {
+    const Eigen::Vector2d u = s.rows * q, ud = s.rows * qd;
+    Eigen::Matrix2d k, c;
+    k << s.spec->kxx, s.spec->kxy, s.spec->kyx, s.spec->kyy;
+    c << s.spec->cxx, s.spec->cxy, s.spec->cyx, s.spec->cyy;
+    const Eigen::Vector2d fs = -k * u, fd = -c * ud;
+    f.noalias() += s.rows.transpose() * (fs + fd);
+    p_in += fs.dot(ud);
+    p_other -= fd.dot(ud);
+  }
+
+  // Magnetic bearings.
+  auto amb_axis = [&](const Amb& a, int axis, double u, double ud, double bias, double s) {
+    const MagneticBearingSpec& m = *a.spec;
+    if (a.pid_state < 0) return s * (bias - m.stiffness * u - m.damping * ud);
+    const int iI = a.pid_state + 2 * axis, iD = iI + 1;
+    const double tf = m.pid.tf;
+    const double ud_f = (u - x[iD]) / tf;
+    dxdt[iI] = u;
+    dxdt[iD] = ud_f;
+    double current = bias / m.ki - (m.pid.kp * u + m.pid.ki * x[iI] + m.pid.kd * ud_f);
+    if (m.current_max > 0) current = std::clamp(current, -m.current_max, m.current_max);
+    return s * (m.ki * current + m.ks * u);
+  };
+  for (const Amb& a : radial_ambs_) {
+    const double s = FailFactor(t, failed, a.fails);
+    const Eigen::Vector2d u = a.rows * q, ud = a.rows * qd;
+    const Eigen::Vector2d fa(amb_axis(a, 0, u(0), ud(0), a.bias(0), s),
+                             amb_axis(a, 1, u(1), ud(1), a.bias(1), s));
+    f.noalias() += a.rows.transpose() * fa;
+    p_in += fa.dot(ud);
+  }
+  for (const Amb& a : axial_ambs_) {
+    const double fa = amb_axis(a, 0, z, zd, a.bias(0), FailFactor(t, failed, a.fails));
+    fz += fa;
+    p_in += fa * zd;
+  }
+
+  // Radial backup bearings.
+  if (out) out->bb.assign(bbs_.size(), {});
+  for (size_t b = 0; b < bbs_.size(); ++b) {
+    const Bb& bb = bbs_[b];
+    const BackupBearingSpec& s = *bb.spec;
+    const Eigen::Vector2d u = bb.rows * q, ud = bb.rows * qd;
+    Eigen::Vector2d h = Eigen::Vector2d::Zero(), hd = Eigen::Vector2d::Zero();
+    if (bb.housing_state >= 0) {
+      h << x[bb.housing_state], x[bb.housing_state + 1];
+      hd << x[bb.housing_state + 2], x[bb.housing_state + 3];
+    }
+    const double race = bb.race_state >= 0 ? x[bb.race_state] : 0.0;
+    const double r_race = s.journal_radius + s.clearance;
+    const Eigen::Vector2d rel = u - h, vrel = ud - hd;
+    const double r = rel.norm(), delta = r - s.clearance;
+    Eigen::Vector2d f_rotor = Eigen::Vector2d::Zero();
+    double fn = 0, race_torque = 0;
+    if (delta > 0 && r > 0) {
+      const Eigen::Vector2d nv = rel / r, tv(-nv(1), nv(0));
+      const double delta_d = nv.dot(vrel);
+      const double f_el = s.contact.law == ContactSpec::Law::kLinear
+                              ? s.contact.stiffness * delta
+                              : s.contact.stiffness * delta * std::sqrt(delta);
+      fn = std::max(0.0, f_el + s.contact.damping * delta_d);
+      const double slip = tv.dot(vrel) + omega * s.journal_radius - race * r_race;
+      const double mu = s.friction * std::tanh(slip / s.friction_velocity);
+      f_rotor = -fn * nv - mu * fn * tv;
+      torque -= s.journal_radius * mu * fn;
+      race_torque = r_race * mu * fn;
+      p_friction += mu * fn * slip;
+      p_contact += (fn - f_el) * delta_d;
+    }
+    f.noalias() += bb.rows.transpose() * f_rotor;
+    if (bb.housing_state >= 0) {
+      const int ih = bb.housing_state;
+      const HousingSpec& hs = s.housing;
+      const Eigen::Vector2d fd = -hs.damping * hd;
+      const Eigen::Vector2d acc = (-hs.stiffness * h + fd - f_rotor) / hs.mass;
+      dxdt[ih] = hd(0);
+      dxdt[ih + 1] = hd(1);
+      dxdt[ih + 2] = acc(0);
+      dxdt[ih + 3] = acc(1);
+      p_other -= fd.dot(hd);
+    }
+    if (bb.race_state >= 0) {
+      const double drag = s.inner_race.drag_torque * std::tanh(race / kRaceDragSpeed);
+      dxdt[bb.race_state] = (race_torque - drag) / s.inner_race.inertia;
+      p_other += drag * race;
+    }
+    if (out) out->bb[b] = {fn, rel(0), rel(1), delta > 0};
+  }
+
+  // Axial backup bearings (seed eqs. (1)-(5)).
+  if (out) {
+    out->abb_force.assign(abbs_.size(), 0.0);
+    out->abb_z.assign(abbs_.size(), 0.0);
+    out->abb_tilt.assign(abbs_.size(), 0.0);
+    out->abb_pad_force.assign(abbs_.size(), {});
+  }
+  for (size_t b = 0; b < abbs_.size(); ++b) {
+    const AxialBackupBearingSpec& s = *abbs_[b].spec;
+    const Eigen::MatrixXd& rows = abbs_[b].rows;
+    const Eigen::Vector4d u = rows * q, ud = rows * qd;
+    const Eigen::Vector2d th = u.tail<2>(), thd = ud.tail<2>();
+    const double phi = th.norm();
+    const double R = s.radius;
+    Eigen::Vector4d fl = Eigen::Vector4d::Zero();  // lateral force x, y and moments thx, thy
+    double total = 0;
+    std::vector<double> pads(s.pads, 0.0);
+    for (int side : {+1, -1}) {
+      if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
+          (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
+        continue;
+      const double zr = side * z, zrd = side * zd;  // toward this face
+      if (s.pads == 0) {
+        // Ring: eq. (1) dZ_ag = R sin(phi), eq. (2) F_N on p = Z_r - (R_ag - dZ_ag).
+        const double phid = phi > 0 ? th.dot(thd) / phi : 0.0;
+        const double p = zr - (s.airgap - R * std::sin(phi));
+        if (p < 0) continue;
+        const double pd = zrd + R * std::cos(phi) * phid;
+        const double fn = std::max(0.0, s.stiffness * p + s.damping * pd);
+        const double reg = std::sqrt(phi * phi + kTiltRegularisation * kTiltRegularisation);
+        fz -= side * fn;
+        fl.tail<2>() -= fn * R * th / reg;  // eq. (5), restoring
+        const double mu = s.friction * std::tanh(omega * R / s.friction_velocity);
+        torque -= mu * fn * R;              // eqs. (3)-(4)
+        // Friction acts laterally at the contact point (tangent of the spin there).
+        fl.head<2>() += side * mu * fn * th / reg;
+        p_friction += mu * fn * R * omega - side * mu * fn * (th / reg).dot(ud.head<2>());
+        p_contact += (fn - s.stiffness * p) * pd;
+        total += fn;
+      } else {
+        const double kp = s.stiffness / s.pads, cp = s.damping / s.pads;
+        for (int i = 0; i < s.pads; ++i) {
+          const double a = 2 * kPi * i / s.pads, ca = std::cos(a), sa = std::sin(a);
+          const double dz = R * (th(0) * sa - th(1) * ca), dzd = R * (thd(0) * sa - thd(1) * ca);
+          const double p = zr + side * dz - s.airgap;
+          if (p < 0) continue;
+          const double pd = zrd + side * dzd;
+          const double fn = std::max(0.0, kp * p + cp * pd);
+          const Eigen::Vector2d rp(R * ca, R * sa);
+          const double fzi = -side * fn;
+          fz += fzi;
+          fl(2) += rp(1) * fzi;   // (r x F)_x = r_y F_z
+          fl(3) += -rp(0) * fzi;  // (r x F)_y = -r_x F_z
+          const Eigen::Vector2d v = ud.head<2>() + omega * Eigen::Vector2d(-rp(1), rp(0));
+          const double vn = v.norm();
+          if (vn > 0) {
+            const Eigen::Vector2d ff = -s.friction * fn * std::tanh(vn / s.friction_velocity) * v / vn;
+            fl.head<2>() += ff;
+            torque += rp(0) * ff(1) - rp(1) * ff(0);
+            p_friction -= ff.dot(v);
+          }
+          p_contact += (fn - kp * p) * pd;
+          pads[i] += fn;
+          total += fn;
+        }
+      }
+    }
+    f.noalias() += rows.transpose() * fl;
+    if (out) {
+      out->abb_force[b] = total;
+      out->abb_z[b] = s.side == AxialBackupBearingSpec::Side::kMinus ? -z : z;
+      out->abb_tilt[b] = phi;
+      out->abb_pad_force[b] = pads;
+    }
+  }
+
+  // Unbalance (the angular-acceleration term is neglected, docs/physics.md).
+  for (const Unbalance& ub : unbalances_) {
+    const double a = x[i_phi_] + ub.phase;
+    const Eigen::Vector2d fu = ub.amount * omega * omega * Eigen::Vector2d(std::cos(a), std::sin(a));
+    f.noalias() += ub.rows.transpose() * fu;
+    p_in += fu.dot(ub.rows * qd);
+  }
+
+  // Lateral equations (mass-normalised basis).
+  dq = qd;
+  dqd.noalias() = f - red_.omega2.cwiseProduct(q) - red_.C * qd - omega * (red_.G * qd);
+  p_other += qd.dot(red_.C * qd);
+
+  // Spin and axial.
+  dxdt[i_phi_] = omega;
+  const bool driven = !failed || spec.drop.drive == DropSpec::Drive::kHold;
+  if (driven) {
+    dxdt[i_omega_] = 0.0;
+    p_in -= torque * omega;  // the drive supplies what friction takes
+  } else {
+    dxdt[i_omega_] = torque / model_.rotor.Ip;
+  }
+  dxdt[i_z_] = zd;
+  dxdt[i_zd_] = fz / model_.rotor.mass;
+
+  dxdt[i_energy_ + kFriction] = p_friction;
+  dxdt[i_energy_ + kContactDamping] = p_contact;
+  dxdt[i_energy_ + kOtherDamping] = p_other;
+  dxdt[i_energy_ + kInputWork] = p_in;
+}
+
+double DropDynamics::MechanicalEnergy(const double* x) const {
+  const Eigen::Map<const Eigen::VectorXd> q(x + i_q_, n_), qd(x + i_qd_, n_);
+  double e = 0.5 * qd.squaredNorm() + 0.5 * q.dot(red_.omega2.cwiseProduct(q));
+  e += 0.5 * model_.rotor.Ip * x[i_omega_] * x[i_omega_];
+  e += 0.5 * model_.rotor.mass * x[i_zd_] * x[i_zd_];
+  for (const Bb& bb : bbs_) {
+    const BackupBearingSpec& s = *bb.spec;
+    Eigen::Vector2d h = Eigen::Vector2d::Zero();
+    if (bb.housing_state >= 0) {
+      const int ih = bb.housing_state;
+      h << x[ih], x[ih + 1];
+      e += 0.5 * s.housing.mass * (x[ih + 2] * x[ih + 2] + x[ih + 3] * x[ih + 3]);
+      e += 0.5 * s.housing.stiffness * h.squaredNorm();
+    }
+    if (bb.race_state >= 0) e += 0.5 * s.inner_race.inertia * x[bb.race_state] * x[bb.race_state];
+    const double delta = (bb.rows * q - h).norm() - s.clearance;
+    if (delta > 0)
+      e += s.contact.law == ContactSpec::Law::kLinear
+               ? 0.5 * s.contact.stiffness * delta * delta
+               : 0.4 * s.contact.stiffness * delta * delta * std::sqrt(delta);
+  }
+  return e;
+}
+
+Eigen::Vector4d DropDynamics::EnergyAccounts(const double* x) const {
+  return Eigen::Map<const Eigen::Vector4d>(x + i_energy_);
+}
+
+std::vector<std::string> DropDynamics::ChannelNames() const {
+  std::vector<std::string> c;
+  for (const Bb& bb : bbs_) {
+    const std::string& n = bb.spec->name;
+    c.insert(c.end(), {n + ".x", n + ".y", n + ".force"});
+    if (bb.race_state >= 0) c.push_back(n + ".inner_race_speed");
+  }
+  for (const Amb& a : radial_ambs_) c.insert(c.end(), {a.spec->name + ".x", a.spec->name + ".y"});
+  for (const Amb& a : axial_ambs_) c.push_back(a.spec->name + ".z");
+  for (const Abb& b : abbs_) {
+    const std::string& n = b.spec->name;
+    c.insert(c.end(), {n + ".z", n + ".tilt", n + ".force"});
+    for (int i = 1; i <= b.spec->pads; ++i) c.push_back(n + ".pad" + std::to_string(i) + ".force");
+  }
+  c.push_back("rotor.speed");
+  return c;
+}
+
+void DropDynamics::Channels(const double* x, double t, bool failed, double* values) const {
+  std::vector<double> scratch(size_);
+  DropOutputs out;
+  Rhs(x, scratch.data(), t, failed, &out);
+  const Eigen::Map<const Eigen::VectorXd> q(x + i_q_, n_);
+  int k = 0;
+  for (size_t b = 0; b < bbs_.size(); ++b) {
+    values[k++] = out.bb[b].rel_x;
+    values[k++] = out.bb[b].rel_y;
+    values[k++] = out.bb[b].force;
+    if (bbs_[b].race_state >= 0) values[k++] = x[bbs_[b].race_state];
+  }
+  for (const Amb& a : radial_ambs_) {
+    const Eigen::Vector2d u = a.rows * q;
+    values[k++] = u(0);
+    values[k++] = u(1);
+  }
+  for (size_t a = 0; a < axial_ambs_.size(); ++a) values[k++] = x[i_z_];
+  for (size_t b = 0; b < abbs_.size(); ++b) {
+    values[k++] = out.abb_z[b];
+    values[k++] = out.abb_tilt[b];
+    values[k++] = out.abb_force[b];
+    for (double p : out.abb_pad_force[b]) values[k++] = p;
+  }
+  values[k++] = x[i_omega_];
+}
+
+}  // namespace touchdown::sim

@@ -1,0 +1,104 @@
+#pragma once
+// Private to touchdown_sim: the right-hand side of the rotor-drop equations on the reduced model,
+// and the output channels of a state. See docs/physics.md.
+//
+// State vector layout (all SI):
+//   q (n), q' (n)            reduced lateral coordinates and rates
+//   phi, Omega               spin angle (rad) and speed (rad/s)
+//   z, z'                    rigid axial position (m, +z) and rate
+//   per BB with housing:     hx, hy, hx', hy'
+//   per rolling BB:          inner race speed (rad/s)
+//   per current-stiffness AMB axis: integral of displacement (m s), filtered displacement (m)
+//   energy accounts (J):     friction, contact damping, other damping, input work
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "touchdown/sim/model.h"
+
+namespace touchdown::sim {
+
+/// Per-BB contact result of one evaluation.
+struct BearingContact {
+  double force = 0;      ///< normal force, N
+  double rel_x = 0;      ///< rotor centre relative to housing centre, m
+  double rel_y = 0;
+  bool in_contact = false;
+};
+
+struct DropOutputs {
+  std::vector<BearingContact> bb;        ///< per radial BB
+  std::vector<double> abb_force;         ///< per ABB total normal force, N
+  std::vector<double> abb_z;             ///< per ABB Z_r, m (toward the + face; for `both`, +z)
+  std::vector<double> abb_tilt;          ///< per ABB tilt phi, rad
+  std::vector<std::vector<double>> abb_pad_force;  ///< per ABB, per pad, N
+};
+
+class DropDynamics {
+ public:
+  explicit DropDynamics(const Model& model);
+
+  int size() const { return size_; }
+  /// Initial state: static equilibrium with the magnetic bearings carrying the loads.
+  std::vector<double> InitialState() const;
+  /// dx/dt at time t; `failed` selects post-drop physics (AMBs failing, drive per drop.drive).
+  void Rhs(const double* x, double* dxdt, double t, bool failed, DropOutputs* out = nullptr) const;
+
+  /// Output channel names (SPEC section 3) and their values for a state.
+  std::vector<std::string> ChannelNames() const;
+  void Channels(const double* x, double t, bool failed, double* values) const;
+
+  /// Total mechanical energy (kinetic + elastic + contact + housing springs), J, and the
+  /// energy-account states (friction, contact damping, other damping, input work).
+  double MechanicalEnergy(const double* x) const;
+  Eigen::Vector4d EnergyAccounts(const double* x) const;
+
+  double SpinSpeed(const double* x) const { return x[i_omega_]; }
+  const Model& model() const { return model_; }
+
+ private:
+  struct Amb {
+    const MagneticBearingSpec* spec;
+    Eigen::MatrixXd rows;   // 2 x n (x, y) for radial
+    Eigen::Vector2d bias;   // static bias force, N (radial x, y) or (axial, 0)
+    bool fails = false;
+    int pid_state = -1;     // index of the first controller state, -1 if equivalent
+  };
+  struct Bb {
+    const BackupBearingSpec* spec;
+    Eigen::MatrixXd rows;   // 2 x n
+    int housing_state = -1;
+    int race_state = -1;
+  };
+  struct Abb {
+    const AxialBackupBearingSpec* spec;
+    Eigen::MatrixXd rows;   // 4 x n (x, y, thx, thy)
+  };
+  struct Unbalance {
+    Eigen::MatrixXd rows;   // 2 x n
+    double amount = 0, phase = 0;
+  };
+  struct Support {
+    const SupportSpec* spec;
+    Eigen::MatrixXd rows;   // 2 x n
+  };
+
+  double FailFactor(double t, bool failed, bool fails) const;
+  double AxialForce(double t) const;
+
+  const Model& model_;
+  const ReducedModel& red_;
+  int n_ = 0, size_ = 0;
+  int i_q_ = 0, i_qd_ = 0, i_phi_ = 0, i_omega_ = 0, i_z_ = 0, i_zd_ = 0, i_energy_ = 0;
+  std::vector<Amb> radial_ambs_, axial_ambs_;
+  std::vector<Bb> bbs_;
+  std::vector<Abb> abbs_;
+  std::vector<Unbalance> unbalances_;
+  std::vector<Support> supports_;
+  Eigen::VectorXd gravity_modal_;  // basis^T M (g_x r_x + g_y r_y), N (n)
+  Eigen::VectorXd q0_;             // static equilibrium, reduced coordinates
+  double axial_bias_ = 0;          // total axial AMB bias force, N
+  double omega0_ = 0;              // spin speed before the drop, rad/s
+};
+
+}  // namespace touchdown::sim

@@ -1,0 +1,236 @@
+#include "touchdown/sim/simulator.h"
+
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "drop_dynamics.h"
+#include "touchdown/sim/metrics.h"
+#include "touchdown/sim/timeseries_writer.h"
+
+namespace touchdown::sim {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using State = std::vector<double>;
+
+/// Online metrics of one radial BB.
+struct BearingMetrics {
+  std::string name;
+  int ix = -1, iy = -1, iforce = -1;  // channel indices
+  VvalAccumulator vval;
+  WhirlEstimator whirl;
+  PeakTracker force;
+  bool scored = false;  // listed in metrics.bearings
+};
+
+struct AbbMetrics {
+  std::string name;
+  int iforce = -1;
+  PeakTracker force;
+};
+
+int ChannelIndex(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  TD_CHECK(it != names.end(), "missing channel " + name);
+  return static_cast<int>(it - names.begin());
+}
+
+}  // namespace
+
+const char* ToString(SimulationStatus s) {
+  switch (s) {
+    case SimulationStatus::kCompleted: return "completed";
+    case SimulationStatus::kRotorStopped: return "rotor_stopped";
+    default: return "failed";
+  }
+}
+
+bool SimulateOptions::IsValid(std::string* why) const {
+  if (progress_interval <= 0) return *why = "progress_interval must be > 0", false;
+  return true;
+}
+
+SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  std::string why;
+  TD_CHECK(options.IsValid(&why), why);
+  const ProblemSpec& spec = model.spec;
+  const SimulationSpec& sim = spec.simulation;
+  SimulationSummary summary;
+  summary.drop_time = spec.drop.time;
+
+  const DropDynamics dyn(model);
+  const std::vector<std::string> channels = dyn.ChannelNames();
+  std::unique_ptr<TimeseriesWriter> writer;
+  if (!options.output_dir.empty()) std::filesystem::create_directories(options.output_dir);
+  if (!options.output_dir.empty() && options.write_timeseries) {
+    writer = std::make_unique<TimeseriesWriter>(options.output_dir);
+    writer->SetColumns(channels);
+  }
+
+  // Metrics.
+  const double fs = sim.sample_rate;
+  const int window = spec.metrics.window > 0 ? std::max(1, static_cast<int>(std::lround(spec.metrics.window * fs))) : 0;
+  std::vector<BearingMetrics> bms;
+  for (const BackupBearingSpec& b : spec.backup_bearings) {
+    const auto& list = spec.metrics.bearings;
+    BearingMetrics m{b.name, ChannelIndex(channels, b.name + ".x"), ChannelIndex(channels, b.name + ".y"),
+                     ChannelIndex(channels, b.name + ".force"), VvalAccumulator(b.clearance, fs, window),
+                     WhirlEstimator(), PeakTracker(), list.empty() || std::find(list.begin(), list.end(), b.name) != list.end()};
+    bms.push_back(std::move(m));
+  }
+  std::vector<AbbMetrics> ams;
+  for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings)
+    ams.push_back({b.name, ChannelIndex(channels, b.name + ".force"), PeakTracker()});
+  const int ispeed = ChannelIndex(channels, "rotor.speed");
+
+  // Integration in two segments: before the drop, and after it (the drop is a discontinuity).
+  State x = dyn.InitialState();
+  const double e0 = dyn.MechanicalEnergy(x.data());
+  const double t_end = sim.duration, t_drop = std::min(spec.drop.time, t_end);
+  const double max_step = sim.max_step > 0 ? sim.max_step : 1.0 / fs;
+  std::vector<double> values(channels.size());
+  State xs(x.size());
+  long sample = 0;
+  double omega_drop = -1;
+  double next_progress = options.progress_interval;
+  bool failed_phase = false, stopped = false;
+  std::string failure;
+  double t = 0;
+
+  auto process_sample = [&](double ts, const State& xv) {
+    dyn.Channels(xv.data(), ts, failed_phase, values.data());
+    if (writer) writer->WriteRow(ts, values);
+    ++summary.samples;
+    if (ts + 1e-12 < t_drop) return;
+    const double speed = values[ispeed];
+    if (omega_drop < 0) omega_drop = speed;
+    for (BearingMetrics& m : bms) {
+      m.vval.Add(ts, values[m.ix], values[m.iy]);
+      m.whirl.Add(ts, values[m.ix], values[m.iy], values[m.iforce] > 0);
+      m.force.Add(ts, values[m.iforce]);
+    }
+    for (AbbMetrics& m : ams) m.force.Add(ts, values[m.iforce]);
+    if (!summary.stop_time && omega_drop > 0 && std::abs(speed) < 1e-3 * omega_drop) {
+      summary.stop_time = ts;
+      if (options.stop_when_rotor_stopped) stopped = true;
+    }
+  };
+
+  for (int segment = 0; segment < 2 && failure.empty() && !stopped; ++segment) {
+    failed_phase = segment == 1;
+    const double seg_end = failed_phase ? t_end : t_drop;
+    if (seg_end <= t && !(segment == 0 && t == 0 && seg_end == 0)) continue;
+    auto system = [&](const State& xv, State& dxdt, double tv) {
+      dyn.Rhs(xv.data(), dxdt.data(), tv, failed_phase);
+    };
+    auto stepper = odeint::make_dense_output(sim.atol, sim.rtol, max_step,
+                                             odeint::runge_kutta_dopri5<State>());
+    stepper.initialize(x, t, std::min(1e-6, max_step));
+    // Samples at k / fs; the one at the segment start belongs to the earlier physics.
+    auto sample_time = [&](long k) { return static_cast<double>(k) / fs; };
+    if (segment == 0 && sample == 0) {
+      process_sample(0.0, x);
+      sample = 1;
+    }
+    while (stepper.current_time() < seg_end && !stopped) {
+      try {
+        stepper.do_step(system);
+      } catch (const std::exception& e) {
+        failure = std::string("integrator gave up near t = ") + std::to_string(stepper.current_time()) +
+                  " s: " + e.what();
+        break;
+      }
+      ++summary.steps;
+      const State& xc = stepper.current_state();
+      if (!std::all_of(xc.begin(), xc.end(), [](double v) { return std::isfinite(v); })) {
+        failure = "state became non-finite at t = " + std::to_string(stepper.current_time()) + " s";
+        break;
+      }
+      if (stepper.current_time_step() < sim.min_step) {
+        failure = "step size collapsed to " + std::to_string(stepper.current_time_step()) +
+                  " s at t = " + std::to_string(stepper.current_time()) + " s";
+        break;
+      }
+      if (summary.steps >= sim.max_steps) {
+        failure = "step budget simulation.max_steps = " + std::to_string(sim.max_steps) +
+                  " exhausted at t = " + std::to_string(stepper.current_time()) + " s";
+        break;
+      }
+      const double reach = std::min(stepper.current_time(), seg_end);
+      while (!stopped && sample_time(sample) <= reach + 1e-12 * reach) {
+        const double ts = std::min(sample_time(sample), seg_end);
+        stepper.calc_state(ts, xs);
+        process_sample(sample_time(sample), xs);
+        ++sample;
+      }
+      if ((summary.steps & 255) == 0 && options.progress && wall() >= next_progress) {
+        options.progress(stepper.current_time(), t_end);
+        next_progress = wall() + options.progress_interval;
+      }
+    }
+    if (!failure.empty()) {
+      t = stepper.current_time();
+      break;
+    }
+    const double t_stop = std::min(stepper.current_time(), seg_end);
+    stepper.calc_state(t_stop, x);
+    t = t_stop;
+    if (stopped && summary.stop_time) {
+      t = *summary.stop_time;
+      stepper.calc_state(t, x);
+    }
+  }
+
+  // Summary.
+  summary.end_time = t;
+  summary.speed_final = dyn.SpinSpeed(x.data());
+  if (!failure.empty()) {
+    summary.status = SimulationStatus::kFailed;
+    summary.message = failure;
+  } else if (stopped) {
+    summary.status = SimulationStatus::kRotorStopped;
+    summary.message = "rotor speed fell below 1e-3 of its value at the drop";
+  } else {
+    summary.status = SimulationStatus::kCompleted;
+    summary.message = "reached simulation.duration";
+  }
+  for (BearingMetrics& m : bms) {
+    summary.first_contact_time[m.name] = m.force.first_time();
+    summary.peak_force[m.name] = m.force.peak();
+    summary.whirl[m.name] = {m.whirl.contact_fraction(), m.whirl.frequency_hz()};
+    if (!m.scored) continue;
+    summary.vval[m.name] = m.vval.whole_record_vval();
+    auto& w = summary.vval_windows[m.name];
+    for (const VvalWindow& vw : m.vval.windows()) w.push_back({vw.t_start, vw.t_end, vw.vval});
+    summary.vval_max = std::max(summary.vval_max, window > 0 ? m.vval.max_window_vval() : m.vval.whole_record_vval());
+  }
+  for (AbbMetrics& m : ams) {
+    summary.first_contact_time[m.name] = m.force.first_time();
+    summary.peak_force[m.name] = m.force.peak();
+  }
+  const Eigen::Vector4d acc = dyn.EnergyAccounts(x.data());
+  summary.energy_friction = acc(0);
+  summary.energy_contact_damping = acc(1);
+  summary.energy_other_damping = acc(2);
+  summary.energy_input = acc(3);
+  summary.energy_change = dyn.MechanicalEnergy(x.data()) - e0;
+  summary.energy_balance_error = summary.energy_change - (acc(3) - acc(0) - acc(1) - acc(2));
+  if (writer) writer->Close();
+  summary.wall_time = wall();
+  if (!options.output_dir.empty() && options.write_summary) {
+    std::ofstream out(std::filesystem::path(options.output_dir) / "summary.json");
+    out << summary.ToJson() << "\n";
+  }
+  return summary;
+}
+
+}  // namespace touchdown::sim
