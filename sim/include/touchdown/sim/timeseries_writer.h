@@ -1,0 +1,92 @@
+#pragma once
+/// Streaming writer of DIR/timeseries.csv (SPEC sec. 3) and a small CSV reader for tests and
+/// parameter identification.
+///
+/// Format: a header line `time,<channel>,...`, then one line per sample; values are written with
+/// std::to_chars' shortest round-trip representation, so reading them back with std::from_chars
+/// (TimeseriesReader) gives the bitwise-identical doubles. Non-finite values are written as
+/// `nan`, `inf`, `-inf`. Units are those of each channel (SPEC sec. 3: time s, positions m,
+/// forces N, speeds rad/s).
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace touchdown::sim {
+
+/// Writes timeseries.csv one row at a time through a large in-memory buffer (flushed to the file
+/// every ~1 MiB, on Flush() and on Close()); nothing but the buffer is kept in memory.
+class TimeseriesWriter {
+ public:
+  /// Creates `dir` (and its parents) if needed and opens (truncates) dir/timeseries.csv.
+  /// Throws std::runtime_error naming the path and the system error on failure.
+  explicit TimeseriesWriter(const std::string& dir);
+  ~TimeseriesWriter();  ///< Close(); a failure there is reported on stderr (no throw)
+  TimeseriesWriter(const TimeseriesWriter&) = delete;
+  TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
+
+  /// Channel names (without `time`); writes the header `time,<names...>`. Call exactly once,
+  /// before the first row. Throws InputError for a name that is empty, duplicated, `time`, or
+  /// contains a comma, quote, or line break (it would corrupt the CSV).
+  void SetColumns(std::vector<std::string> names);
+
+  /// One sample: time t (s) and `n` channel values in SetColumns order; n must equal the number
+  /// of columns (TD_CHECK: a mismatch is a programming error).
+  void WriteRow(double t, const double* values, size_t n);
+  void WriteRow(double t, const std::vector<double>& values) {
+    WriteRow(t, values.data(), values.size());
+  }
+
+  /// Writes the buffer to the file and flushes the stream (so an interrupted run keeps the rows
+  /// written so far). Throws std::runtime_error on a write error.
+  void Flush();
+  /// Flush and close; further writes are errors. Idempotent. Throws std::runtime_error on a write
+  /// or close error (e.g. disk full).
+  void Close();
+
+  const std::string& path() const { return path_; }  ///< dir/timeseries.csv
+  const std::vector<std::string>& columns() const { return columns_; }
+  int64_t rows_written() const { return rows_; }
+  bool is_open() const { return file_ != nullptr; }
+
+ private:
+  void AppendNumber(double v);
+  void WriteBuffer();  // buffer -> FILE*, throws on error
+
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::string buffer_;
+  std::vector<std::string> columns_;
+  bool header_written_ = false;
+  int64_t rows_ = 0;
+};
+
+/// Reads a whole CSV file with a header line into column names and numeric rows (for tests and
+/// measured drop-test data; not for streaming). Accepts LF or CRLF line ends, a UTF-8 BOM,
+/// blanks around fields, a leading '+', and `nan`/`inf`; skips blank lines. Throws InputError
+/// naming file, line, column and column name for a malformed or out-of-range number, and file
+/// and line for a ragged row, an empty or duplicate header name, or a missing header.
+class TimeseriesReader {
+ public:
+  explicit TimeseriesReader(const std::string& path);
+
+  const std::string& path() const { return path_; }
+  /// All header names, in file order (for timeseries.csv the first is `time`).
+  const std::vector<std::string>& column_names() const { return names_; }
+  /// rows()[r][c]: value of column c in data row r.
+  const std::vector<std::vector<double>>& rows() const { return rows_; }
+
+  /// Index of a column; throws InputError naming the file and suggesting a close name.
+  size_t ColumnIndex(const std::string& name) const;
+  bool HasColumn(const std::string& name) const;
+  /// Copy of one column's values over all rows.
+  std::vector<double> Column(const std::string& name) const;
+
+ private:
+  std::string path_;
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> rows_;
+};
+
+}  // namespace touchdown::sim
