@@ -30,7 +30,7 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   i_z_ = i_omega_ + 1;
   i_zd_ = i_z_ + 1;
   int next = i_zd_ + 1;
-  auto rows2 = [&](int node) { return Eigen::MatrixXd(red_.NodeRows(node).topRows(2)); };
+  auto rows2 = [&](int node) { return Eigen::Matrix<double, 2, Eigen::Dynamic>(red_.NodeRows(node).topRows(2)); };
 
   for (const SupportSpec& s : spec.supports) supports_.push_back({&s, rows2(model.Find(s.name)->node)});
   for (const MagneticBearingSpec& a : spec.magnetic_bearings) {
@@ -63,6 +63,11 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
     unbalances_.push_back({rows2(model.Find(u.name)->node), u.amount, u.phase_deg * kPi / 180});
   i_energy_ = next;
   size_ = next + 4;
+  f_.resize(n_);
+  size_t max_pads = 0;
+  for (const Abb& b : abbs_) max_pads = std::max(max_pads, static_cast<size_t>(b.spec->pads));
+  pad_force_.assign(max_pads, 0.0);
+  work_.resize(n_);
 
   // Gravity as modal force: basis^T M r g, r the rigid translation in x / y.
   Eigen::VectorXd g_full = Eigen::VectorXd::Zero(model.n_dof);
@@ -144,7 +149,8 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   const double z = x[i_z_], zd = x[i_zd_];
   for (int i = i_zd_ + 1; i < size_; ++i) dxdt[i] = 0.0;
 
-  Eigen::VectorXd f = gravity_modal_;  // modal force
+  Eigen::VectorXd& f = f_;  // modal force
+  f = gravity_modal_;
   double p_in = qd.dot(gravity_modal_), p_friction = 0, p_contact = 0, p_other = 0;
   double torque = 0;                                        // on the spin, N m
   double fz = AxialForce(t) + model_.rotor.mass * spec.loads.gravity[2];  // axial, N
@@ -250,14 +256,15 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   }
   for (size_t b = 0; b < abbs_.size(); ++b) {
     const AxialBackupBearingSpec& s = *abbs_[b].spec;
-    const Eigen::MatrixXd& rows = abbs_[b].rows;
+    const auto& rows = abbs_[b].rows;
     const Eigen::Vector4d u = rows * q, ud = rows * qd;
     const Eigen::Vector2d th = u.tail<2>(), thd = ud.tail<2>();
     const double phi = th.norm();
     const double R = s.radius;
     Eigen::Vector4d fl = Eigen::Vector4d::Zero();  // lateral force x, y and moments thx, thy
     double total = 0;
-    std::vector<double> pads(s.pads, 0.0);
+    std::vector<double>& pads = pad_force_;
+    std::fill(pads.begin(), pads.end(), 0.0);
     for (int side : {+1, -1}) {
       if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
           (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
@@ -313,7 +320,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
       out->abb_force[b] = total;
       out->abb_z[b] = s.side == AxialBackupBearingSpec::Side::kMinus ? -z : z;
       out->abb_tilt[b] = phi;
-      out->abb_pad_force[b] = pads;
+      out->abb_pad_force[b].assign(pads.begin(), pads.begin() + s.pads);
     }
   }
 
@@ -327,8 +334,11 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
 
   // Lateral equations (mass-normalised basis).
   dq = qd;
-  dqd.noalias() = f - red_.omega2.cwiseProduct(q) - red_.C * qd - omega * (red_.G * qd);
-  p_other += qd.dot(red_.C * qd);
+  work_.noalias() = red_.C * qd;
+  p_other += qd.dot(work_);
+  dqd = f - red_.omega2.cwiseProduct(q) - work_;
+  work_.noalias() = red_.G * qd;
+  dqd -= omega * work_;
 
   // Spin and axial.
   dxdt[i_phi_] = omega;

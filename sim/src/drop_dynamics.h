@@ -59,28 +59,28 @@ class DropDynamics {
  private:
   struct Amb {
     const MagneticBearingSpec* spec;
-    Eigen::MatrixXd rows;   // 2 x n (x, y) for radial
+    Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n (x, y) for radial
     Eigen::Vector2d bias;   // static bias force, N (radial x, y) or (axial, 0)
     bool fails = false;
     int pid_state = -1;     // index of the first controller state, -1 if equivalent
   };
   struct Bb {
     const BackupBearingSpec* spec;
-    Eigen::MatrixXd rows;   // 2 x n
+    Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
     int housing_state = -1;
     int race_state = -1;
   };
   struct Abb {
     const AxialBackupBearingSpec* spec;
-    Eigen::MatrixXd rows;   // 4 x n (x, y, thx, thy)
+    Eigen::Matrix<double, 4, Eigen::Dynamic> rows;  // 4 x n (x, y, thx, thy)
   };
   struct Unbalance {
-    Eigen::MatrixXd rows;   // 2 x n
+    Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
     double amount = 0, phase = 0;
   };
   struct Support {
     const SupportSpec* spec;
-    Eigen::MatrixXd rows;   // 2 x n
+    Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
   };
 
   double FailFactor(double t, bool failed, bool fails) const;
@@ -98,6 +98,9 @@ class DropDynamics {
   Eigen::VectorXd gravity_modal_;  // basis^T M (g_x r_x + g_y r_y), N (n)
   Eigen::VectorXd q0_;             // static equilibrium, reduced coordinates
   double axial_bias_ = 0;          // total axial AMB bias force, N
+  // Per-run workspace (a DropDynamics belongs to one run; the Model is shared).
+  mutable Eigen::VectorXd f_, work_;
+  mutable std::vector<double> pad_force_;  // per-pad force of one ABB, N
   double omega0_ = 0;              // spin speed before the drop, rad/s
 };
 
