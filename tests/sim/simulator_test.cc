@@ -1,0 +1,219 @@
+// Known-answer tests of the drop simulator (docs/validation.md).
+#include "touchdown/sim/simulator.h"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/timeseries_writer.h"
+#include "util/test_util.h"
+
+namespace touchdown::sim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A short, stiff rotor (0.5 m, 0.1 m shaft, ~31 kg + disks) on two equivalent AMBs with a
+// sliding backup bearing next to each. Overrides select the case.
+constexpr const char* kShortRotor = R"(
+name: short-rotor
+rotor:
+  material: {E: 211e9, G: 81.2e9, rho: 7810}
+  shaft:
+    - {length: 0.05, od: 0.1, elements: 1}
+    - {length: 0.05, od: 0.1, elements: 1}
+    - {length: 0.3, od: 0.1, elements: 6}
+    - {length: 0.05, od: 0.1, elements: 1}
+    - {length: 0.05, od: 0.1, elements: 1}
+  disks:
+    D: {at: 0.25, mass: 20, Ip: 0.2, Id: 0.12}
+  damping: {modal_ratio: 0.01}
+  reduction: {modes: 6}
+magnetic_bearings:
+  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
+  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
+backup_bearings:
+  BB1: {type: sliding, at: 0.05, clearance: 0.25e-3, journal_radius: 0.05,
+        contact: {law: linear, stiffness: 1e8, damping: 1e3}, friction: 0.1}
+  BB2: {type: sliding, at: 0.45, clearance: 0.25e-3, journal_radius: 0.05,
+        contact: {law: linear, stiffness: 1e8, damping: 1e3}, friction: 0.1}
+loads:
+  gravity: [0, -9.81, 0]
+speed_rpm: 0
+drop: {time: 0.01, fail: [AMB1, AMB2], decay: 0}
+simulation: {duration: 0.05, sample_rate: 200000, rtol: 1e-8, atol: 1e-12}
+metrics: {window: 0.01}
+)";
+
+SimulationSummary RunDrop(const std::string& yaml, const std::vector<std::string>& sets,
+                      const std::string& dir = "") {
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(ParseOverride(s));
+  const auto model = AssembleModel(LoadProblemFromString(yaml, "<inline>", o));
+  SimulateOptions opts;
+  opts.output_dir = dir;
+  return Simulate(*model, opts);
+}
+
+TEST(Simulator, FreeFallTimeToContact) {
+  // Instant total AMB failure of a non-spinning rotor: contact after sqrt(2 c / g). Resolution
+  // is one sample (5 us = 7e-4 of 7.14 ms); the static sag at the BBs (< 1e-8 m for this stiff
+  // shaft) shifts it by < 1e-4.
+  const SimulationSummary s = RunDrop(kShortRotor, {});
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const double expected = 0.01 + std::sqrt(2 * 0.25e-3 / 9.81);
+  for (const char* bb : {"BB1", "BB2"}) {
+    ASSERT_TRUE(s.first_contact_time.at(bb).has_value());
+    EXPECT_NEAR(*s.first_contact_time.at(bb), expected, 1.5 / 200000) << bb;
+  }
+}
+
+TEST(Simulator, EnergyBalanceCloses) {
+  // Drop while spinning at 3000 rpm with friction, contact damping and material damping: the
+  // change of mechanical energy equals input work minus dissipation. The accounts are
+  // integrated with the state, so the residual is integration error (rtol 1e-8).
+  const SimulationSummary s = RunDrop(kShortRotor, {"speed_rpm=3000", "simulation.duration=0.1"});
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  const double dissipated = s.energy_friction + s.energy_contact_damping + s.energy_other_damping;
+  EXPECT_GT(s.energy_friction, 1.0);  // the drop really rubbed (J)
+  EXPECT_GT(s.energy_contact_damping, 0.0);
+  EXPECT_LT(std::abs(s.energy_balance_error), 1e-6 * dissipated)
+      << "dE " << s.energy_change << " input " << s.energy_input << " dissipated " << dissipated;
+}
+
+TEST(Simulator, FrictionOnlyDissipates) {
+  // Friction always opposes slip: the friction account never decreases and the spin slows.
+  const SimulationSummary s = RunDrop(kShortRotor, {"speed_rpm=3000", "simulation.duration=0.1"});
+  ASSERT_TRUE(s.IsSuccess());
+  EXPECT_GT(s.energy_friction, 0.0);
+  EXPECT_LT(s.speed_final, 3000 * 2 * kPi / 60);
+}
+
+TEST(Simulator, ResultsIndependentOfToleranceOnceTight) {
+  // Peak forces and first contact over the first impacts agree to 1e-3 between rtol 1e-7 and
+  // 1e-9 (a drop is chaotic over many impacts; see docs/validation.md for long records).
+  const std::vector<std::string> base = {"speed_rpm=3000", "simulation.duration=0.03"};
+  auto with = [&](const char* rtol, const char* atol) {
+    auto v = base;
+    v.push_back(std::string("simulation.rtol=") + rtol);
+    v.push_back(std::string("simulation.atol=") + atol);
+    return RunDrop(kShortRotor, v);
+  };
+  const SimulationSummary a = with("1e-7", "1e-11"), b = with("1e-9", "1e-13");
+  for (const char* bb : {"BB1", "BB2"}) {
+    EXPECT_TRUE(testing::IsNear(a.peak_force.at(bb), b.peak_force.at(bb), 1e-3)) << bb;
+    EXPECT_NEAR(*a.first_contact_time.at(bb), *b.first_contact_time.at(bb), 1e-9) << bb;
+    EXPECT_TRUE(testing::IsNear(a.vval.at(bb), b.vval.at(bb), 1e-3)) << bb;
+  }
+}
+
+// Axial: a rotor spinning at 3000 rpm pushed by a constant axial force onto a ring ABB after
+// the axial AMB fails; radial AMBs keep working. The friction torque mu F_N R_ABB decelerates
+// the spin; momentum balance gives int F_N dt = F_ax (t - t_c) + m v_c, so the stop time is
+//   t_stop = t_c + (Ip Omega0 / (mu R) - m v_c) / F_ax,  v_c = sqrt(2 F_ax R_ag / m).
+constexpr const char* kAxialRotor = R"(
+name: axial-rotor
+rotor:
+  material: {E: 211e9, G: 81.2e9, rho: 7810}
+  shaft:
+    - {length: 0.05, od: 0.1, elements: 1}
+    - {length: 0.05, od: 0.1, elements: 1}
+    - {length: 0.3, od: 0.1, elements: 6}
+    - {length: 0.1, od: 0.1, elements: 2}
+  disks:
+    D: {at: 0.25, mass: 20, Ip: 0.2, Id: 0.12}
+  reduction: {modes: 6}
+magnetic_bearings:
+  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
+  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
+  AAMB: {type: axial, at: 0.4, stiffness: 1e6, damping: 2e3}
+axial_backup_bearings:
+  ABB: {at: 0.05, side: +z, radius: 0.08, airgap: 0.2e-3, stiffness: 1e8, damping: 2e4,
+        friction: 0.2, pads: 0}
+loads:
+  gravity: [0, 0, 0]
+  axial_force: 2000
+speed_rpm: 3000
+drop: {time: 0.01, fail: [AAMB], decay: 0, drive: off}
+simulation: {duration: 3.0, sample_rate: 2000, rtol: 1e-7, atol: 1e-11}
+metrics: {window: all}
+)";
+
+TEST(Simulator, SpinDownUnderConstantAbbFrictionTorque) {
+  const auto model = AssembleModel(LoadProblemFromString(kAxialRotor, "<inline>"));
+  const SimulationSummary s = Simulate(*model);
+  ASSERT_EQ(s.status, SimulationStatus::kRotorStopped) << s.message;
+  const double m = model->rotor.mass, Ip = model->rotor.Ip;
+  const double F = 2000, mu = 0.2, R = 0.08, Rag = 0.2e-3, W0 = 3000 * kPi / 30;
+  const double vc = std::sqrt(2 * F * Rag / m);
+  const double tc = 0.01 + std::sqrt(2 * Rag * m / F);
+  const double t_stop = tc + (Ip * W0 / (mu * R) - m * vc) / F;
+  ASSERT_TRUE(s.stop_time.has_value());
+  // Sampling (0.5 ms) and the 1e-3 speed threshold (1e-3 of the spin-down time) bound the error.
+  EXPECT_TRUE(testing::IsNear(*s.stop_time, t_stop, 2e-3)) << "expected " << t_stop;
+  EXPECT_NEAR(*s.first_contact_time.at("ABB"), tc, 1e-3);
+  // The impact at v_c overshoots the static load (the static value is checked with pads below).
+  EXPECT_GT(s.peak_force.at("ABB"), F);
+}
+
+TEST(Simulator, StaticAbbLoadSharedByPads) {
+  // No spin, AAMB failed: at rest the pad forces sum to F_ax and, untilted, are equal.
+  const std::string dir = ::testing::TempDir() + "/td_pads";
+  const SimulationSummary s =
+      RunDrop(kAxialRotor, {"speed_rpm=0", "axial_backup_bearings.ABB.pads=4", "simulation.duration=0.5"},
+          dir);
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const auto& names = csv.column_names();
+  auto col = [&](const std::string& n) {
+    return static_cast<size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  const std::vector<double>& last = csv.rows().back();
+  double sum = 0;
+  for (int i = 1; i <= 4; ++i) sum += last[col("ABB.pad" + std::to_string(i) + ".force")];
+  EXPECT_TRUE(testing::IsNear(last[col("ABB.force")], 2000, 1e-4));
+  EXPECT_TRUE(testing::IsNear(sum, 2000, 1e-4));
+  for (int i = 1; i <= 4; ++i)
+    EXPECT_TRUE(testing::IsNear(last[col("ABB.pad" + std::to_string(i) + ".force")], 500, 1e-3));
+}
+
+TEST(Simulator, NoForceOutOfContactAndCsvHasSpecChannels) {
+  const std::string dir = ::testing::TempDir() + "/td_nofail";
+  const SimulationSummary s = RunDrop(kShortRotor, {"drop.fail=[]", "simulation.duration=0.02"}, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted);
+  EXPECT_FALSE(s.first_contact_time.at("BB1").has_value());
+  EXPECT_EQ(s.peak_force.at("BB1"), 0.0);
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const std::vector<std::string> expected = {"time", "BB1.x", "BB1.y", "BB1.force", "BB2.x",
+                                             "BB2.y", "BB2.force", "AMB1.x", "AMB1.y", "AMB2.x",
+                                             "AMB2.y", "rotor.speed"};
+  EXPECT_EQ(csv.column_names(), expected);
+  EXPECT_EQ(csv.rows().size(), 0.02 * 200000 + 1);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/summary.json"));
+}
+
+TEST(Simulator, ReductionConvergesToFullModel) {
+  // Peak BB force and first-window Vval over the first impacts: 2 and 6 modes with static
+  // correction against the full model.
+  const std::vector<std::string> base = {"speed_rpm=3000", "simulation.duration=0.025"};
+  auto with = [&](const std::string& reduction) {
+    auto v = base;
+    v.push_back("rotor.reduction=" + reduction);
+    return RunDrop(kShortRotor, v);
+  };
+  const SimulationSummary full = with("full"), m6 = with("{modes: 6}"), m2 = with("{modes: 2}");
+  const SimulationSummary m2_plain = with("{modes: 2, static_correction: false}");
+  const double e6 = testing::RelErr(m6.peak_force.at("BB1"), full.peak_force.at("BB1"));
+  const double e2 = testing::RelErr(m2.peak_force.at("BB1"), full.peak_force.at("BB1"));
+  const double e2_plain = testing::RelErr(m2_plain.peak_force.at("BB1"), full.peak_force.at("BB1"));
+  std::printf("peak-force error vs full: 6 modes %.3g, 2 modes %.3g, 2 modes w/o static %.3g\n",
+              e6, e2, e2_plain);
+  EXPECT_LT(e6, 1e-4);
+  EXPECT_LT(e2, 1e-4);
+  EXPECT_GT(e2_plain, 10 * e2);  // the static correction is what makes few modes enough
+  EXPECT_TRUE(testing::IsNear(m6.vval.at("BB1"), full.vval.at("BB1"), 1e-3));
+}
+
+}  // namespace
+}  // namespace touchdown::sim
