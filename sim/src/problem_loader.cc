@@ -169,10 +169,10 @@ void DiskFromGeometry(const YamlMap& m, const MaterialSpec& rotor_material, Disk
   const double id = ReadInnerDiameter(m, od);
   const double width = m.Number("width", Bounds::Positive());
   const double rho = ReadOptionalMaterial(m, rotor_material).rho;
-  const double d2 = od * od + id * id;  // m^2
+  const double d2 = od * od + id * id;                                   // m^2
   d->mass = rho * std::numbers::pi / 4.0 * (od * od - id * id) * width;  // kg
-  d->Ip = d->mass / 8.0 * d2;                                             // kg m^2
-  d->Id = d->mass / 16.0 * d2 + d->mass * width * width / 12.0;           // kg m^2
+  d->Ip = d->mass / 8.0 * d2;                                            // kg m^2
+  d->Id = d->mass / 16.0 * d2 + d->mass * width * width / 12.0;          // kg m^2
 }
 
 /// First key of `keys` present in `m`, or "".
@@ -185,8 +185,8 @@ std::string FirstPresent(const YamlMap& m, const std::vector<std::string>& keys)
 DiskSpec ReadDisk(const YamlMap::Entry& entry, const MaterialSpec& material, double length) {
   const std::vector<std::string> mass_keys{"mass", "Ip", "Id"};
   const std::vector<std::string> geometry_keys{"od", "id", "width", "material"};
-  const YamlMap m = StrictMap(entry.value, {"at", "mass", "Ip", "Id", "od", "id", "width",
-                                            "material"});
+  const YamlMap m =
+      StrictMap(entry.value, {"at", "mass", "Ip", "Id", "od", "id", "width", "material"});
   DiskSpec d;
   d.name = entry.key;
   d.where = entry.key_where;
@@ -195,7 +195,8 @@ DiskSpec ReadDisk(const YamlMap::Entry& entry, const MaterialSpec& material, dou
   const std::string geometry_key = FirstPresent(m, geometry_keys);
   const std::string forms = "mass properties {mass, Ip, Id} or geometry {od, id, width}";
   if (!mass_key.empty() && !geometry_key.empty()) {
-    throw InputError(m.KeyWhere(geometry_key), m.KeyPath(geometry_key), "either " + forms + ", not both",
+    throw InputError(m.KeyWhere(geometry_key), m.KeyPath(geometry_key),
+                     "either " + forms + ", not both",
                      "both " + Quote(mass_key) + " and " + Quote(geometry_key));
   }
   if (mass_key.empty() && geometry_key.empty()) {
@@ -271,8 +272,8 @@ double RotorLength(const RotorSpec& rotor) {
 }
 
 RotorSpec ReadRotor(const YamlMap& root, NameRegistry* names) {
-  const YamlMap m = StrictMap(root.Get("rotor"), {"material", "shaft", "disks", "damping",
-                                                  "reduction", "shear_factor"});
+  const YamlMap m = StrictMap(
+      root.Get("rotor"), {"material", "shaft", "disks", "damping", "reduction", "shear_factor"});
   RotorSpec rotor;
   if (auto mat = m.Find("material")) rotor.material = ReadMaterial(*mat, rotor.material, true);
   rotor.shaft = ReadShaft(m, rotor.material);
@@ -289,8 +290,8 @@ RotorSpec ReadRotor(const YamlMap& root, NameRegistry* names) {
 // Supports and magnetic bearings
 
 SupportSpec ReadSupport(const YamlMap::Entry& entry, double length) {
-  const YamlMap m = StrictMap(entry.value, {"at", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx",
-                                            "cyy"});
+  const YamlMap m =
+      StrictMap(entry.value, {"at", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy"});
   SupportSpec s;
   s.name = entry.key;
   s.where = entry.key_where;
@@ -310,18 +311,18 @@ SupportSpec ReadSupport(const YamlMap::Entry& entry, double length) {
 PidSpec ReadPid(const YamlValue& value) {
   const YamlMap m = StrictMap(value, {"kp", "ki", "kd", "tf"});
   PidSpec pid;
-  pid.kp = m.Number("kp", Bounds::Positive());                 // A/m
-  pid.ki = m.Number("ki", pid.ki, Bounds::NonNegative());      // A/(m s)
-  pid.kd = m.Number("kd", pid.kd, Bounds::NonNegative());      // A s/m
-  pid.tf = m.Number("tf", pid.tf, Bounds::Positive());         // s
+  pid.kp = m.Number("kp", Bounds::Positive());             // A/m
+  pid.ki = m.Number("ki", pid.ki, Bounds::NonNegative());  // A/(m s)
+  pid.kd = m.Number("kd", pid.kd, Bounds::NonNegative());  // A s/m
+  pid.tf = m.Number("tf", pid.tf, Bounds::Positive());     // s
   return pid;
 }
 
 void ReadCurrentStiffness(const YamlMap& m, MagneticBearingSpec* b) {
   b->model = MagneticBearingSpec::Model::kCurrentStiffness;
-  b->ki = m.Number("ki", Bounds::Positive());                          // N/A
-  b->ks = m.Number("ks", Bounds::AtMost(0.0));                         // N/m, negative
-  b->gap = m.Number("gap", 0.0, Bounds::NonNegative());                // m
+  b->ki = m.Number("ki", Bounds::Positive());            // N/A
+  b->ks = m.Number("ks", Bounds::AtMost(0.0));           // N/m, negative
+  b->gap = m.Number("gap", 0.0, Bounds::NonNegative());  // m
   b->pid = ReadPid(m.Get("pid", "PID controller {kp, ki, kd, tf}"));
   b->current_max = m.Number("current_max", 0.0, Bounds::NonNegative());  // A, 0 = unlimited
 }
@@ -329,8 +330,8 @@ void ReadCurrentStiffness(const YamlMap& m, MagneticBearingSpec* b) {
 MagneticBearingSpec ReadMagneticBearing(const YamlMap::Entry& entry, double length) {
   const std::vector<std::string> equivalent_keys{"stiffness", "damping"};
   const std::vector<std::string> current_keys{"ki", "ks", "gap", "pid", "current_max"};
-  const YamlMap m = StrictMap(entry.value, {"type", "at", "stiffness", "damping", "ki", "ks", "gap",
-                                            "pid", "current_max"});
+  const YamlMap m = StrictMap(
+      entry.value, {"type", "at", "stiffness", "damping", "ki", "ks", "gap", "pid", "current_max"});
   MagneticBearingSpec b;
   b.name = entry.key;
   b.where = entry.key_where;
@@ -350,8 +351,8 @@ MagneticBearingSpec ReadMagneticBearing(const YamlMap::Entry& entry, double leng
     return b;
   }
   b.model = MagneticBearingSpec::Model::kEquivalent;
-  b.stiffness = m.Get("stiffness", "equivalent stiffness, N/m; or ki, ks, pid")
-                    .AsNumber(Bounds::Positive());
+  b.stiffness =
+      m.Get("stiffness", "equivalent stiffness, N/m; or ki, ks, pid").AsNumber(Bounds::Positive());
   b.damping = m.Number("damping", 0.0, Bounds::NonNegative());  // N s/m
   return b;
 }
@@ -363,9 +364,9 @@ ContactSpec ReadContact(const YamlValue& value) {
   const YamlMap m = StrictMap(value, {"law", "stiffness", "damping"});
   ContactSpec c;
   c.law = m.Choice("law", {"linear", "hertz"}, "linear") == "hertz" ? ContactSpec::Law::kHertz
-                                                                      : ContactSpec::Law::kLinear;
-  c.stiffness = m.Number("stiffness", Bounds::Positive());           // N/m or N/m^1.5
-  c.damping = m.Number("damping", 0.0, Bounds::NonNegative());       // N s/m
+                                                                    : ContactSpec::Law::kLinear;
+  c.stiffness = m.Number("stiffness", Bounds::Positive());      // N/m or N/m^1.5
+  c.damping = m.Number("damping", 0.0, Bounds::NonNegative());  // N s/m
   return c;
 }
 
@@ -373,9 +374,9 @@ HousingSpec ReadHousing(const YamlValue& value) {
   const YamlMap m = StrictMap(value, {"mass", "stiffness", "damping"});
   HousingSpec h;
   h.present = true;
-  h.mass = m.Number("mass", Bounds::Positive());                 // kg
-  h.stiffness = m.Number("stiffness", Bounds::Positive());       // N/m
-  h.damping = m.Number("damping", 0.0, Bounds::NonNegative());   // N s/m
+  h.mass = m.Number("mass", Bounds::Positive());                // kg
+  h.stiffness = m.Number("stiffness", Bounds::Positive());      // N/m
+  h.damping = m.Number("damping", 0.0, Bounds::NonNegative());  // N s/m
   return h;
 }
 
@@ -388,9 +389,9 @@ InnerRaceSpec ReadInnerRace(const YamlValue& value) {
 }
 
 BackupBearingSpec ReadBackupBearing(const YamlMap::Entry& entry, double length) {
-  const YamlMap m = StrictMap(entry.value, {"type", "at", "clearance", "journal_radius", "contact",
-                                            "friction", "friction_velocity", "housing",
-                                            "inner_race"});
+  const YamlMap m =
+      StrictMap(entry.value, {"type", "at", "clearance", "journal_radius", "contact", "friction",
+                              "friction_velocity", "housing", "inner_race"});
   BackupBearingSpec b;
   b.name = entry.key;
   b.where = entry.key_where;
@@ -407,8 +408,8 @@ BackupBearingSpec ReadBackupBearing(const YamlMap::Entry& entry, double length) 
     b.inner_race = ReadInnerRace(m.Get("inner_race", "rolling bearing {inertia, drag_torque}"));
   } else if (m.Has("inner_race")) {
     throw InputError(m.KeyWhere("inner_race"), m.KeyPath("inner_race"),
-                     "no inner_race on a sliding backup bearing",
-                     "inner_race", "set type: rolling for a bearing with an inner race");
+                     "no inner_race on a sliding backup bearing", "inner_race",
+                     "set type: rolling for a bearing with an inner race");
   }
   return b;
 }
@@ -424,9 +425,9 @@ AxialBackupBearingSpec ReadAxialBackupBearing(const YamlMap::Entry& entry, doubl
   b.side = side == "+z"   ? AxialBackupBearingSpec::Side::kPlus
            : side == "-z" ? AxialBackupBearingSpec::Side::kMinus
                           : AxialBackupBearingSpec::Side::kBoth;
-  b.radius = m.Number("radius", Bounds::Positive());          // m
-  b.airgap = m.Number("airgap", Bounds::Positive());          // m
-  b.stiffness = m.Number("stiffness", Bounds::Positive());    // N/m
+  b.radius = m.Number("radius", Bounds::Positive());            // m
+  b.airgap = m.Number("airgap", Bounds::Positive());            // m
+  b.stiffness = m.Number("stiffness", Bounds::Positive());      // N/m
   b.damping = m.Number("damping", 0.0, Bounds::NonNegative());  // N s/m
   b.friction = m.Number("friction", Bounds::NonNegative());
   b.friction_velocity = m.Number("friction_velocity", b.friction_velocity, Bounds::Positive());
@@ -469,8 +470,8 @@ UnbalanceSpec ReadUnbalance(const YamlMap::Entry& entry, double length) {
   u.name = entry.key;
   u.where = entry.key_where;
   u.at = ReadAt(m, length);
-  u.amount = m.Number("amount", Bounds::NonNegative());         // kg m
-  u.phase_deg = m.Number("phase_deg", 0.0, Bounds::Any());      // deg
+  u.amount = m.Number("amount", Bounds::NonNegative());     // kg m
+  u.phase_deg = m.Number("phase_deg", 0.0, Bounds::Any());  // deg
   return u;
 }
 
@@ -489,7 +490,8 @@ LoadsSpec ReadLoads(const YamlMap& root, double length, NameRegistry* names) {
 }
 
 /// A list of component names, each one of `allowed` and given once.
-std::vector<std::string> ReadNameList(const YamlValue& value, const std::vector<std::string>& allowed,
+std::vector<std::string> ReadNameList(const YamlValue& value,
+                                      const std::vector<std::string>& allowed,
                                       const std::string& what) {
   std::vector<std::string> names;
   for (const auto& item : value.AsSequence()) {
@@ -538,8 +540,9 @@ DropSpec ReadDrop(const YamlMap& root, const std::vector<std::string>& amb_names
 
 SimulationSpec ReadSimulation(const YamlMap& root) {
   SimulationSpec sim;
-  auto m = OptionalStrictMap(root, "simulation", {"duration", "sample_rate", "rtol", "atol",
-                                                  "max_step", "min_step", "max_steps"});
+  auto m = OptionalStrictMap(
+      root, "simulation",
+      {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step", "max_steps"});
   if (!m) return sim;
   sim.duration = m->Number("duration", sim.duration, Bounds::Positive());           // s
   sim.sample_rate = m->Number("sample_rate", sim.sample_rate, Bounds::Positive());  // Hz
@@ -598,9 +601,9 @@ std::vector<std::string> Names(const std::vector<Spec>& specs) {
 ProblemSpec ReadProblem(const YamlDocument& doc, const std::string& source_file) {
   const YamlValue root_value = doc.Root();
   if (!root_value.IsMap()) root_value.Fail("a map of problem keys (rotor, supports, ...)");
-  const YamlMap root = StrictMap(root_value, {"name", "rotor", "supports", "magnetic_bearings",
-                                              "backup_bearings", "axial_backup_bearings", "loads",
-                                              "speed_rpm", "drop", "simulation", "metrics"});
+  const YamlMap root = StrictMap(
+      root_value, {"name", "rotor", "supports", "magnetic_bearings", "backup_bearings",
+                   "axial_backup_bearings", "loads", "speed_rpm", "drop", "simulation", "metrics"});
   NameRegistry names;
   ProblemSpec p;
   p.source_file = source_file;
@@ -642,8 +645,7 @@ Override ParseOverride(const std::string& text) {
   if (path.empty()) {
     SourceLocation where;
     where.file = "--set";
-    throw InputError(where, "", "PATH=VALUE (e.g. backup_bearings.BB1.friction=0.2)",
-                     Quote(text));
+    throw InputError(where, "", "PATH=VALUE (e.g. backup_bearings.BB1.friction=0.2)", Quote(text));
   }
   return {path, text.substr(eq + 1)};
 }

@@ -175,15 +175,22 @@ double YamlValue::AsNumber(const Bounds& bounds) const {
 }
 
 long YamlValue::AsInteger(long min, long max) const {
-  Bounds bounds;
-  if (min != std::numeric_limits<long>::min()) bounds.lower = static_cast<double>(min);
-  if (max != std::numeric_limits<long>::max()) bounds.upper = static_cast<double>(max);
-  const std::string expected = bounds.Describe("an integer");
-  if (!IsScalar()) Fail(expected);
+  constexpr long kNoMin = std::numeric_limits<long>::min();
+  constexpr long kNoMax = std::numeric_limits<long>::max();
+  // Name the upper bound only when it is the one violated (most upper bounds are sanity caps).
+  const auto expected = [&](bool show_max) {
+    if (min != kNoMin && show_max && max != kNoMax)
+      return "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    if (show_max && max != kNoMax) return "an integer <= " + std::to_string(max);
+    if (min != kNoMin) return "an integer >= " + std::to_string(min);
+    return std::string("an integer");
+  };
+  if (!IsScalar()) Fail(expected(false));
   double v = 0;
   if (!YAML::convert<double>::decode(node_, v) || !std::isfinite(v) || v != std::floor(v))
-    Fail(expected);
-  if (v < static_cast<double>(min) || v > static_cast<double>(max)) Fail(expected, FormatNumber(v));
+    Fail(expected(false));
+  if (v < static_cast<double>(min)) Fail(expected(false), FormatNumber(v));
+  if (v > static_cast<double>(max)) Fail(expected(true), FormatNumber(v));
   return static_cast<long>(v);
 }
 

@@ -77,15 +77,17 @@ TEST(YamlReaderValues, WrongTypeNamesLocationPathExpectedAndFound) {
 }
 
 TEST(YamlReaderValues, RangeIntegerBoolAndChoiceChecks) {
-  const YamlMap m = RootMap("neg: -3\nhalf: 2.5\nword: maybe\nlaw: hertzz\nnan: .nan\n");
+  const YamlMap m = RootMap("neg: -3\nhalf: 2.5\nbig: 20\nword: maybe\nlaw: hertzz\nnan: .nan\n");
   TD_EXPECT_THROW_WITH(m.Number("neg", Bounds::Positive()), InputError, "t.yaml:1:6", "neg",
                        "expected a number > 0", "found -3");
-  TD_EXPECT_THROW_WITH(m.Integer("half", 1, 10), InputError, "expected an integer in [1, 10]",
+  TD_EXPECT_THROW_WITH(m.Integer("half", 1, 10), InputError, "expected an integer >= 1",
                        "found 2.5");
+  TD_EXPECT_THROW_WITH(m.Integer("big", 1, 10), InputError, "expected an integer in [1, 10]",
+                       "found 20");
   TD_EXPECT_THROW_WITH(m.Integer("neg", 1, std::numeric_limits<long>::max()), InputError,
                        "expected an integer >= 1", "found -3");
   TD_EXPECT_THROW_WITH(m.Bool("word"), InputError, "expected true or false", "found 'maybe'");
-  TD_EXPECT_THROW_WITH(m.Choice("law", {"linear", "hertz"}), InputError, "t.yaml:4:6",
+  TD_EXPECT_THROW_WITH(m.Choice("law", {"linear", "hertz"}), InputError, "t.yaml:5:6",
                        "expected one of linear, hertz", "found 'hertzz'", "did you mean 'hertz'?");
   TD_EXPECT_THROW_WITH(m.Number("nan"), InputError, "expected a finite number");
 }
