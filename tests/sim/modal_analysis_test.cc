@@ -158,7 +158,7 @@ TEST(ModalAnalysis, GyroscopicSplittingOfRigidRotor) {
 
 // Friswell, Penny, Garvey & Lees, "Dynamics of Rotating Machines" (2010), Example 5.9.1, with 6
 // Timoshenko elements; natural frequencies in rad/s as published and reproduced by the ROSS test
-// suite (tests/test_friswell_examples), given to 4-5 significant digits.
+// suite, given to 4-5 significant digits (rounding <= 6e-5 relative; measured max error 4.7e-5).
 TEST(ModalAnalysis, FriswellExample591) {
   const auto m = AssembleModel(testing::FriswellTwoDisk(6));
   ModalOptions o;
@@ -170,8 +170,8 @@ TEST(ModalAnalysis, FriswellExample591) {
   ASSERT_EQ(m0.size(), 6u);
   ASSERT_EQ(m4.size(), 6u);
   for (int i = 0; i < 6; ++i) {
-    EXPECT_TRUE(testing::IsNear(2 * kPi * m0[i].natural_frequency_hz, at0[i], 1e-3)) << i;
-    EXPECT_TRUE(testing::IsNear(2 * kPi * m4[i].natural_frequency_hz, at4000[i], 1e-3)) << i;
+    EXPECT_TRUE(testing::IsNear(2 * kPi * m0[i].natural_frequency_hz, at0[i], 1e-4)) << i;
+    EXPECT_TRUE(testing::IsNear(2 * kPi * m4[i].natural_frequency_hz, at4000[i], 1e-4)) << i;
   }
   // Backward below forward in each pair at speed.
   EXPECT_EQ(m4[0].whirl, Whirl::kBackward);

@@ -1,0 +1,86 @@
+// End-to-end tests of the `touchdown` executable: exit status, JSON shape, error messages.
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "util/test_util.h"
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;  // stdout + stderr
+};
+
+Result RunCli(const std::string& args) {
+  const std::string cmd = std::string(TOUCHDOWN_BIN) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int raw = pclose(p);
+  r.status = WEXITSTATUS(raw);
+  return r;
+}
+
+std::string Problem(const std::string& name) {
+  return touchdown::testing::SourcePath("problems/" + name);
+}
+
+TEST(TouchdownCli, InfoJsonHasSpecKeys) {
+  const Result r = RunCli("info " + Problem("turbo_2400kg.yaml") + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"nodes", "elements", "length", "mass", "Ip", "Id_cg", "cg", "reduced_modes", "components"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["nodes"], 118);
+  EXPECT_NEAR(j["length"].get<double>(), 3.8, 1e-9);
+  EXPECT_EQ(j["components"]["BB1"]["type"], "bb");
+}
+
+TEST(TouchdownCli, ModesJsonAscendingWithCriticalSpeeds) {
+  const Result r = RunCli("modes " + Problem("two_disk.yaml") + " --speed-rpm 0 4000 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["modes"].size(), 2u);
+  double prev = 0;
+  for (const auto& m : j["modes"][1]) {
+    EXPECT_GE(m["frequency_hz"].get<double>(), prev);
+    prev = m["frequency_hz"].get<double>();
+  }
+  EXPECT_FALSE(j["critical_speeds_rpm"].empty());
+}
+
+TEST(TouchdownCli, BadOverrideIsExitTwoWithKeyPath) {
+  const Result r = RunCli("info " + Problem("turbo_2400kg.yaml") + " --set backup_bearings.BB1.clearence=1e-3");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("clearance"));  // did you mean
+}
+
+TEST(TouchdownCli, MissingFileIsExitTwo) {
+  const Result r = RunCli("info /nonexistent/problem.yaml");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("/nonexistent/problem.yaml"));
+}
+
+TEST(TouchdownCli, SimulateWritesOutputs) {
+  const std::string dir = ::testing::TempDir() + "/td_cli_sim";
+  const Result r = RunCli("simulate " + Problem("turbo_2400kg.yaml") + " -o " + dir +
+                          " --set simulation.duration=0.08 --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  FILE* f = fopen((dir + "/summary.json").c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  std::string text;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) text.append(buf.data(), n);
+  fclose(f);
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_TRUE(j["first_contact_time"]["BB1"].is_number());
+}
+
+}  // namespace
