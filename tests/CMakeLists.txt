@@ -24,3 +24,8 @@ if(CLI_TESTS)
   add_dependencies(cli_tests touchdown)
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
+
+# The exported CMake package works for an outside project (find_package(touchdown)).
+add_test(NAME package_find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package_find_package PROPERTIES TIMEOUT 300)
