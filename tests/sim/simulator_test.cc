@@ -157,6 +157,62 @@ TEST(Simulator, SpinDownUnderConstantAbbFrictionTorque) {
   EXPECT_GT(s.peak_force.at("ABB"), F);
 }
 
+// Restitution of the clamped Kelvin-Voigt contact (never tensile: separation when
+// k d + c d' = 0), on the rigid axial DOF: the rotor is pushed by a small constant force F across
+// a large airgap onto the ABB and rebounds; e^2 = rebound height / approach height. Reference:
+// the exact solution of m d'' + c d' + k d = F from d = 0, d' = v0 = sqrt(2 F R_ag / m), with the
+// separation time found by bisection. The textbook exp(-pi z / sqrt(1 - z^2)) assumes separation
+// at d = 0 and is lower (longer damped contact); the test checks we are not there.
+/// Returns {restitution, penetration at separation (m)}.
+std::pair<double, double> ClampedRestitution(double m, double k, double c, double F, double v0) {
+  const double wn = std::sqrt(k / m), z = c / (2 * std::sqrt(k * m));
+  const double s = z * wn, wd = wn * std::sqrt(1 - z * z);
+  const double A = -F / k, B = (v0 + s * A) / wd;
+  auto d = [&](double t) { return F / k + std::exp(-s * t) * (A * std::cos(wd * t) + B * std::sin(wd * t)); };
+  auto dd = [&](double t) {
+    return std::exp(-s * t) * ((-s * A + wd * B) * std::cos(wd * t) + (-s * B - wd * A) * std::sin(wd * t));
+  };
+  auto force = [&](double t) { return k * d(t) + c * dd(t); };
+  double lo = 0.5 * kPi / wd, hi = kPi / wd;  // force > 0 at lo, < 0 at hi
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (force(mid) > 0 ? lo : hi) = mid;
+  }
+  // After separation the constant force F decelerates the rotor: rebound height v_s^2 m / 2F.
+  return {std::abs(dd(lo)) / v0, d(lo)};
+}
+
+TEST(Simulator, RestitutionOfClampedKelvinVoigtContact) {
+  const double F = 10, Rag = 0.05, k = 1e8, zeta = 0.1;
+  const auto probe = AssembleModel(LoadProblemFromString(kAxialRotor, "<inline>"));
+  const double m = probe->rotor.mass, c = 2 * zeta * std::sqrt(k * m);
+  const std::string dir = ::testing::TempDir() + "/td_restitution";
+  const SimulationSummary s = RunDrop(
+      kAxialRotor,
+      {"speed_rpm=0", "loads.axial_force=10", "axial_backup_bearings.ABB.airgap=0.05",
+       "axial_backup_bearings.ABB.stiffness=1e8",
+       "axial_backup_bearings.ABB.damping=" + std::to_string(c), "simulation.duration=1.45",
+       "simulation.sample_rate=20000", "simulation.rtol=1e-9", "simulation.atol=1e-13"},
+      dir);
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const size_t iz = csv.ColumnIndex("ABB.z"), it = csv.ColumnIndex("time");
+  // Lowest z after the first contact = apex of the rebound.
+  const double tc = *s.first_contact_time.at("ABB");
+  double zmin = 1e9;
+  for (const auto& row : csv.rows())
+    if (row[it] > tc + 0.01) zmin = std::min(zmin, row[iz]);
+  // The rebound starts at the separation penetration d_s (about c v_s / k), not at the face.
+  // e^2 R_ag = rebound height from the separation point, so R_ag - zmin = e^2 R_ag - d_s.
+  const auto [e_ref, d_s] = ClampedRestitution(m, k, c, F, std::sqrt(2 * F * Rag / m));
+  const double e = std::sqrt((Rag - zmin + d_s) / Rag);
+  const double e_textbook = std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta));
+  // Apex sampling: z is flat there (error ~ (v/2 * dt)^2 terms, < 1e-9 m of 0.05 m); the
+  // impact itself is resolved by the integrator at rtol 1e-9: tolerance 1e-4.
+  EXPECT_TRUE(testing::IsNear(e, e_ref, 1e-4)) << "textbook " << e_textbook;
+  EXPECT_GT(e_ref - e_textbook, 0.01);  // the clamp matters at zeta = 0.1 (earlier separation)
+}
+
 TEST(Simulator, StaticAbbLoadSharedByPads) {
   // No spin, AAMB failed: at rest the pad forces sum to F_ax and, untilted, are equal.
   const std::string dir = ::testing::TempDir() + "/td_pads";
