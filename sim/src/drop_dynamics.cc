@@ -179,7 +179,8 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     dxdt[iD] = ud_f;
     double current = bias / m.ki - (m.pid.kp * u + m.pid.ki * x[iI] + m.pid.kd * ud_f);
     if (m.current_max > 0) current = std::clamp(current, -m.current_max, m.current_max);
-    return s * (m.ki * current + m.ks * u);
+    // ks is the (negative) displacement stiffness: F = ki i - ks u pushes away from centre.
+    return s * (m.ki * current - m.ks * u);
   };
   for (const Amb& a : radial_ambs_) {
     const double s = FailFactor(t, failed, a.fails);
@@ -378,6 +379,28 @@ double DropDynamics::MechanicalEnergy(const double* x) const {
       e += s.contact.law == ContactSpec::Law::kLinear
                ? 0.5 * s.contact.stiffness * delta * delta
                : 0.4 * s.contact.stiffness * delta * delta * std::sqrt(delta);
+  }
+  // ABB contact springs (ring: 1/2 K p^2 on the seed's penetration; pads: per pad).
+  for (const Abb& ab : abbs_) {
+    const AxialBackupBearingSpec& s = *ab.spec;
+    const Eigen::Vector4d u = ab.rows * q;
+    const Eigen::Vector2d th = u.tail<2>();
+    for (int side : {+1, -1}) {
+      if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
+          (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
+        continue;
+      const double zr = side * x[i_z_];
+      if (s.pads == 0) {
+        const double p = zr - (s.airgap - s.radius * std::sin(th.norm()));
+        if (p > 0) e += 0.5 * s.stiffness * p * p;
+        continue;
+      }
+      for (int i = 0; i < s.pads; ++i) {
+        const double a = 2 * kPi * i / s.pads;
+        const double p = zr + side * s.radius * (th(0) * std::sin(a) - th(1) * std::cos(a)) - s.airgap;
+        if (p > 0) e += 0.5 * s.stiffness / s.pads * p * p;
+      }
+    }
   }
   return e;
 }
