@@ -4,6 +4,7 @@ include(GoogleTest)
 add_library(touchdown_test_util STATIC util/test_util.cc util/spec_builders.cc)
 target_include_directories(touchdown_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(touchdown_test_util PUBLIC touchdown::sim GTest::gtest GTest::gmock)
+target_compile_definitions(touchdown_test_util PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # One test binary per library; ctest sees every test case (gtest_discover_tests) and runs them
 # in parallel.
