@@ -1,5 +1,7 @@
 #include "drop_dynamics.h"
 
+#include "touchdown/sim/abb_contact.h"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -9,7 +11,6 @@ namespace touchdown::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTiltRegularisation = 1e-7;  // rad: an untilted ring has its resultant centred
 constexpr double kRaceDragSpeed = 1.0;        // rad/s: regularisation of the race drag torque
 
 enum Account { kFriction = 0, kContactDamping = 1, kOtherDamping = 2, kInputWork = 3 };
@@ -259,69 +260,24 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     const AxialBackupBearingSpec& s = *abbs_[b].spec;
     const auto& rows = abbs_[b].rows;
     const Eigen::Vector4d u = rows * q, ud = rows * qd;
-    const Eigen::Vector2d th = u.tail<2>(), thd = ud.tail<2>();
-    const double phi = th.norm();
-    const double R = s.radius;
-    Eigen::Vector4d fl = Eigen::Vector4d::Zero();  // lateral force x, y and moments thx, thy
-    double total = 0;
-    std::vector<double>& pads = pad_force_;
-    std::fill(pads.begin(), pads.end(), 0.0);
-    for (int side : {+1, -1}) {
-      if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
-          (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
-        continue;
-      const double zr = side * z, zrd = side * zd;  // toward this face
-      if (s.pads == 0) {
-        // Ring: eq. (1) dZ_ag = R sin(phi), eq. (2) F_N on p = Z_r - (R_ag - dZ_ag).
-        const double phid = phi > 0 ? th.dot(thd) / phi : 0.0;
-        const double p = zr - (s.airgap - R * std::sin(phi));
-        if (p < 0) continue;
-        const double pd = zrd + R * std::cos(phi) * phid;
-        const double fn = std::max(0.0, s.stiffness * p + s.damping * pd);
-        const double reg = std::sqrt(phi * phi + kTiltRegularisation * kTiltRegularisation);
-        fz -= side * fn;
-        fl.tail<2>() -= fn * R * th / reg;  // eq. (5), restoring
-        const double mu = s.friction * std::tanh(omega * R / s.friction_velocity);
-        torque -= mu * fn * R;              // eqs. (3)-(4)
-        // Friction acts laterally at the contact point (tangent of the spin there).
-        fl.head<2>() += side * mu * fn * th / reg;
-        p_friction += mu * fn * R * omega - side * mu * fn * (th / reg).dot(ud.head<2>());
-        p_contact += (fn - s.stiffness * p) * pd;
-        total += fn;
-      } else {
-        const double kp = s.stiffness / s.pads, cp = s.damping / s.pads;
-        for (int i = 0; i < s.pads; ++i) {
-          const double a = 2 * kPi * i / s.pads, ca = std::cos(a), sa = std::sin(a);
-          const double dz = R * (th(0) * sa - th(1) * ca), dzd = R * (thd(0) * sa - thd(1) * ca);
-          const double p = zr + side * dz - s.airgap;
-          if (p < 0) continue;
-          const double pd = zrd + side * dzd;
-          const double fn = std::max(0.0, kp * p + cp * pd);
-          const Eigen::Vector2d rp(R * ca, R * sa);
-          const double fzi = -side * fn;
-          fz += fzi;
-          fl(2) += rp(1) * fzi;   // (r x F)_x = r_y F_z
-          fl(3) += -rp(0) * fzi;  // (r x F)_y = -r_x F_z
-          const Eigen::Vector2d v = ud.head<2>() + omega * Eigen::Vector2d(-rp(1), rp(0));
-          const double vn = v.norm();
-          if (vn > 0) {
-            const Eigen::Vector2d ff = -s.friction * fn * std::tanh(vn / s.friction_velocity) * v / vn;
-            fl.head<2>() += ff;
-            torque += rp(0) * ff(1) - rp(1) * ff(0);
-            p_friction -= ff.dot(v);
-          }
-          p_contact += (fn - kp * p) * pd;
-          pads[i] += fn;
-          total += fn;
-        }
-      }
-    }
-    f.noalias() += rows.transpose() * fl;
+    AbbKinematics k;
+    k.z = z;
+    k.z_rate = zd;
+    k.tilt = u.tail<2>();
+    k.tilt_rate = ud.tail<2>();
+    k.lateral_rate = ud.head<2>();
+    k.spin = omega;
+    const AbbLoads l = EvaluateAbb(s, k, pad_force_.data());
+    fz += l.axial_force;
+    torque += l.spin_torque;
+    f.noalias() += rows.transpose() * l.lateral;
+    p_friction += l.friction_power;
+    p_contact += l.damping_power;
     if (out) {
-      out->abb_force[b] = total;
+      out->abb_force[b] = l.normal_force;
       out->abb_z[b] = s.side == AxialBackupBearingSpec::Side::kMinus ? -z : z;
-      out->abb_tilt[b] = phi;
-      out->abb_pad_force[b].assign(pads.begin(), pads.begin() + s.pads);
+      out->abb_tilt[b] = l.tilt;
+      out->abb_pad_force[b].assign(pad_force_.begin(), pad_force_.begin() + s.pads);
     }
   }
 
@@ -380,27 +336,13 @@ double DropDynamics::MechanicalEnergy(const double* x) const {
                ? 0.5 * s.contact.stiffness * delta * delta
                : 0.4 * s.contact.stiffness * delta * delta * std::sqrt(delta);
   }
-  // ABB contact springs (ring: 1/2 K p^2 on the seed's penetration; pads: per pad).
+  // ABB contact springs.
   for (const Abb& ab : abbs_) {
-    const AxialBackupBearingSpec& s = *ab.spec;
     const Eigen::Vector4d u = ab.rows * q;
-    const Eigen::Vector2d th = u.tail<2>();
-    for (int side : {+1, -1}) {
-      if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
-          (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
-        continue;
-      const double zr = side * x[i_z_];
-      if (s.pads == 0) {
-        const double p = zr - (s.airgap - s.radius * std::sin(th.norm()));
-        if (p > 0) e += 0.5 * s.stiffness * p * p;
-        continue;
-      }
-      for (int i = 0; i < s.pads; ++i) {
-        const double a = 2 * kPi * i / s.pads;
-        const double p = zr + side * s.radius * (th(0) * std::sin(a) - th(1) * std::cos(a)) - s.airgap;
-        if (p > 0) e += 0.5 * s.stiffness / s.pads * p * p;
-      }
-    }
+    AbbKinematics k;
+    k.z = x[i_z_];
+    k.tilt = u.tail<2>();
+    e += EvaluateAbb(*ab.spec, k).elastic_energy;
   }
   return e;
 }

@@ -1,0 +1,44 @@
+#pragma once
+/// Axial backup bearing contact law, seed paper eqs. (1)-(5), evaluated for one ABB:
+///   (1) dZ_ag = R_ABB sin(phi)          airgap reduction by the shaft tilt phi
+///   (2) F_N = K (Z_r - Z_eff) + C d/dt(Z_r - Z_eff) if Z_r >= Z_eff, else 0;  Z_eff = R_ag - dZ_ag
+///   (3) F_mu = mu F_N      (4) M_break = F_mu R_ABB      (5) M_ABB = F_N R_ABB
+/// for a continuous ring (pads = 0) or n >= 3 pads (each K/n, C/n, gap following the tilt at its
+/// own angle), one- or two-sided. Pure function of the kinematics; used by the drop simulator.
+#include <Eigen/Core>
+
+#include "touchdown/sim/problem_spec.h"
+
+namespace touchdown::sim {
+
+/// Rotor kinematics at the ABB node.
+struct AbbKinematics {
+  double z = 0;                         ///< rigid axial rotor position, m (+z)
+  double z_rate = 0;                    ///< m/s
+  Eigen::Vector2d tilt{0, 0};           ///< (thx, thy) at the ABB node, rad
+  Eigen::Vector2d tilt_rate{0, 0};      ///< rad/s
+  Eigen::Vector2d lateral_rate{0, 0};   ///< (x', y') of the ABB node, m/s
+  double spin = 0;                      ///< Omega, rad/s
+};
+
+/// Loads on the rotor and energy rates of one ABB.
+struct AbbLoads {
+  double axial_force = 0;     ///< on the rotor along +z, N
+  Eigen::Vector4d lateral = Eigen::Vector4d::Zero();  ///< Fx, Fy (N), Mx, My (N m) at the node
+  double spin_torque = 0;     ///< on the rotor about +z, N m (braking: opposite to Omega)
+  double normal_force = 0;    ///< total F_N over faces and pads, N
+  double friction_power = 0;  ///< power dissipated by friction, W (>= 0)
+  double damping_power = 0;   ///< sum (F_N - elastic part) * penetration rate, W
+  double elastic_energy = 0;  ///< sum 1/2 K p^2 over contacts in compression, J
+  double tilt = 0;            ///< phi = |(thx, thy)|, rad
+};
+
+/// Tilt below which a ring's resultant moves to the axis (untilted ring: no moment, no lateral
+/// friction), rad. Regularises the direction of eqs. (5) and the lateral friction at phi -> 0.
+constexpr double kAbbTiltRegularisation = 1e-7;
+
+/// Evaluates the ABB. `pad_forces` (size spec.pads, may be null) receives each pad's F_N.
+AbbLoads EvaluateAbb(const AxialBackupBearingSpec& spec, const AbbKinematics& k,
+                     double* pad_forces = nullptr);
+
+}  // namespace touchdown::sim

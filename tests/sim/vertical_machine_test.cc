@@ -1,0 +1,50 @@
+// problems/vertical_flywheel.yaml: the ABB (lower face of a combined axial-radial backup
+// bearing, 3 pads) carries the weight of a vertical rotor after the drop.
+#include <cmath>
+
+#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/simulator.h"
+#include "touchdown/sim/timeseries_writer.h"
+#include "util/test_util.h"
+
+namespace touchdown::sim {
+namespace {
+
+TEST(VerticalMachine, AbbCarriesWeightPlusProcessForceSharedByPads) {
+  // No spin, every AMB failed: the rotor chatters on the pads until ~0.25 s, then the ABB
+  // axial mode (zeta ~ 0.02, 180 Hz, decay 22 1/s, measured) settles; by 0.9 s the residual is
+  // < 0.01 N. At rest F_N = m g - F_ax (F_ax along +z, here -1000 N toward the ABB) and each of
+  // the 3 untilted pads carries a third. Tolerance 1e-4.
+  const std::string dir = ::testing::TempDir() + "/td_vertical";
+  const std::vector<Override> o = {ParseOverride("speed_rpm=0"),
+                                   ParseOverride("loads.axial_force=-1000"),
+                                   ParseOverride("loads.unbalance={}"),
+                                   ParseOverride("simulation.duration=0.9")};
+  const auto model =
+      AssembleModel(LoadProblem(testing::SourcePath("problems/vertical_flywheel.yaml"), o));
+  SimulateOptions opts;
+  opts.output_dir = dir;
+  const SimulationSummary s = Simulate(*model, opts);
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  const double load = model->rotor.mass * 9.81 + 1000;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const std::vector<double>& last = csv.rows().back();
+  EXPECT_TRUE(testing::IsNear(last[csv.ColumnIndex("ABB.force")], load, 1e-4));
+  for (const char* pad : {"ABB.pad1.force", "ABB.pad2.force", "ABB.pad3.force"})
+    EXPECT_TRUE(testing::IsNear(last[csv.ColumnIndex(pad)], load / 3, 1e-4)) << pad;
+  // Resting on the lower face: Z_r = -z = airgap + F_N / K.
+  EXPECT_TRUE(testing::IsNear(last[csv.ColumnIndex("ABB.z")], 0.25e-3 + load / 3e8, 1e-4));
+}
+
+TEST(VerticalMachine, SpinningDropStopsOnAbbFriction) {
+  // From 15000 rpm the pads' braking torque mu F_N R dominates the spin-down.
+  const auto model = AssembleModel(LoadProblem(testing::SourcePath("problems/vertical_flywheel.yaml")));
+  const SimulationSummary s = Simulate(*model);
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  EXPECT_TRUE(s.first_contact_time.at("ABB").has_value());
+  EXPECT_LT(s.speed_final, 15000 * M_PI / 30);
+  EXPECT_GT(s.energy_friction, 0.0);
+}
+
+}  // namespace
+}  // namespace touchdown::sim
