@@ -11,6 +11,7 @@ namespace touchdown::sim {
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
+constexpr double kCriticalSpeedResolutionRpm = 0.01;  // bisection stops below this bracket
 
 Whirl ClassifyWhirl(const Eigen::VectorXcd& disp, int n_nodes, double tol) {
   const std::complex<double> I(0, 1);
@@ -93,14 +94,14 @@ ModalAnalyzer::ModalAnalyzer(const Model& model, const ModalOptions& options)
   Gq_ = basis_.transpose() * model.G * basis_;
 }
 
-std::vector<Mode> ModalAnalyzer::At(double speed_rpm) const {
+std::vector<Mode> ModalAnalyzer::At(double speed_rpm, bool classify_whirl) const {
   const double omega = speed_rpm * kTwoPi / 60;
   const int n = static_cast<int>(basis_.cols());
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   A.topRightCorner(n, n) = scale_.asDiagonal();
   A.bottomLeftCorner(n, n) = -Kq_ * scale_.cwiseInverse().asDiagonal();
   A.bottomRightCorner(n, n) = -(Cq_ + omega * Gq_);
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/true);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/classify_whirl);
   TD_CHECK(es.info() == Eigen::Success, "modal eigenproblem failed");
 
   std::vector<Mode> modes;
@@ -110,7 +111,7 @@ std::vector<Mode> ModalAnalyzer::At(double speed_rpm) const {
     if (lambda.imag() <= 1e-9 * std::abs(lambda)) continue;
     if (std::abs(lambda) < kTwoPi * options_.rigid_hz) continue;
     Mode m = FromEigenvalue(lambda);
-    if (omega != 0) {  // at standstill there is no spin sense to whirl against: "mixed"
+    if (omega != 0 && classify_whirl) {  // at standstill there is no spin sense: "mixed"
       const Eigen::VectorXcd q = scale_.cwiseInverse().cast<std::complex<double>>().asDiagonal() *
                                  es.eigenvectors().col(k).head(n);
       m.whirl = ClassifyWhirl(basis_.cast<std::complex<double>>() * q, model_.n_nodes,
@@ -150,7 +151,7 @@ std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, in
   lateral.include_axial = false;
   const ModalAnalyzer analyzer(model, lateral);
   auto branch_hz = [&](double rpm, int j, Whirl* whirl) {
-    const std::vector<Mode> modes = analyzer.At(rpm);
+    const std::vector<Mode> modes = analyzer.At(rpm, whirl != nullptr);
     if (j >= static_cast<int>(modes.size())) return std::nan("");
     if (whirl) *whirl = modes[j].whirl;
     return modes[j].frequency_hz;
@@ -161,7 +162,7 @@ std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, in
   std::vector<std::vector<Mode>> table(grid);
   for (int i = 0; i < grid; ++i) {
     rpm[i] = max_rpm * i / (grid - 1);
-    table[i] = analyzer.At(rpm[i]);
+    table[i] = analyzer.At(rpm[i], /*classify_whirl=*/false);
   }
   for (int j = 0; j < lateral.max_modes; ++j) {
     for (int i = 0; i + 1 < grid; ++i) {
@@ -170,7 +171,7 @@ std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, in
       double a = rpm[i], b = rpm[i + 1];
       double ga = table[i][j].frequency_hz - a / 60, gb = table[i + 1][j].frequency_hz - b / 60;
       if (!(ga > 0 && gb <= 0)) continue;  // 1x line crosses the branch from below
-      for (int it = 0; it < 40 && b - a > 1e-6 * max_rpm; ++it) {
+      for (int it = 0; it < 40 && b - a > kCriticalSpeedResolutionRpm; ++it) {
         const double c = 0.5 * (a + b);
         const double gc = branch_hz(c, j, nullptr) - c / 60;
         (gc > 0 ? a : b) = c;

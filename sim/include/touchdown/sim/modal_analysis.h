@@ -42,7 +42,8 @@ class ModalAnalyzer {
  public:
   ModalAnalyzer(const Model& model, const ModalOptions& options);
   /// Modes at one spin speed (rpm), ascending in damped frequency (lateral and axial merged).
-  std::vector<Mode> At(double speed_rpm) const;
+  /// Without `classify_whirl` no eigenvectors are computed and every whirl is kMixed (faster).
+  std::vector<Mode> At(double speed_rpm, bool classify_whirl = true) const;
 
  private:
   const Model& model_;
@@ -63,7 +64,8 @@ struct CriticalSpeed {
 };
 
 /// Critical speeds in (0, max_rpm]: crossings of the synchronous (1x) line with the lateral mode
-/// branches, found by scanning `grid` speeds and bisecting each sign change of f_j(Omega) - Omega.
+/// branches, found by scanning `grid` speeds and bisecting each sign change of f_j(Omega) - Omega
+/// to a 0.01 rpm bracket.
 std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, int grid,
                                           const ModalOptions& options = {});
 
