@@ -1,7 +1,8 @@
 // Model assembly and modal analysis of problems/turbo_2400kg.yaml (118 nodes, 2.4 t).
 //   BM_AssembleTurbo          LoadProblem + AssembleModel (FE matrices, free-free modes, reduction)
 //   BM_ModalAnalyzerTurbo/B   ModalAnalyzer construction + At(6000 rpm); B = basis modes, 0 = full
-//   BM_CriticalSpeedsTurbo    CriticalSpeeds as `touchdown modes` does it (grid 41, 7500 rpm, basis 80)
+//   BM_CriticalSpeedsTurbo    CriticalSpeeds as `touchdown modes` does it (grid 41, 7500 rpm, basis
+//   80)
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -18,7 +19,8 @@ namespace sim = touchdown::sim;
 const std::string kTurbo = std::string(TOUCHDOWN_SOURCE_DIR) + "/problems/turbo_2400kg.yaml";
 
 const sim::Model& TurboModel() {
-  static const std::shared_ptr<const sim::Model> model = sim::AssembleModel(sim::LoadProblem(kTurbo));
+  static const std::shared_ptr<const sim::Model> model =
+      sim::AssembleModel(sim::LoadProblem(kTurbo));
   return *model;
 }
 

@@ -9,7 +9,8 @@
 //                             `elements` scaled by P/100 (rotor.shaft[i].elements overrides):
 //                             P = 25, 100, 425 -> 29, 118, 497 nodes; reduction stays modes: 20.
 //   BM_MeshDrop/scale_pct:P   the same models, a 0.1 s run (drop at 0.05 s, first contact at
-//                             ~0.059 s): cost per accepted step should not depend on the node count.
+//                             ~0.059 s): cost per accepted step should not depend on the node
+//                             count.
 // Counters: steps (accepted); vval_max (1/s, the run's severity: what a looser rtol costs in
 // accuracy); sim_per_wall / sim_per_cpu (simulated s per wall / thread-CPU s, > 1 = faster than
 // real time); us_per_step / cpu_us_per_step (wall / thread CPU per accepted step); nodes;
@@ -93,7 +94,14 @@ void BM_TurboDrop(benchmark::State& state) {
   const auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
   RunDrop(state, *model);
 }
-BENCHMARK(BM_TurboDrop)->ArgName("rtol_exp")->Arg(6)->Arg(5)->Arg(4)->Arg(7)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TurboDrop)
+    ->ArgName("rtol_exp")
+    ->Arg(6)
+    ->Arg(5)
+    ->Arg(4)
+    ->Arg(7)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 // The same 1 s drop (rtol 1e-6) without the static-correction shapes (rotor.reduction =
 // {modes: 20, static_correction: false}: 4 rigid + 20 flexible = 24 coordinates). Less accurate
@@ -114,7 +122,13 @@ void BM_TurboPhase(benchmark::State& state) {
       sim::LoadProblem(kTurbo, {{"simulation.duration", std::to_string(duration)}}));
   RunDrop(state, *model);
 }
-BENCHMARK(BM_TurboPhase)->ArgName("duration_us")->Arg(50100)->Arg(100000)->Arg(300000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TurboPhase)
+    ->ArgName("duration_us")
+    ->Arg(50100)
+    ->Arg(100000)
+    ->Arg(300000)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_MeshAssemble(benchmark::State& state) {
   const std::vector<sim::Override> o = MeshOverrides(static_cast<int>(state.range(0)));
@@ -128,7 +142,12 @@ void BM_MeshAssemble(benchmark::State& state) {
   state.counters["nodes"] = nodes;
   state.counters["reduced_dofs"] = reduced;
 }
-BENCHMARK(BM_MeshAssemble)->ArgName("scale_pct")->Arg(25)->Arg(100)->Arg(425)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MeshAssemble)
+    ->ArgName("scale_pct")
+    ->Arg(25)
+    ->Arg(100)
+    ->Arg(425)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_MeshDrop(benchmark::State& state) {
   std::vector<sim::Override> o = MeshOverrides(static_cast<int>(state.range(0)));
@@ -136,6 +155,12 @@ void BM_MeshDrop(benchmark::State& state) {
   const auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
   RunDrop(state, *model);
 }
-BENCHMARK(BM_MeshDrop)->ArgName("scale_pct")->Arg(25)->Arg(100)->Arg(425)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MeshDrop)
+    ->ArgName("scale_pct")
+    ->Arg(25)
+    ->Arg(100)
+    ->Arg(425)
+    ->Iterations(2)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

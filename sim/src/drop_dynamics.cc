@@ -11,7 +11,7 @@ namespace touchdown::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kRaceDragSpeed = 1.0;        // rad/s: regularisation of the race drag torque
+constexpr double kRaceDragSpeed = 1.0;  // rad/s: regularisation of the race drag torque
 
 enum Account { kFriction = 0, kContactDamping = 1, kOtherDamping = 2, kInputWork = 3 };
 
@@ -31,9 +31,12 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   i_z_ = i_omega_ + 1;
   i_zd_ = i_z_ + 1;
   int next = i_zd_ + 1;
-  auto rows2 = [&](int node) { return Eigen::Matrix<double, 2, Eigen::Dynamic>(red_.NodeRows(node).topRows(2)); };
+  auto rows2 = [&](int node) {
+    return Eigen::Matrix<double, 2, Eigen::Dynamic>(red_.NodeRows(node).topRows(2));
+  };
 
-  for (const SupportSpec& s : spec.supports) supports_.push_back({&s, rows2(model.Find(s.name)->node)});
+  for (const SupportSpec& s : spec.supports)
+    supports_.push_back({&s, rows2(model.Find(s.name)->node)});
   for (const MagneticBearingSpec& a : spec.magnetic_bearings) {
     Amb amb;
     amb.spec = &a;
@@ -108,7 +111,8 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
                        "add a second radial magnetic bearing or a support, or set gravity to 0");
     const Eigen::VectorXd sol = lu.solve(rhs);
     q0_ = sol.head(n_);
-    for (size_t a = 0; a < radial_ambs_.size(); ++a) radial_ambs_[a].bias = -sol.segment(n_ + 2 * a, 2);
+    for (size_t a = 0; a < radial_ambs_.size(); ++a)
+      radial_ambs_[a].bias = -sol.segment(n_ + 2 * a, 2);
   }
   // Axial: the axial AMBs share the axial force and axial gravity.
   const double axial_load = AxialForce(0.0) + model.rotor.mass * spec.loads.gravity[2];
@@ -153,7 +157,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   Eigen::VectorXd& f = f_;  // modal force
   f = gravity_modal_;
   double p_in = qd.dot(gravity_modal_), p_friction = 0, p_contact = 0, p_other = 0;
-  double torque = 0;                                        // on the spin, N m
+  double torque = 0;                                                      // on the spin, N m
   double fz = AxialForce(t) + model_.rotor.mass * spec.loads.gravity[2];  // axial, N
   p_in += fz * zd;
 
@@ -284,7 +288,8 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   // Unbalance (the angular-acceleration term is neglected, docs/physics.md).
   for (const Unbalance& ub : unbalances_) {
     const double a = x[i_phi_] + ub.phase;
-    const Eigen::Vector2d fu = ub.amount * omega * omega * Eigen::Vector2d(std::cos(a), std::sin(a));
+    const Eigen::Vector2d fu =
+        ub.amount * omega * omega * Eigen::Vector2d(std::cos(a), std::sin(a));
     f.noalias() += ub.rows.transpose() * fu;
     p_in += fu.dot(ub.rows * qd);
   }

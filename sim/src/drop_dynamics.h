@@ -20,17 +20,17 @@ namespace touchdown::sim {
 
 /// Per-BB contact result of one evaluation.
 struct BearingContact {
-  double force = 0;      ///< normal force, N
-  double rel_x = 0;      ///< rotor centre relative to housing centre, m
+  double force = 0;  ///< normal force, N
+  double rel_x = 0;  ///< rotor centre relative to housing centre, m
   double rel_y = 0;
   bool in_contact = false;
 };
 
 struct DropOutputs {
-  std::vector<BearingContact> bb;        ///< per radial BB
-  std::vector<double> abb_force;         ///< per ABB total normal force, N
-  std::vector<double> abb_z;             ///< per ABB Z_r, m (toward the + face; for `both`, +z)
-  std::vector<double> abb_tilt;          ///< per ABB tilt phi, rad
+  std::vector<BearingContact> bb;  ///< per radial BB
+  std::vector<double> abb_force;   ///< per ABB total normal force, N
+  std::vector<double> abb_z;       ///< per ABB Z_r, m (toward the + face; for `both`, +z)
+  std::vector<double> abb_tilt;    ///< per ABB tilt phi, rad
   std::vector<std::vector<double>> abb_pad_force;  ///< per ABB, per pad, N
 };
 
@@ -60,9 +60,9 @@ class DropDynamics {
   struct Amb {
     const MagneticBearingSpec* spec;
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n (x, y) for radial
-    Eigen::Vector2d bias;   // static bias force, N (radial x, y) or (axial, 0)
+    Eigen::Vector2d bias;  // static bias force, N (radial x, y) or (axial, 0)
     bool fails = false;
-    int pid_state = -1;     // index of the first controller state, -1 if equivalent
+    int pid_state = -1;  // index of the first controller state, -1 if equivalent
   };
   struct Bb {
     const BackupBearingSpec* spec;
@@ -101,7 +101,7 @@ class DropDynamics {
   // Per-run workspace (a DropDynamics belongs to one run; the Model is shared).
   mutable Eigen::VectorXd f_, work_;
   mutable std::vector<double> pad_force_;  // per-pad force of one ABB, N
-  double omega0_ = 0;              // spin speed before the drop, rad/s
+  double omega0_ = 0;                      // spin speed before the drop, rad/s
 };
 
 }  // namespace touchdown::sim

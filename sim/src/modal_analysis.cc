@@ -25,9 +25,12 @@ Whirl ClassifyWhirl(const Eigen::VectorXcd& disp, int n_nodes, double tol) {
   bool any_forward = false, any_backward = false;
   for (const auto& [f, b] : r) {
     if (std::max(f, b) < 1e-3 * max_r) continue;  // a node that hardly moves does not count
-    if (f > b * (1 + tol)) any_forward = true;
-    else if (b > f * (1 + tol)) any_backward = true;
-    else any_forward = any_backward = true;  // planar at this node
+    if (f > b * (1 + tol))
+      any_forward = true;
+    else if (b > f * (1 + tol))
+      any_backward = true;
+    else
+      any_forward = any_backward = true;  // planar at this node
   }
   if (any_forward && !any_backward) return Whirl::kForward;
   if (any_backward && !any_forward) return Whirl::kBackward;
@@ -48,17 +51,23 @@ Mode FromEigenvalue(std::complex<double> lambda) {
 
 const char* ToString(Whirl w) {
   switch (w) {
-    case Whirl::kForward: return "forward";
-    case Whirl::kBackward: return "backward";
-    default: return "mixed";
+    case Whirl::kForward:
+      return "forward";
+    case Whirl::kBackward:
+      return "backward";
+    default:
+      return "mixed";
   }
 }
 
 const char* ToString(ModeKind k) {
   switch (k) {
-    case ModeKind::kAxial: return "axial";
-    case ModeKind::kTorsional: return "torsional";
-    default: return "lateral";
+    case ModeKind::kAxial:
+      return "axial";
+    case ModeKind::kTorsional:
+      return "torsional";
+    default:
+      return "lateral";
   }
 }
 
@@ -184,8 +193,9 @@ std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, in
       result.push_back(cs);
     }
   }
-  std::sort(result.begin(), result.end(),
-            [](const CriticalSpeed& x, const CriticalSpeed& y) { return x.speed_rpm < y.speed_rpm; });
+  std::sort(result.begin(), result.end(), [](const CriticalSpeed& x, const CriticalSpeed& y) {
+    return x.speed_rpm < y.speed_rpm;
+  });
   return result;
 }
 

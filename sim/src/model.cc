@@ -92,12 +92,12 @@ int RequireNode(const Model& m, const std::string& key_path, double at,
   auto it = std::lower_bound(m.node_z.begin(), m.node_z.end(), at);
   std::string nearest;
   if (it != m.node_z.begin())
-    nearest += "node " + std::to_string(it - m.node_z.begin() - 1) + " at z = " +
-               FormatLength(*(it - 1)) + " m";
+    nearest += "node " + std::to_string(it - m.node_z.begin() - 1) +
+               " at z = " + FormatLength(*(it - 1)) + " m";
   if (it != m.node_z.end()) {
     if (!nearest.empty()) nearest += " and ";
-    nearest += "node " + std::to_string(it - m.node_z.begin()) + " at z = " + FormatLength(*it) +
-               " m";
+    nearest +=
+        "node " + std::to_string(it - m.node_z.begin()) + " at z = " + FormatLength(*it) + " m";
   }
   throw InputError(where, key_path + ".at", "an axial position on a rotor node",
                    FormatLength(at) + " m",

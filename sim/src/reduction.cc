@@ -41,8 +41,12 @@ void BuildReduction(Model* m) {
 
   int keep = n_flex_all;
   switch (rs.kind) {
-    case ReductionSpec::Kind::kFull: keep = n_flex_all; break;
-    case ReductionSpec::Kind::kModes: keep = std::min(rs.modes, n_flex_all); break;
+    case ReductionSpec::Kind::kFull:
+      keep = n_flex_all;
+      break;
+    case ReductionSpec::Kind::kModes:
+      keep = std::min(rs.modes, n_flex_all);
+      break;
     case ReductionSpec::Kind::kMaxFrequency: {
       keep = 0;
       const double wmax = 2 * std::numbers::pi * rs.max_frequency;

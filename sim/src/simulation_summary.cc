@@ -21,7 +21,8 @@ nlohmann::json SummaryJson(const SimulationSummary& s) {
   nlohmann::json windows = nlohmann::json::object();
   for (const auto& [name, list] : s.vval_windows) {
     nlohmann::json arr = nlohmann::json::array();
-    for (const auto& w : list) arr.push_back({{"t_start", w.t_start}, {"t_end", w.t_end}, {"vval", w.vval}});
+    for (const auto& w : list)
+      arr.push_back({{"t_start", w.t_start}, {"t_end", w.t_end}, {"vval", w.vval}});
     windows[name] = arr;
   }
   j["vval_windows"] = windows;
@@ -40,12 +41,10 @@ nlohmann::json SummaryJson(const SimulationSummary& s) {
   j["steps"] = s.steps;
   j["end_time"] = s.end_time;
   j["samples"] = s.samples;
-  j["energy"] = {{"friction", s.energy_friction},
-                 {"contact_damping", s.energy_contact_damping},
-                 {"other_damping", s.energy_other_damping},
-                 {"input_work", s.energy_input},
-                 {"mechanical_change", s.energy_change},
-                 {"balance_error", s.energy_balance_error}};
+  j["energy"] = {
+      {"friction", s.energy_friction},           {"contact_damping", s.energy_contact_damping},
+      {"other_damping", s.energy_other_damping}, {"input_work", s.energy_input},
+      {"mechanical_change", s.energy_change},    {"balance_error", s.energy_balance_error}};
   return j;
 }
 
@@ -83,7 +82,8 @@ double SimulationSummary::Metric(const std::string& name) const {
   }
   if (node->is_null()) return std::nan("");
   if (!node->is_number())
-    throw InputError("metric '" + name + "': expected a number, found " + std::string(node->type_name()));
+    throw InputError("metric '" + name + "': expected a number, found " +
+                     std::string(node->type_name()));
   return node->get<double>();
 }
 

@@ -44,9 +44,12 @@ int ChannelIndex(const std::vector<std::string>& names, const std::string& name)
 
 const char* ToString(SimulationStatus s) {
   switch (s) {
-    case SimulationStatus::kCompleted: return "completed";
-    case SimulationStatus::kRotorStopped: return "rotor_stopped";
-    default: return "failed";
+    case SimulationStatus::kCompleted:
+      return "completed";
+    case SimulationStatus::kRotorStopped:
+      return "rotor_stopped";
+    default:
+      return "failed";
   }
 }
 
@@ -78,13 +81,20 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
 
   // Metrics.
   const double fs = sim.sample_rate;
-  const int window = spec.metrics.window > 0 ? std::max(1, static_cast<int>(std::lround(spec.metrics.window * fs))) : 0;
+  const int window = spec.metrics.window > 0
+                         ? std::max(1, static_cast<int>(std::lround(spec.metrics.window * fs)))
+                         : 0;
   std::vector<BearingMetrics> bms;
   for (const BackupBearingSpec& b : spec.backup_bearings) {
     const auto& list = spec.metrics.bearings;
-    BearingMetrics m{b.name, ChannelIndex(channels, b.name + ".x"), ChannelIndex(channels, b.name + ".y"),
-                     ChannelIndex(channels, b.name + ".force"), VvalAccumulator(b.clearance, fs, window),
-                     WhirlEstimator(), PeakTracker(), list.empty() || std::find(list.begin(), list.end(), b.name) != list.end()};
+    BearingMetrics m{b.name,
+                     ChannelIndex(channels, b.name + ".x"),
+                     ChannelIndex(channels, b.name + ".y"),
+                     ChannelIndex(channels, b.name + ".force"),
+                     VvalAccumulator(b.clearance, fs, window),
+                     WhirlEstimator(),
+                     PeakTracker(),
+                     list.empty() || std::find(list.begin(), list.end(), b.name) != list.end()};
     bms.push_back(std::move(m));
   }
   std::vector<AbbMetrics> ams;
@@ -145,8 +155,8 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
       try {
         stepper.do_step(system);
       } catch (const std::exception& e) {
-        failure = std::string("integrator gave up near t = ") + std::to_string(stepper.current_time()) +
-                  " s: " + e.what();
+        failure = std::string("integrator gave up near t = ") +
+                  std::to_string(stepper.current_time()) + " s: " + e.what();
         break;
       }
       ++summary.steps;
@@ -211,7 +221,8 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
     summary.vval[m.name] = m.vval.whole_record_vval();
     auto& w = summary.vval_windows[m.name];
     for (const VvalWindow& vw : m.vval.windows()) w.push_back({vw.t_start, vw.t_end, vw.vval});
-    summary.vval_max = std::max(summary.vval_max, window > 0 ? m.vval.max_window_vval() : m.vval.whole_record_vval());
+    summary.vval_max = std::max(summary.vval_max,
+                                window > 0 ? m.vval.max_window_vval() : m.vval.whole_record_vval());
   }
   for (AbbMetrics& m : ams) {
     summary.first_contact_time[m.name] = m.force.first_time();

@@ -30,9 +30,9 @@ PlaneBeamMatrices TimoshenkoPlaneMatrices(const BeamSection& s) {
   p.phi = phi;
   // Stiffness.
   const double k0 = s.E * I / ((1 + phi) * L2 * L);
-  p.K << 12, 6 * L, -12, 6 * L,                              //
-      6 * L, (4 + phi) * L2, -6 * L, (2 - phi) * L2,         //
-      -12, -6 * L, 12, -6 * L,                               //
+  p.K << 12, 6 * L, -12, 6 * L,                       //
+      6 * L, (4 + phi) * L2, -6 * L, (2 - phi) * L2,  //
+      -12, -6 * L, 12, -6 * L,                        //
       6 * L, (2 - phi) * L2, -6 * L, (4 + phi) * L2;
   p.K *= k0;
   // Translational inertia.
@@ -42,9 +42,9 @@ PlaneBeamMatrices TimoshenkoPlaneMatrices(const BeamSection& s) {
   const double m4 = 26 + 63 * phi + 35 * phi * phi;
   const double m5 = 8 + 14 * phi + 7 * phi * phi;
   const double m6 = 6 + 14 * phi + 7 * phi * phi;
-  p.Mt << m1, m2 * L, m3, -m4 * L,          //
-      m2 * L, m5 * L2, m4 * L, -m6 * L2,    //
-      m3, m4 * L, m1, -m2 * L,              //
+  p.Mt << m1, m2 * L, m3, -m4 * L,        //
+      m2 * L, m5 * L2, m4 * L, -m6 * L2,  //
+      m3, m4 * L, m1, -m2 * L,            //
       -m4 * L, -m6 * L2, -m2 * L, m5 * L2;
   p.Mt *= s.rho * A * L / (840 * (1 + phi) * (1 + phi));
   // Rotary inertia.

@@ -34,7 +34,8 @@ TEST(TouchdownCli, InfoJsonHasSpecKeys) {
   const Result r = RunCli("info " + Problem("turbo_2400kg.yaml") + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* k : {"nodes", "elements", "length", "mass", "Ip", "Id_cg", "cg", "reduced_modes", "components"})
+  for (const char* k :
+       {"nodes", "elements", "length", "mass", "Ip", "Id_cg", "cg", "reduced_modes", "components"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["nodes"], 118);
   EXPECT_NEAR(j["length"].get<double>(), 3.8, 1e-9);
@@ -55,7 +56,8 @@ TEST(TouchdownCli, ModesJsonAscendingWithCriticalSpeeds) {
 }
 
 TEST(TouchdownCli, BadOverrideIsExitTwoWithKeyPath) {
-  const Result r = RunCli("info " + Problem("turbo_2400kg.yaml") + " --set backup_bearings.BB1.clearence=1e-3");
+  const Result r =
+      RunCli("info " + Problem("turbo_2400kg.yaml") + " --set backup_bearings.BB1.clearence=1e-3");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_THAT(r.out, ::testing::HasSubstr("clearance"));  // did you mean
 }

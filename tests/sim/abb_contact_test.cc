@@ -141,7 +141,8 @@ TEST(AbbContact, PadFrictionBrakesSpin) {
   k.z = 0.31e-3;
   k.spin = 600;
   const AbbLoads l = EvaluateAbb(s, k);
-  // Each pad: friction mu F_i along -tangent at radius R: total torque -mu F_N R; lateral sums to 0.
+  // Each pad: friction mu F_i along -tangent at radius R: total torque -mu F_N R; lateral sums to
+  // 0.
   EXPECT_TRUE(testing::IsNear(l.spin_torque, -0.1 * 2e8 * 1e-5 * 0.12, 1e-9));
   EXPECT_LT(l.lateral.head<2>().norm(), 1e-9 * 2e3);
 }

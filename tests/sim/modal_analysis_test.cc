@@ -75,14 +75,15 @@ TEST(ModalAnalysis, StubbyPinnedBeamMatchesTimoshenkoTheory) {
     ProblemSpec p = testing::UniformShaft(L, d, elements);
     testing::AddSupport(&p, "A", 0.0, 1e16);
     testing::AddSupport(&p, "B", L, 1e16);
-    return PlanarFrequencies(*AssembleModel(p), 3, 0, 40);  // 40-mode basis, see ReducedBasisMatchesFullModel
+    return PlanarFrequencies(*AssembleModel(p), 3, 0,
+                             40);  // 40-mode basis, see ReducedBasisMatchesFullModel
   };
   const std::vector<double> f40 = frequencies(40), f80 = frequencies(80), f160 = frequencies(160);
   const double I = kPi / 64 * std::pow(d, 4), A = kPi / 4 * d * d;
   for (int n = 1; n <= 3; ++n) {
     const double exact = TimoshenkoPinnedHz(n, L, d);
-    const double euler = n * n * kPi * kPi * std::sqrt(211e9 * I / (7810 * A * std::pow(L, 4))) /
-                         (2 * kPi);
+    const double euler =
+        n * n * kPi * kPi * std::sqrt(211e9 * I / (7810 * A * std::pow(L, 4))) / (2 * kPi);
     EXPECT_TRUE(testing::IsNear(f160[n - 1], exact, 1e-4)) << "mode " << n;
     // Second-order convergence: each doubling cuts the error by 3.5x or more.
     EXPECT_GT(std::abs(f40[n - 1] - exact), 3.5 * std::abs(f80[n - 1] - exact)) << "mode " << n;
@@ -187,7 +188,8 @@ TEST(ModalAnalysis, MeshConvergence) {
   o.max_modes = 6;
   o.include_axial = false;
   std::vector<std::vector<Mode>> r;
-  for (int n : {6, 12, 24, 48, 96}) r.push_back(ComputeModes(*AssembleModel(testing::FriswellTwoDisk(n)), 4000, o));
+  for (int n : {6, 12, 24, 48, 96})
+    r.push_back(ComputeModes(*AssembleModel(testing::FriswellTwoDisk(n)), 4000, o));
   for (int i = 0; i < 6; ++i) {
     double prev = 1e9;
     for (size_t k = 1; k < r.size(); ++k) {
@@ -205,7 +207,8 @@ TEST(ModalAnalysis, ReducedBasisMatchesFullModel) {
   full.max_modes = red.max_modes = 6;
   red.basis_modes = 40;
   const auto a = ComputeModes(*m, 4000, full), b = ComputeModes(*m, 4000, red);
-  for (int i = 0; i < 6; ++i) EXPECT_TRUE(testing::IsNear(b[i].frequency_hz, a[i].frequency_hz, 1e-6));
+  for (int i = 0; i < 6; ++i)
+    EXPECT_TRUE(testing::IsNear(b[i].frequency_hz, a[i].frequency_hz, 1e-6));
 }
 
 TEST(ModalAnalysis, CriticalSpeedIsWhereOneTimesLineCrossesMode) {

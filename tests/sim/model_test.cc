@@ -35,7 +35,8 @@ TEST(Model, MassPropertiesOfHollowShaftAndDisk) {
   const double ms = rho * kPi / 4 * (od * od - id * id) * L;
   const double mass = ms + 20.0;
   const double cg = (ms * 1.0 + 20.0 * 0.5) / mass;
-  const double id_shaft = ms * ((od * od + id * id) / 16 + L * L / 12) + ms * (1.0 - cg) * (1.0 - cg);
+  const double id_shaft =
+      ms * ((od * od + id * id) / 16 + L * L / 12) + ms * (1.0 - cg) * (1.0 - cg);
   const double id_disk = 0.25 + 20.0 * (0.5 - cg) * (0.5 - cg);
   EXPECT_TRUE(testing::IsNear(m->rotor.mass, mass, 1e-14));
   EXPECT_TRUE(testing::IsNear(m->rotor.cg, cg, 1e-14));

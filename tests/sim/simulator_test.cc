@@ -47,7 +47,7 @@ metrics: {window: 0.01}
 )";
 
 SimulationSummary RunDrop(const std::string& yaml, const std::vector<std::string>& sets,
-                      const std::string& dir = "") {
+                          const std::string& dir = "") {
   std::vector<Override> o;
   for (const auto& s : sets) o.push_back(ParseOverride(s));
   const auto model = AssembleModel(LoadProblemFromString(yaml, "<inline>", o));
@@ -168,9 +168,12 @@ std::pair<double, double> ClampedRestitution(double m, double k, double c, doubl
   const double wn = std::sqrt(k / m), z = c / (2 * std::sqrt(k * m));
   const double s = z * wn, wd = wn * std::sqrt(1 - z * z);
   const double A = -F / k, B = (v0 + s * A) / wd;
-  auto d = [&](double t) { return F / k + std::exp(-s * t) * (A * std::cos(wd * t) + B * std::sin(wd * t)); };
+  auto d = [&](double t) {
+    return F / k + std::exp(-s * t) * (A * std::cos(wd * t) + B * std::sin(wd * t));
+  };
   auto dd = [&](double t) {
-    return std::exp(-s * t) * ((-s * A + wd * B) * std::cos(wd * t) + (-s * B - wd * A) * std::sin(wd * t));
+    return std::exp(-s * t) *
+           ((-s * A + wd * B) * std::cos(wd * t) + (-s * B - wd * A) * std::sin(wd * t));
   };
   auto force = [&](double t) { return k * d(t) + c * dd(t); };
   double lo = 0.5 * kPi / wd, hi = kPi / wd;  // force > 0 at lo, < 0 at hi
@@ -187,13 +190,13 @@ TEST(Simulator, RestitutionOfClampedKelvinVoigtContact) {
   const auto probe = AssembleModel(LoadProblemFromString(kAxialRotor, "<inline>"));
   const double m = probe->rotor.mass, c = 2 * zeta * std::sqrt(k * m);
   const std::string dir = ::testing::TempDir() + "/td_restitution";
-  const SimulationSummary s = RunDrop(
-      kAxialRotor,
-      {"speed_rpm=0", "loads.axial_force=10", "axial_backup_bearings.ABB.airgap=0.05",
-       "axial_backup_bearings.ABB.stiffness=1e8",
-       "axial_backup_bearings.ABB.damping=" + std::to_string(c), "simulation.duration=1.45",
-       "simulation.sample_rate=20000", "simulation.rtol=1e-9", "simulation.atol=1e-13"},
-      dir);
+  const SimulationSummary s =
+      RunDrop(kAxialRotor,
+              {"speed_rpm=0", "loads.axial_force=10", "axial_backup_bearings.ABB.airgap=0.05",
+               "axial_backup_bearings.ABB.stiffness=1e8",
+               "axial_backup_bearings.ABB.damping=" + std::to_string(c), "simulation.duration=1.45",
+               "simulation.sample_rate=20000", "simulation.rtol=1e-9", "simulation.atol=1e-13"},
+              dir);
   ASSERT_TRUE(s.IsSuccess()) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
   const size_t iz = csv.ColumnIndex("ABB.z"), it = csv.ColumnIndex("time");
@@ -217,8 +220,8 @@ TEST(Simulator, StaticAbbLoadSharedByPads) {
   // No spin, AAMB failed: at rest the pad forces sum to F_ax and, untilted, are equal.
   const std::string dir = ::testing::TempDir() + "/td_pads";
   const SimulationSummary s =
-      RunDrop(kAxialRotor, {"speed_rpm=0", "axial_backup_bearings.ABB.pads=4", "simulation.duration=0.5"},
-          dir);
+      RunDrop(kAxialRotor,
+              {"speed_rpm=0", "axial_backup_bearings.ABB.pads=4", "simulation.duration=0.5"}, dir);
   ASSERT_TRUE(s.IsSuccess()) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
   const auto& names = csv.column_names();
@@ -236,14 +239,15 @@ TEST(Simulator, StaticAbbLoadSharedByPads) {
 
 TEST(Simulator, NoForceOutOfContactAndCsvHasSpecChannels) {
   const std::string dir = ::testing::TempDir() + "/td_nofail";
-  const SimulationSummary s = RunDrop(kShortRotor, {"drop.fail=[]", "simulation.duration=0.02"}, dir);
+  const SimulationSummary s =
+      RunDrop(kShortRotor, {"drop.fail=[]", "simulation.duration=0.02"}, dir);
   ASSERT_EQ(s.status, SimulationStatus::kCompleted);
   EXPECT_FALSE(s.first_contact_time.at("BB1").has_value());
   EXPECT_EQ(s.peak_force.at("BB1"), 0.0);
   const TimeseriesReader csv(dir + "/timeseries.csv");
-  const std::vector<std::string> expected = {"time", "BB1.x", "BB1.y", "BB1.force", "BB2.x",
-                                             "BB2.y", "BB2.force", "AMB1.x", "AMB1.y", "AMB2.x",
-                                             "AMB2.y", "rotor.speed"};
+  const std::vector<std::string> expected = {"time",   "BB1.x",  "BB1.y",     "BB1.force",
+                                             "BB2.x",  "BB2.y",  "BB2.force", "AMB1.x",
+                                             "AMB1.y", "AMB2.x", "AMB2.y",    "rotor.speed"};
   EXPECT_EQ(csv.column_names(), expected);
   EXPECT_EQ(csv.rows().size(), 0.02 * 200000 + 1);
   EXPECT_TRUE(std::filesystem::exists(dir + "/summary.json"));
@@ -263,8 +267,8 @@ TEST(Simulator, ReductionConvergesToFullModel) {
   const double e6 = testing::RelErr(m6.peak_force.at("BB1"), full.peak_force.at("BB1"));
   const double e2 = testing::RelErr(m2.peak_force.at("BB1"), full.peak_force.at("BB1"));
   const double e2_plain = testing::RelErr(m2_plain.peak_force.at("BB1"), full.peak_force.at("BB1"));
-  std::printf("peak-force error vs full: 6 modes %.3g, 2 modes %.3g, 2 modes w/o static %.3g\n",
-              e6, e2, e2_plain);
+  std::printf("peak-force error vs full: 6 modes %.3g, 2 modes %.3g, 2 modes w/o static %.3g\n", e6,
+              e2, e2_plain);
   EXPECT_LT(e6, 1e-4);
   EXPECT_LT(e2, 1e-4);
   EXPECT_GT(e2_plain, 10 * e2);  // the static correction is what makes few modes enough

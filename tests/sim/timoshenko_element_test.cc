@@ -28,10 +28,10 @@ TEST(TimoshenkoElement, RigidBodyMotionsHaveNoStrainEnergy) {
   const double L = 0.3;
   const auto e = TimoshenkoElementMatrices(Section(L, 0.08));
   Vec8 tx, ty, ry, rx;
-  tx << 1, 0, 0, 0, 1, 0, 0, 0;        // translation x
-  ty << 0, 1, 0, 0, 0, 1, 0, 0;        // translation y
-  ry << 0, 0, 0, 1, L, 0, 0, 1;        // rotation about y: x = z * thy
-  rx << 0, 0, 1, 0, 0, -L, 1, 0;       // rotation about x: y = -z * thx
+  tx << 1, 0, 0, 0, 1, 0, 0, 0;   // translation x
+  ty << 0, 1, 0, 0, 0, 1, 0, 0;   // translation y
+  ry << 0, 0, 0, 1, L, 0, 0, 1;   // rotation about y: x = z * thy
+  rx << 0, 0, 1, 0, 0, -L, 1, 0;  // rotation about x: y = -z * thx
   const double scale = e.K.norm();
   for (const Vec8& v : {tx, ty, ry, rx}) EXPECT_LT((e.K * v).norm(), 1e-12 * scale);
 }

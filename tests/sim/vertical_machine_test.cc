@@ -16,10 +16,9 @@ TEST(VerticalMachine, AbbCarriesWeightPlusProcessForceSharedByPads) {
   // < 0.01 N. At rest F_N = m g - F_ax (F_ax along +z, here -1000 N toward the ABB) and each of
   // the 3 untilted pads carries a third. Tolerance 1e-4.
   const std::string dir = ::testing::TempDir() + "/td_vertical";
-  const std::vector<Override> o = {ParseOverride("speed_rpm=0"),
-                                   ParseOverride("loads.axial_force=-1000"),
-                                   ParseOverride("loads.unbalance={}"),
-                                   ParseOverride("simulation.duration=0.9")};
+  const std::vector<Override> o = {
+      ParseOverride("speed_rpm=0"), ParseOverride("loads.axial_force=-1000"),
+      ParseOverride("loads.unbalance={}"), ParseOverride("simulation.duration=0.9")};
   const auto model =
       AssembleModel(LoadProblem(testing::SourcePath("problems/vertical_flywheel.yaml"), o));
   SimulateOptions opts;
@@ -38,7 +37,8 @@ TEST(VerticalMachine, AbbCarriesWeightPlusProcessForceSharedByPads) {
 
 TEST(VerticalMachine, SpinningDropStopsOnAbbFriction) {
   // From 15000 rpm the pads' braking torque mu F_N R dominates the spin-down.
-  const auto model = AssembleModel(LoadProblem(testing::SourcePath("problems/vertical_flywheel.yaml")));
+  const auto model =
+      AssembleModel(LoadProblem(testing::SourcePath("problems/vertical_flywheel.yaml")));
   const SimulationSummary s = Simulate(*model);
   ASSERT_TRUE(s.IsSuccess()) << s.message;
   EXPECT_TRUE(s.first_contact_time.at("ABB").has_value());

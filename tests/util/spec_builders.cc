@@ -46,7 +46,8 @@ namespace {
 void AddSteelDisk(sim::ProblemSpec* p, const std::string& name, double at, double od) {
   const double id = 0.05, w = 0.07, rho = 7810;
   const double m = rho * std::numbers::pi / 4 * (od * od - id * id) * w;
-  AddDisk(p, name, at, m, m / 8 * (od * od + id * id), m / 16 * (od * od + id * id) + m * w * w / 12);
+  AddDisk(p, name, at, m, m / 8 * (od * od + id * id),
+          m / 16 * (od * od + id * id) + m * w * w / 12);
 }
 }  // namespace
 

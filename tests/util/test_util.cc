@@ -14,8 +14,8 @@ namespace touchdown::testing {
   const double tol = std::max(abs_tol, rel_tol * std::abs(reference));
   if (err <= tol && std::isfinite(actual)) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
-         << "actual " << actual << " vs reference " << reference << ": error " << err
-         << " (rel " << (reference != 0 ? err / std::abs(reference) : err) << ") > tol " << tol;
+         << "actual " << actual << " vs reference " << reference << ": error " << err << " (rel "
+         << (reference != 0 ? err / std::abs(reference) : err) << ") > tol " << tol;
 }
 
 ::testing::AssertionResult MatrixNear(const Eigen::MatrixXd& actual,

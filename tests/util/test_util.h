@@ -33,15 +33,15 @@ std::string SourcePath(const std::string& relative);
   EXPECT_TRUE(::touchdown::testing::IsNear((actual), (reference), (rel)))
 
 /// Expects `statement` to throw `exception_type` whose what() contains every substring given.
-#define TD_EXPECT_THROW_WITH(statement, exception_type, ...)                              \
-  do {                                                                                   \
-    bool td_thrown_ = false;                                                             \
-    try {                                                                                \
-      statement;                                                                         \
-    } catch (const exception_type& td_e_) {                                              \
-      td_thrown_ = true;                                                                 \
-      for (const char* td_s_ : {__VA_ARGS__})                                            \
-        EXPECT_THAT(std::string(td_e_.what()), ::testing::HasSubstr(td_s_));             \
-    }                                                                                    \
-    EXPECT_TRUE(td_thrown_) << "expected " #exception_type " from: " #statement;         \
+#define TD_EXPECT_THROW_WITH(statement, exception_type, ...)                     \
+  do {                                                                           \
+    bool td_thrown_ = false;                                                     \
+    try {                                                                        \
+      statement;                                                                 \
+    } catch (const exception_type& td_e_) {                                      \
+      td_thrown_ = true;                                                         \
+      for (const char* td_s_ : {__VA_ARGS__})                                    \
+        EXPECT_THAT(std::string(td_e_.what()), ::testing::HasSubstr(td_s_));     \
+    }                                                                            \
+    EXPECT_TRUE(td_thrown_) << "expected " #exception_type " from: " #statement; \
   } while (0)

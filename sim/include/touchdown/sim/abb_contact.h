@@ -13,17 +13,17 @@ namespace touchdown::sim {
 
 /// Rotor kinematics at the ABB node.
 struct AbbKinematics {
-  double z = 0;                         ///< rigid axial rotor position, m (+z)
-  double z_rate = 0;                    ///< m/s
-  Eigen::Vector2d tilt{0, 0};           ///< (thx, thy) at the ABB node, rad
-  Eigen::Vector2d tilt_rate{0, 0};      ///< rad/s
-  Eigen::Vector2d lateral_rate{0, 0};   ///< (x', y') of the ABB node, m/s
-  double spin = 0;                      ///< Omega, rad/s
+  double z = 0;                        ///< rigid axial rotor position, m (+z)
+  double z_rate = 0;                   ///< m/s
+  Eigen::Vector2d tilt{0, 0};          ///< (thx, thy) at the ABB node, rad
+  Eigen::Vector2d tilt_rate{0, 0};     ///< rad/s
+  Eigen::Vector2d lateral_rate{0, 0};  ///< (x', y') of the ABB node, m/s
+  double spin = 0;                     ///< Omega, rad/s
 };
 
 /// Loads on the rotor and energy rates of one ABB.
 struct AbbLoads {
-  double axial_force = 0;     ///< on the rotor along +z, N
+  double axial_force = 0;                             ///< on the rotor along +z, N
   Eigen::Vector4d lateral = Eigen::Vector4d::Zero();  ///< Fx, Fy (N), Mx, My (N m) at the node
   double spin_torque = 0;     ///< on the rotor about +z, N m (braking: opposite to Omega)
   double normal_force = 0;    ///< total F_N over faces and pads, N

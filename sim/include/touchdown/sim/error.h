@@ -9,9 +9,9 @@ namespace touchdown::sim {
 
 /// Where a value came from in a problem file. line/column are 1-based; 0 means unknown.
 struct SourceLocation {
-  std::string file;  ///< problem file path as given ("" for strings / --set)
-  int line = 0;      ///< 1-based line, 0 if unknown
-  int column = 0;    ///< 1-based column, 0 if unknown
+  std::string file;              ///< problem file path as given ("" for strings / --set)
+  int line = 0;                  ///< 1-based line, 0 if unknown
+  int column = 0;                ///< 1-based column, 0 if unknown
   std::string ToString() const;  ///< "file:line:col" (omits unknown parts)
 };
 
@@ -31,7 +31,7 @@ class InputError : public std::runtime_error {
 }  // namespace touchdown::sim
 
 /// Internal invariant: aborts with file/line and message when violated (never for user input).
-#define TD_CHECK(cond, msg)                                                   \
-  do {                                                                        \
+#define TD_CHECK(cond, msg)                                                       \
+  do {                                                                            \
     if (!(cond)) ::touchdown::sim::CheckFailed(__FILE__, __LINE__, #cond, (msg)); \
   } while (0)

@@ -16,11 +16,11 @@ const char* ToString(Whirl w);     ///< "forward" | "backward" | "mixed"
 const char* ToString(ModeKind k);  ///< "lateral" | "axial" | "torsional"
 
 struct ModalOptions {
-  int max_modes = 12;           ///< lateral modes reported per speed (lowest damped frequencies)
-  int basis_modes = 0;          ///< 0: full model; n > 0: project on n undamped supported modes
-  bool include_amb = true;      ///< add the AMBs' equivalent stiffness/damping
-  bool include_axial = true;    ///< report the rigid axial mode on the axial AMBs
-  double rigid_hz = 1e-3;       ///< modes below this natural frequency are rigid-body, left out
+  int max_modes = 12;         ///< lateral modes reported per speed (lowest damped frequencies)
+  int basis_modes = 0;        ///< 0: full model; n > 0: project on n undamped supported modes
+  bool include_amb = true;    ///< add the AMBs' equivalent stiffness/damping
+  bool include_axial = true;  ///< report the rigid axial mode on the axial AMBs
+  double rigid_hz = 1e-3;     ///< modes below this natural frequency are rigid-body, left out
   /// Relative dominance for whirl classification: forward if the forward circular component
   /// exceeds the backward one at every significantly moving node by this factor, etc.
   double whirl_tolerance = 1e-6;
@@ -60,7 +60,7 @@ std::vector<Mode> ComputeModes(const Model& model, double speed_rpm,
 struct CriticalSpeed {
   double speed_rpm = 0;  ///< where the 1x line crosses the mode
   Whirl whirl = Whirl::kMixed;
-  int branch = 0;        ///< index of the lateral mode branch (ascending at each speed)
+  int branch = 0;  ///< index of the lateral mode branch (ascending at each speed)
 };
 
 /// Critical speeds in (0, max_rpm]: crossings of the synchronous (1x) line with the lateral mode

@@ -44,14 +44,14 @@ struct Attachment {
 /// modes, then residual-flexibility (static correction) shapes at the force ports, Ritz-
 /// orthogonalised. Per-step cost depends on `n` and the ports only, not on the FE mesh.
 struct ReducedModel {
-  int n = 0;               ///< reduced coordinates
-  int rigid = 0;           ///< rigid-body modes (first columns)
-  int flexible = 0;        ///< kept free-free flexible modes
-  int static_shapes = 0;   ///< static-correction shapes (last columns)
-  Eigen::MatrixXd basis;   ///< n_dof x n, basis^T M basis = I
-  Eigen::VectorXd omega2;  ///< basis^T K basis (diagonal), rad^2/s^2 (n)
-  Eigen::MatrixXd G;       ///< basis^T G basis, multiply by Omega (n x n)
-  Eigen::MatrixXd C;       ///< basis^T C basis, material damping (n x n)
+  int n = 0;                    ///< reduced coordinates
+  int rigid = 0;                ///< rigid-body modes (first columns)
+  int flexible = 0;             ///< kept free-free flexible modes
+  int static_shapes = 0;        ///< static-correction shapes (last columns)
+  Eigen::MatrixXd basis;        ///< n_dof x n, basis^T M basis = I
+  Eigen::VectorXd omega2;       ///< basis^T K basis (diagonal), rad^2/s^2 (n)
+  Eigen::MatrixXd G;            ///< basis^T G basis, multiply by Omega (n x n)
+  Eigen::MatrixXd C;            ///< basis^T C basis, material damping (n x n)
   std::vector<int> port_nodes;  ///< nodes where forces act (static correction applied)
   /// Rows of `basis` for the 4 lateral DOFs of `node` (4 x n).
   Eigen::MatrixXd NodeRows(int node) const { return basis.middleRows(4 * node, 4); }
@@ -59,10 +59,10 @@ struct ReducedModel {
 };
 
 struct Model {
-  ProblemSpec spec;                ///< the validated problem (copy)
-  std::vector<double> node_z;      ///< node axial positions, m (n_nodes)
+  ProblemSpec spec;            ///< the validated problem (copy)
+  std::vector<double> node_z;  ///< node axial positions, m (n_nodes)
   int n_nodes = 0;
-  int n_dof = 0;                   ///< 4 * n_nodes
+  int n_dof = 0;  ///< 4 * n_nodes
   int n_elements = 0;
   RotorMassProperties rotor;
 

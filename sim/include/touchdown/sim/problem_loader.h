@@ -23,7 +23,8 @@ Override ParseOverride(const std::string& text);
 ProblemSpec LoadProblem(const std::string& path, const std::vector<Override>& overrides = {});
 
 /// Same from YAML text; `file_label` is used in error messages (e.g. "<inline>").
-ProblemSpec LoadProblemFromString(const std::string& yaml, const std::string& file_label = "<string>",
+ProblemSpec LoadProblemFromString(const std::string& yaml,
+                                  const std::string& file_label = "<string>",
                                   const std::vector<Override>& overrides = {});
 
 }  // namespace touchdown::sim

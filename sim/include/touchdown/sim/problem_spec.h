@@ -13,17 +13,17 @@ namespace touchdown::sim {
 
 /// Linear elastic isotropic material.
 struct MaterialSpec {
-  double E = 211e9;    ///< Young's modulus, Pa
-  double G = 81.2e9;   ///< shear modulus, Pa
-  double rho = 7810;   ///< density, kg/m^3
+  double E = 211e9;   ///< Young's modulus, Pa
+  double G = 81.2e9;  ///< shear modulus, Pa
+  double rho = 7810;  ///< density, kg/m^3
 };
 
 /// One cylindrical (possibly hollow) shaft section, meshed into `elements` equal beam elements.
 struct ShaftSectionSpec {
-  double length = 0;    ///< m, > 0
-  double od = 0;        ///< outer diameter, m, > 0
-  double id = 0;        ///< inner diameter, m, 0 <= id < od
-  int elements = 1;     ///< number of Timoshenko elements, >= 1
+  double length = 0;      ///< m, > 0
+  double od = 0;          ///< outer diameter, m, > 0
+  double id = 0;          ///< inner diameter, m, 0 <= id < od
+  int elements = 1;       ///< number of Timoshenko elements, >= 1
   MaterialSpec material;  ///< rotor material unless overridden per section
   SourceLocation where;   ///< for error messages at assembly
 };
@@ -31,10 +31,10 @@ struct ShaftSectionSpec {
 /// Rigid disk, either by mass properties or geometry (converted at load time).
 struct DiskSpec {
   std::string name;
-  double at = 0;     ///< axial position, m (must fall on a node)
-  double mass = 0;   ///< kg
-  double Ip = 0;     ///< polar moment of inertia, kg m^2
-  double Id = 0;     ///< diametral moment of inertia about the disk's own centre, kg m^2
+  double at = 0;    ///< axial position, m (must fall on a node)
+  double mass = 0;  ///< kg
+  double Ip = 0;    ///< polar moment of inertia, kg m^2
+  double Id = 0;    ///< diametral moment of inertia about the disk's own centre, kg m^2
   SourceLocation where;
 };
 
@@ -49,8 +49,8 @@ struct DampingSpec {
 struct ReductionSpec {
   enum class Kind { kModes, kMaxFrequency, kFull };
   Kind kind = Kind::kModes;
-  int modes = 20;              ///< number of free-free flexible modes kept (kModes)
-  double max_frequency = 0;    ///< Hz: keep free-free modes up to this frequency (kMaxFrequency)
+  int modes = 20;                 ///< number of free-free flexible modes kept (kModes)
+  double max_frequency = 0;       ///< Hz: keep free-free modes up to this frequency (kMaxFrequency)
   bool static_correction = true;  ///< add residual-flexibility shapes at force ports
 };
 
@@ -66,16 +66,16 @@ struct RotorSpec {
 /// Linear bearing (support) between rotor node and ground: force = -K x - C xdot.
 struct SupportSpec {
   std::string name;
-  double at = 0;  ///< m
+  double at = 0;                              ///< m
   double kxx = 0, kxy = 0, kyx = 0, kyy = 0;  ///< N/m
   double cxx = 0, cxy = 0, cyx = 0, cyy = 0;  ///< N s/m
   SourceLocation where;
 };
 
 struct PidSpec {
-  double kp = 0;   ///< proportional gain, A/m
-  double ki = 0;   ///< integral gain, A/(m s)
-  double kd = 0;   ///< derivative gain, A s/m
+  double kp = 0;     ///< proportional gain, A/m
+  double ki = 0;     ///< integral gain, A/(m s)
+  double kd = 0;     ///< derivative gain, A s/m
   double tf = 1e-4;  ///< derivative filter time constant, s
 };
 
@@ -86,29 +86,29 @@ struct MagneticBearingSpec {
   std::string name;
   Type type = Type::kRadial;
   Model model = Model::kEquivalent;
-  double at = 0;            ///< m
-  double stiffness = 0;     ///< equivalent stiffness, N/m (kEquivalent)
-  double damping = 0;       ///< equivalent damping, N s/m (kEquivalent)
-  double ki = 0;            ///< current stiffness, N/A (kCurrentStiffness)
-  double ks = 0;            ///< displacement (negative) stiffness, N/m (kCurrentStiffness)
-  double gap = 0;           ///< nominal air gap, m (kCurrentStiffness, informative/limit)
-  PidSpec pid;              ///< controller (kCurrentStiffness)
-  double current_max = 0;   ///< control current limit, A (0 = unlimited)
+  double at = 0;           ///< m
+  double stiffness = 0;    ///< equivalent stiffness, N/m (kEquivalent)
+  double damping = 0;      ///< equivalent damping, N s/m (kEquivalent)
+  double ki = 0;           ///< current stiffness, N/A (kCurrentStiffness)
+  double ks = 0;           ///< displacement (negative) stiffness, N/m (kCurrentStiffness)
+  double gap = 0;          ///< nominal air gap, m (kCurrentStiffness, informative/limit)
+  PidSpec pid;             ///< controller (kCurrentStiffness)
+  double current_max = 0;  ///< control current limit, A (0 = unlimited)
   SourceLocation where;
 };
 
 struct ContactSpec {
   enum class Law { kLinear, kHertz };
   Law law = Law::kLinear;
-  double stiffness = 0;   ///< N/m (linear) or N/m^1.5 (hertz)
-  double damping = 0;     ///< N s/m
+  double stiffness = 0;  ///< N/m (linear) or N/m^1.5 (hertz)
+  double damping = 0;    ///< N s/m
 };
 
 struct HousingSpec {
-  bool present = false;   ///< false: rigid housing fixed to ground
-  double mass = 0;        ///< kg
-  double stiffness = 0;   ///< N/m, isotropic
-  double damping = 0;     ///< N s/m, isotropic
+  bool present = false;  ///< false: rigid housing fixed to ground
+  double mass = 0;       ///< kg
+  double stiffness = 0;  ///< N/m, isotropic
+  double damping = 0;    ///< N s/m, isotropic
 };
 
 struct InnerRaceSpec {
@@ -121,14 +121,14 @@ struct BackupBearingSpec {
   enum class Type { kSliding, kRolling };
   std::string name;
   Type type = Type::kSliding;
-  double at = 0;               ///< m
-  double clearance = 0;        ///< radial clearance, m
-  double journal_radius = 0;   ///< rotor journal radius R_j, m
+  double at = 0;              ///< m
+  double clearance = 0;       ///< radial clearance, m
+  double journal_radius = 0;  ///< rotor journal radius R_j, m
   ContactSpec contact;
-  double friction = 0;         ///< Coulomb coefficient, -
+  double friction = 0;              ///< Coulomb coefficient, -
   double friction_velocity = 1e-3;  ///< regularisation slip velocity, m/s (tanh(v/v0))
   HousingSpec housing;
-  InnerRaceSpec inner_race;    ///< kRolling only
+  InnerRaceSpec inner_race;  ///< kRolling only
   SourceLocation where;
 };
 
@@ -136,15 +136,15 @@ struct BackupBearingSpec {
 struct AxialBackupBearingSpec {
   enum class Side { kPlus, kMinus, kBoth };
   std::string name;
-  double at = 0;          ///< m
+  double at = 0;  ///< m
   Side side = Side::kPlus;
-  double radius = 0;      ///< contact radius R_ABB, m
-  double airgap = 0;      ///< nominal airgap R_ag, m
-  double stiffness = 0;   ///< K_ABB, N/m (whole bearing)
-  double damping = 0;     ///< C_ABB, N s/m (whole bearing)
-  double friction = 0;    ///< mu_ABB, -
+  double radius = 0;                ///< contact radius R_ABB, m
+  double airgap = 0;                ///< nominal airgap R_ag, m
+  double stiffness = 0;             ///< K_ABB, N/m (whole bearing)
+  double damping = 0;               ///< C_ABB, N s/m (whole bearing)
+  double friction = 0;              ///< mu_ABB, -
   double friction_velocity = 1e-3;  ///< regularisation slip velocity, m/s
-  int pads = 0;           ///< 0 = continuous ring, n >= 3 discrete pads
+  int pads = 0;                     ///< 0 = continuous ring, n >= 3 discrete pads
   SourceLocation where;
 };
 
@@ -166,38 +166,38 @@ struct LoadsSpec {
 
 struct DropSpec {
   enum class Drive { kOff, kHold };
-  double time = 0.05;               ///< s
-  std::vector<std::string> fail;    ///< AMB names that fail at `time`
-  bool fail_all = true;             ///< `fail` absent: every AMB fails
-  double decay = 0;                 ///< force decay time constant, s (0 = instant)
+  double time = 0.05;             ///< s
+  std::vector<std::string> fail;  ///< AMB names that fail at `time`
+  bool fail_all = true;           ///< `fail` absent: every AMB fails
+  double decay = 0;               ///< force decay time constant, s (0 = instant)
   Drive drive = Drive::kOff;
 };
 
 struct SimulationSpec {
-  double duration = 1.0;        ///< s
-  double sample_rate = 10000;   ///< Hz
-  double rtol = 1e-6;           ///< relative tolerance of the integrator
-  double atol = 1e-9;           ///< absolute tolerance of the integrator
-  double max_step = 0;          ///< s, 0 = 1/sample_rate
-  double min_step = 1e-14;      ///< s, a step below this fails the run
-  long max_steps = 200000000;   ///< safety bound on accepted steps
+  double duration = 1.0;       ///< s
+  double sample_rate = 10000;  ///< Hz
+  double rtol = 1e-6;          ///< relative tolerance of the integrator
+  double atol = 1e-9;          ///< absolute tolerance of the integrator
+  double max_step = 0;         ///< s, 0 = 1/sample_rate
+  double min_step = 1e-14;     ///< s, a step below this fails the run
+  long max_steps = 200000000;  ///< safety bound on accepted steps
 };
 
 struct MetricsSpec {
-  double window = 0.1;            ///< Vval window, s (0 = whole record)
+  double window = 0.1;                ///< Vval window, s (0 = whole record)
   std::vector<std::string> bearings;  ///< BB names; empty = all radial BBs
 };
 
 struct ProblemSpec {
   std::string name;
-  std::string source_file;   ///< path of the YAML file ("" if from a string)
+  std::string source_file;  ///< path of the YAML file ("" if from a string)
   RotorSpec rotor;
   std::vector<SupportSpec> supports;
   std::vector<MagneticBearingSpec> magnetic_bearings;
   std::vector<BackupBearingSpec> backup_bearings;
   std::vector<AxialBackupBearingSpec> axial_backup_bearings;
   LoadsSpec loads;
-  double speed_rpm = 0;      ///< spin speed before the drop, rpm
+  double speed_rpm = 0;  ///< spin speed before the drop, rpm
   DropSpec drop;
   SimulationSpec simulation;
   MetricsSpec metrics;

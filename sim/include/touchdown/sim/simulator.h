@@ -15,12 +15,12 @@
 namespace touchdown::sim {
 
 struct SimulateOptions {
-  std::string output_dir;          ///< "" = write no files (optimizer evaluations)
-  bool write_timeseries = true;    ///< DIR/timeseries.csv (when output_dir is set)
-  bool write_summary = true;       ///< DIR/summary.json (when output_dir is set)
+  std::string output_dir;        ///< "" = write no files (optimizer evaluations)
+  bool write_timeseries = true;  ///< DIR/timeseries.csv (when output_dir is set)
+  bool write_summary = true;     ///< DIR/summary.json (when output_dir is set)
   /// Called about every `progress_interval` s of wall time with (simulated t, end time).
   std::function<void(double, double)> progress;
-  double progress_interval = 0.5;  ///< s of wall time between progress calls
+  double progress_interval = 0.5;       ///< s of wall time between progress calls
   bool stop_when_rotor_stopped = true;  ///< end the run at stop_time (status rotor_stopped)
   bool IsValid(std::string* why) const;
 };
@@ -40,20 +40,20 @@ struct WhirlResult {
 
 struct SimulationSummary {
   SimulationStatus status = SimulationStatus::kFailed;
-  std::string message;          ///< reason for the termination
-  double drop_time = 0;         ///< s
-  std::map<std::string, double> vval;                             ///< BB -> whole record, 1/s
+  std::string message;                 ///< reason for the termination
+  double drop_time = 0;                ///< s
+  std::map<std::string, double> vval;  ///< BB -> whole record, 1/s
   std::map<std::string, std::vector<VvalWindowResult>> vval_windows;  ///< BB -> windows
-  double vval_max = 0;          ///< max over BBs and windows, 1/s
+  double vval_max = 0;  ///< max over BBs and windows, 1/s
   std::map<std::string, std::optional<double>> first_contact_time;  ///< BB/ABB -> s
-  std::map<std::string, double> peak_force;                       ///< BB/ABB -> N
-  std::map<std::string, WhirlResult> whirl;                       ///< BB -> whirl
+  std::map<std::string, double> peak_force;                         ///< BB/ABB -> N
+  std::map<std::string, WhirlResult> whirl;                         ///< BB -> whirl
   std::optional<double> stop_time;  ///< s, first time speed < 1e-3 of the drop speed
-  double speed_final = 0;       ///< rad/s
-  double wall_time = 0;         ///< s
-  long steps = 0;               ///< accepted integrator steps
-  double end_time = 0;          ///< simulated time reached, s
-  int samples = 0;              ///< rows written / processed
+  double speed_final = 0;           ///< rad/s
+  double wall_time = 0;             ///< s
+  long steps = 0;                   ///< accepted integrator steps
+  double end_time = 0;              ///< simulated time reached, s
+  int samples = 0;                  ///< rows written / processed
   /// Energy accounts at the end (J): friction, contact damping, other damping, input work, and
   /// the change of mechanical energy; balance_error = dE - (input - dissipated).
   double energy_friction = 0, energy_contact_damping = 0, energy_other_damping = 0;
