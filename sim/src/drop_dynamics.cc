@@ -352,6 +352,24 @@ double DropDynamics::MechanicalEnergy(const double* x) const {
   return e;
 }
 
+std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {
+  std::vector<double> a(size_, atol);
+  // A reduced coordinate's scale: its largest displacement at a force port (rotations weighted
+  // by 0.1 m, a typical collar radius).
+  for (int i = 0; i < n_; ++i) {
+    double s = 0;
+    for (int node : red_.port_nodes) {
+      const auto rows = red_.NodeRows(node);
+      s = std::max({s, std::abs(rows(0, i)), std::abs(rows(1, i)), 0.1 * std::abs(rows(2, i)),
+                    0.1 * std::abs(rows(3, i))});
+    }
+    if (s > 0) a[i_q_ + i] = a[i_qd_ + i] = atol / s;
+  }
+  a[i_phi_] = a[i_omega_] = 1e3 * atol;  // rad, rad/s: the relative tolerance governs
+  for (int i = i_energy_; i < size_; ++i) a[i] = 1e300;  // energy accounts: not controlled
+  return a;
+}
+
 Eigen::Vector4d DropDynamics::EnergyAccounts(const double* x) const {
   return Eigen::Map<const Eigen::Vector4d>(x + i_energy_);
 }

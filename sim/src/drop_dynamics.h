@@ -54,6 +54,10 @@ class DropDynamics {
   Eigen::Vector4d EnergyAccounts(const double* x) const;
 
   double SpinSpeed(const double* x) const { return x[i_omega_]; }
+  /// Absolute tolerance per state component for `atol` given in physical units (m at the force
+  /// ports for the reduced coordinates, m/s for their rates); the energy accounts are not
+  /// error-controlled.
+  std::vector<double> AbsoluteTolerances(double atol) const;
   const Model& model() const { return model_; }
 
  private:

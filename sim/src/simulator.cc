@@ -34,6 +34,32 @@ struct AbbMetrics {
   PeakTracker force;
 };
 
+/// Error control with one absolute tolerance per state component (odeint's default checker has
+/// a single one): err = max_i |e_i| / (atol_i + rtol (|x_i| + dt |x'_i|)).
+class WeightedErrorChecker {
+ public:
+  using value_type = double;
+  using algebra_type = odeint::range_algebra;
+  using operations_type = odeint::default_operations;
+  WeightedErrorChecker(std::vector<double> atol, double rtol) : atol_(std::move(atol)), rtol_(rtol) {}
+  template <class S, class D, class E, class T>
+  double error(const S& x, const D& dxdt, E& err, T dt) const {
+    double m = 0;
+    for (size_t i = 0; i < err.size(); ++i)
+      m = std::max(m, std::abs(err[i]) /
+                          (atol_[i] + rtol_ * (std::abs(x[i]) + std::abs(dt) * std::abs(dxdt[i]))));
+    return m;
+  }
+  template <class S, class D, class E, class T>
+  double error(algebra_type&, const S& x, const D& dxdt, E& err, T dt) const {
+    return error(x, dxdt, err, dt);
+  }
+
+ private:
+  std::vector<double> atol_;
+  double rtol_;
+};
+
 int ChannelIndex(const std::vector<std::string>& names, const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);
   TD_CHECK(it != names.end(), "missing channel " + name);
@@ -104,6 +130,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
 
   // Integration in two segments: before the drop, and after it (the drop is a discontinuity).
   State x = dyn.InitialState();
+  const std::vector<double> atol = dyn.AbsoluteTolerances(sim.atol);
   const double e0 = dyn.MechanicalEnergy(x.data());
   const double t_end = sim.duration, t_drop = std::min(spec.drop.time, t_end);
   const double max_step = sim.max_step > 0 ? sim.max_step : 1.0 / fs;
@@ -142,8 +169,12 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
     auto system = [&](const State& xv, State& dxdt, double tv) {
       dyn.Rhs(xv.data(), dxdt.data(), tv, failed_phase);
     };
-    auto stepper = odeint::make_dense_output(sim.atol, sim.rtol, max_step,
-                                             odeint::runge_kutta_dopri5<State>());
+    using Dopri = odeint::runge_kutta_dopri5<State>;
+    using Controlled = odeint::controlled_runge_kutta<Dopri, WeightedErrorChecker,
+                                                      odeint::default_step_adjuster<double, double>>;
+    odeint::dense_output_runge_kutta<Controlled> stepper(
+        Controlled(WeightedErrorChecker(atol, sim.rtol),
+                   odeint::default_step_adjuster<double, double>(max_step), Dopri()));
     stepper.initialize(x, t, std::min(1e-6, max_step));
     // Samples at k / fs; the one at the segment start belongs to the earlier physics.
     auto sample_time = [&](long k) { return static_cast<double>(k) / fs; };
