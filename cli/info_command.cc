@@ -7,26 +7,6 @@
 namespace touchdown::cli {
 namespace {
 
-nlohmann::json InfoJson(const sim::Model& m) {
-  nlohmann::json j;
-  j["name"] = m.spec.name;
-  j["nodes"] = m.n_nodes;
-  j["elements"] = m.n_elements;
-  j["dofs"] = m.n_dof;
-  j["length"] = m.rotor.length;
-  j["mass"] = m.rotor.mass;
-  j["Ip"] = m.rotor.Ip;
-  j["Id_cg"] = m.rotor.Id_cg;
-  j["cg"] = m.rotor.cg;
-  j["reduced_modes"] = m.reduced_modes;
-  j["reduced_dofs"] = m.reduced_dofs;
-  nlohmann::json comps = nlohmann::json::object();
-  for (const sim::Attachment& a : m.attachments)
-    comps[a.name] = {{"type", a.kind}, {"at", a.at}, {"node", a.node}};
-  j["components"] = comps;
-  return j;
-}
-
 void PrintText(const sim::Model& m) {
   std::printf("problem   %s\n", m.spec.name.c_str());
   std::printf("mesh      %d nodes, %d elements, %d lateral DOFs\n", m.n_nodes, m.n_elements,

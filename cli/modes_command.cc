@@ -18,7 +18,36 @@ struct ModesOptions {
   bool full = false;
   double max_rpm = 0;
   int grid = 41;
+  std::string output_dir;    ///< -o: also write DIR/modes.json with a Campbell grid
+  int campbell_points = 25;  ///< speeds of that grid, 0..max_rpm
 };
+
+nlohmann::json ModeJson(const sim::Mode& m) {
+  return {{"frequency_hz", m.frequency_hz},
+          {"natural_frequency_hz", m.natural_frequency_hz},
+          {"log_dec", m.log_dec},
+          {"damping_ratio", m.damping_ratio},
+          {"whirl", sim::ToString(m.whirl)},
+          {"kind", sim::ToString(m.kind)}};
+}
+
+// Campbell grid for DIR/modes.json: `points` equally spaced speeds over 0..max_rpm (rpm), the
+// modes at each (as in "modes"), and the problem's operating speed (rpm).
+nlohmann::json CampbellJson(const sim::Model& model, double max_rpm, int points,
+                            const sim::ModalOptions& mo) {
+  nlohmann::json c;
+  c["speeds_rpm"] = nlohmann::json::array();
+  c["modes"] = nlohmann::json::array();
+  for (int i = 0; i < points; ++i) {
+    const double s = points > 1 ? max_rpm * i / (points - 1) : 0.0;
+    nlohmann::json row = nlohmann::json::array();
+    for (const sim::Mode& m : sim::ComputeModes(model, s, mo)) row.push_back(ModeJson(m));
+    c["speeds_rpm"].push_back(s);
+    c["modes"].push_back(row);
+  }
+  c["operating_speed_rpm"] = model.spec.speed_rpm;
+  return c;
+}
 
 int RunModes(const ModesOptions& o) {
   const auto model = LoadModel(o.common);
@@ -41,13 +70,7 @@ int RunModes(const ModesOptions& o) {
   for (double s : speeds) {
     table.push_back(sim::ComputeModes(*model, s, mo));
     nlohmann::json row = nlohmann::json::array();
-    for (const sim::Mode& m : table.back())
-      row.push_back({{"frequency_hz", m.frequency_hz},
-                     {"natural_frequency_hz", m.natural_frequency_hz},
-                     {"log_dec", m.log_dec},
-                     {"damping_ratio", m.damping_ratio},
-                     {"whirl", sim::ToString(m.whirl)},
-                     {"kind", sim::ToString(m.kind)}});
+    for (const sim::Mode& m : table.back()) row.push_back(ModeJson(m));
     j["modes"].push_back(row);
   }
   const std::vector<sim::CriticalSpeed> crit =
@@ -59,6 +82,14 @@ int RunModes(const ModesOptions& o) {
     j["critical_speeds"].push_back({{"speed_rpm", c.speed_rpm}, {"whirl", sim::ToString(c.whirl)}});
   }
   j["critical_speed_search_max_rpm"] = max_rpm;
+  if (!o.output_dir.empty()) {
+    if (o.campbell_points < 2)
+      throw sim::InputError("--campbell-points: expected at least 2, found " +
+                            std::to_string(o.campbell_points));
+    nlohmann::json file = j;
+    file["campbell"] = CampbellJson(*model, max_rpm, o.campbell_points, mo);
+    WriteJsonFile(o.output_dir, "modes.json", file);
+  }
   if (o.common.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -85,6 +116,7 @@ int RunModes(const ModesOptions& o) {
   std::printf("critical speeds (1x crossings up to %.0f rpm):", max_rpm);
   for (const auto& c : crit) std::printf(" %.1f (%s)", c.speed_rpm, sim::ToString(c.whirl));
   std::printf("%s\n", crit.empty() ? " none" : "");
+  if (!o.output_dir.empty()) std::printf("wrote %s/modes.json\n", o.output_dir.c_str());
   return 0;
 }
 
@@ -103,6 +135,11 @@ void RegisterModes(CLI::App& app) {
   cmd->add_option("--max-rpm", o->max_rpm, "critical-speed search limit (default 1.25 x max speed)");
   cmd->add_option("--grid", o->grid, "speeds scanned for the critical-speed search")->capture_default_str();
   cmd->add_flag("--json", o->common.json, "print JSON");
+  cmd->add_option("-o,--output", o->output_dir,
+                  "also write DIR/modes.json (the --json content plus a Campbell grid)");
+  cmd->add_option("--campbell-points", o->campbell_points,
+                  "speeds of the Campbell grid in DIR/modes.json (0 .. max rpm)")
+      ->capture_default_str();
   cmd->callback([o] { RunCommand([o] { return RunModes(*o); }); });
 }
 

@@ -20,13 +20,14 @@ int RunSimulate(const SimulateCliOptions& o) {
   const auto model = LoadModel(o.common);
   sim::SimulateOptions so;
   so.output_dir = o.output_dir;
+  WriteJsonFile(o.output_dir, "model.json", ModelJson(*model));  // for `touchdown report`
   ProgressLine progress("simulate", o.common.quiet);
   so.progress = [&progress](double t, double t_end) { progress.Update(t, t_end, "s simulated"); };
   const sim::SimulationSummary s = sim::Simulate(*model, so);
   progress.Done();
   std::fputs(s.BriefReport().c_str(), stdout);
-  std::printf("  wrote %s/timeseries.csv and %s/summary.json\n", o.output_dir.c_str(),
-              o.output_dir.c_str());
+  std::printf("  wrote %s/timeseries.csv, %s/summary.json and %s/model.json\n",
+              o.output_dir.c_str(), o.output_dir.c_str(), o.output_dir.c_str());
   return s.IsSuccess() ? 0 : 1;
 }
 

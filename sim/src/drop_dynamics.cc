@@ -68,6 +68,14 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   i_energy_ = next;
   size_ = next + 4;
   f_.resize(n_);
+  // Block structure of the reduced damping: modal/Rayleigh damping is diagonal on the kept
+  // free-free modes and couples them to nothing (the static shapes are made of the other modes).
+  c_split_ = red_.n - red_.static_shapes;
+  const double c_scale = red_.C.cwiseAbs().maxCoeff();
+  Eigen::MatrixXd off = red_.C.topRows(c_split_);
+  off.leftCols(c_split_).diagonal().setZero();
+  if (c_scale > 0 && off.cwiseAbs().maxCoeff() > 1e-12 * c_scale) c_split_ = 0;  // dense
+  c_diag_ = red_.C.diagonal().head(std::max(c_split_, 0));
   size_t max_pads = 0;
   for (const Abb& b : abbs_) max_pads = std::max(max_pads, static_cast<size_t>(b.spec->pads));
   pad_force_.assign(max_pads, 0.0);
@@ -296,7 +304,14 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
 
   // Lateral equations (mass-normalised basis).
   dq = qd;
-  work_.noalias() = red_.C * qd;
+  if (c_split_ > 0) {
+    // Material damping is diagonal on the modes and dense only among the static shapes.
+    const int ns = n_ - c_split_;
+    work_.head(c_split_) = c_diag_.cwiseProduct(qd.head(c_split_));
+    work_.tail(ns).noalias() = red_.C.bottomRightCorner(ns, ns) * qd.tail(ns);
+  } else {
+    work_.noalias() = red_.C * qd;
+  }
   p_other += qd.dot(work_);
   dqd = f - red_.omega2.cwiseProduct(q) - work_;
   work_.noalias() = red_.G * qd;
