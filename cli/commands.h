@@ -24,5 +24,6 @@ extern int g_exit_status;
 void RegisterInfo(CLI::App& app);
 void RegisterModes(CLI::App& app);
 void RegisterSimulate(CLI::App& app);
+void RegisterReport(CLI::App& app);
 
 }  // namespace touchdown::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::RegisterInfo(app);
   cli::RegisterModes(app);
   cli::RegisterSimulate(app);
+  cli::RegisterReport(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -23,6 +23,7 @@ if(CLI_TESTS)
   target_compile_definitions(cli_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                TOUCHDOWN_BIN="$<TARGET_FILE:touchdown>")
   add_dependencies(cli_tests touchdown)
+  target_link_libraries(cli_tests PRIVATE touchdown_report)  # report_test.cc: decimation, CSV
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 

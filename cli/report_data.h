@@ -1,0 +1,67 @@
+#pragma once
+/// `touchdown report`: reading an output directory into the data of the HTML page, and the
+/// decimation of long time series for display.
+///
+/// Units are those of the files read (SPEC sec. 3: time s, positions m, forces N, speeds rad/s);
+/// nothing is converted here (the page scales for display).
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace touchdown::cli::report {
+
+/// A CSV file read whole (small study outputs and timeseries.csv alike).
+struct Table {
+  std::string path;
+  std::vector<std::string> names;              ///< header, in file order
+  std::vector<std::vector<double>> numbers;    ///< [column][row]; NaN where a cell is no number
+  std::vector<std::vector<std::string>> text;  ///< [column][row] for text columns, else empty
+  size_t rows = 0;                             ///< data rows
+
+  /// Column index by exact name; -1 if absent.
+  int Find(const std::string& name) const;
+  /// True if every non-empty cell of column c is a number (nan/inf included).
+  bool IsNumeric(size_t c) const { return text[c].empty(); }
+};
+
+/// Reads a CSV file with a header line: LF or CRLF, optional UTF-8 BOM, blank lines skipped,
+/// "double-quoted" fields with "" escapes. A column is numeric when each of its non-empty cells
+/// parses as a number (empty cells are NaN). Throws sim::InputError naming the file (and line)
+/// for a missing file, a missing header or a row with a different number of fields.
+Table ReadCsv(const std::string& path);
+
+/// Indices (ascending, unique) of the samples kept when showing `series` (each of the same
+/// length n) with about `max_points` points per series: the first and the last sample and, in
+/// each of max(1, max_points / (2 k)) equal buckets (k = number of series), the sample where each
+/// series has its minimum and the one where it has its maximum. So every local extreme that is
+/// the extreme of its bucket survives, in particular the global minimum and maximum of each
+/// series; at most 2 + 2 k * buckets indices. NaN samples are ignored for the extremes (a bucket
+/// of only NaN keeps its first sample, so the gap shows). n <= max_points: every index.
+std::vector<size_t> DecimationIndices(const std::vector<const std::vector<double>*>& series,
+                                      size_t max_points);
+
+/// `v` rounded to 6 significant digits (display data; keeps the JSON short). NaN/inf unchanged.
+double RoundForDisplay(double v);
+
+/// Options of CollectReportData.
+struct CollectOptions {
+  size_t max_points = 4000;  ///< about this many points per displayed time trace
+};
+
+/// Everything the page shows, read from `dir`:
+///   files: [names found]; kinds: subset of [simulation, modes, sweep, optimization,
+///   identification]; model (model.json); simulation: {summary (summary.json),
+///   samples, time_range [s, s], channels {name: {t, y}} (decimated per channel),
+///   orbits {BB: {t, x, y}} (decimated jointly on x, y and |r|)}; modes (modes.json);
+///   sweep / history (tables: {rows, columns: [{name, numeric, values}]}); result (result.json);
+///   fit (fit.csv, decimated like timeseries when it has a time column); best_yaml (text).
+/// Throws sim::InputError (exit status 2) when `dir` is not a directory or holds none of the
+/// known files (the message lists what was expected), or when a file does not parse.
+nlohmann::ordered_json CollectReportData(const std::string& dir,
+                                         const CollectOptions& options = {});
+
+/// The files a report is made from, per command, for error messages.
+std::string ExpectedFilesMessage();
+
+}  // namespace touchdown::cli::report

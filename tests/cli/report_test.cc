@@ -1,0 +1,328 @@
+// `touchdown report`: decimation (peaks preserved), CSV reading, data collection, and the
+// command end to end on small synthetic output directories (sweep, optimization,
+// identification) that stand in for the commands that do not exist yet.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "report_data.h"
+#include "report_html.h"
+#include "touchdown/sim/error.h"
+#include "util/test_util.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using touchdown::cli::report::CollectReportData;
+using touchdown::cli::report::DecimationIndices;
+using touchdown::cli::report::JsonForScript;
+using touchdown::cli::report::ReadCsv;
+using touchdown::cli::report::RoundForDisplay;
+using touchdown::sim::InputError;
+
+std::string FreshDir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("td_report_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+struct Result {
+  int status = -1;
+  std::string out;  // stdout + stderr
+};
+
+Result RunCli(const std::string& args) {
+  const std::string cmd = std::string(TOUCHDOWN_BIN) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  r.status = WEXITSTATUS(pclose(p));
+  return r;
+}
+
+// A noisy oscillation with isolated spikes (up and down) at known places.
+std::vector<double> SpikySignal(size_t n, std::vector<size_t>* spikes) {
+  std::mt19937 rng(42);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::vector<double> v(n);
+  for (size_t i = 0; i < n; ++i) v[i] = std::sin(2e-3 * static_cast<double>(i)) + noise(rng);
+  std::uniform_int_distribution<size_t> where(1, n - 2);
+  for (int k = 0; k < 40; ++k) {
+    const size_t i = where(rng);
+    v[i] = (k % 2 ? -1.0 : 1.0) * (3.0 + k);
+    spikes->push_back(i);
+  }
+  return v;
+}
+
+TEST(ReportDecimation, ShortSeriesAreKeptWhole) {
+  const std::vector<double> v = {1, 2, 3, 4, 5};
+  const std::vector<size_t> idx = DecimationIndices({&v}, 4000);
+  ASSERT_EQ(idx.size(), v.size());
+  for (size_t i = 0; i < idx.size(); ++i) EXPECT_EQ(idx[i], i);
+  EXPECT_TRUE(DecimationIndices({}, 10).empty());
+}
+
+TEST(ReportDecimation, KeepsEveryIsolatedSpikeAndTheEnds) {
+  const size_t n = 200000;
+  std::vector<size_t> spikes;
+  const std::vector<double> v = SpikySignal(n, &spikes);
+  const std::vector<size_t> idx = DecimationIndices({&v}, 4000);
+  EXPECT_LE(idx.size(), 4002u);
+  EXPECT_GE(idx.size(), 3000u);
+  EXPECT_TRUE(std::is_sorted(idx.begin(), idx.end()));
+  EXPECT_EQ(std::set<size_t>(idx.begin(), idx.end()).size(), idx.size()) << "unique";
+  EXPECT_EQ(idx.front(), 0u);
+  EXPECT_EQ(idx.back(), n - 1);
+  const std::set<size_t> kept(idx.begin(), idx.end());
+  for (size_t s : spikes) EXPECT_TRUE(kept.count(s)) << "spike at " << s << " lost";
+  // The displayed trace has exactly the extremes of the full one.
+  double lo = v[idx[0]], hi = v[idx[0]];
+  for (size_t i : idx) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+  EXPECT_EQ(hi, *std::max_element(v.begin(), v.end()));
+  EXPECT_EQ(lo, *std::min_element(v.begin(), v.end()));
+}
+
+TEST(ReportDecimation, EveryBucketKeepsItsMinimumAndMaximum) {
+  const size_t n = 10007, max_points = 100;  // 50 buckets of ~200 samples
+  std::vector<size_t> spikes;
+  const std::vector<double> v = SpikySignal(n, &spikes);
+  const std::vector<size_t> idx = DecimationIndices({&v}, max_points);
+  const std::set<size_t> kept(idx.begin(), idx.end());
+  const size_t buckets = max_points / 2;
+  for (size_t b = 0; b < buckets; ++b) {
+    const size_t lo = b * n / buckets, hi = (b + 1) * n / buckets;
+    const auto mn = std::min_element(v.begin() + lo, v.begin() + hi) - v.begin();
+    const auto mx = std::max_element(v.begin() + lo, v.begin() + hi) - v.begin();
+    EXPECT_TRUE(kept.count(mn)) << "bucket " << b;
+    EXPECT_TRUE(kept.count(mx)) << "bucket " << b;
+  }
+}
+
+TEST(ReportDecimation, JointSeriesKeepTheLargestOrbitRadius) {
+  // An orbit that grows, with one excursion to the largest radius; decimated on x, y and |r|
+  // together so that the (x, y) pairs stay paired.
+  const size_t n = 50000;
+  std::vector<double> x(n), y(n), r(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double t = 1e-4 * static_cast<double>(i);
+    x[i] = 1e-4 * t * std::cos(300 * t);
+    y[i] = 1e-4 * t * std::sin(300 * t);
+  }
+  const size_t peak = 31234;
+  x[peak] = 2e-3, y[peak] = -1e-3;
+  for (size_t i = 0; i < n; ++i) r[i] = std::hypot(x[i], y[i]);
+  const std::vector<size_t> idx = DecimationIndices({&x, &y, &r}, 4000);
+  EXPECT_LE(idx.size(), 2u + 2 * 3 * (4000 / 6));
+  EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), peak));
+  const size_t rmax = std::max_element(r.begin(), r.end()) - r.begin();
+  EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), rmax));
+}
+
+TEST(ReportDecimation, NaNSamplesAreSkippedAndAllNaNBucketsKeepOneSample) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> v(1000, nan);
+  for (size_t i = 500; i < 1000; ++i) v[i] = static_cast<double>(i % 37);
+  v[777] = 99;
+  const std::vector<size_t> idx = DecimationIndices({&v}, 20);  // 10 buckets of 100
+  EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), size_t{777}));
+  for (size_t b = 0; b < 5; ++b)  // NaN buckets: their first sample, so the gap shows
+    EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), b * 100)) << b;
+}
+
+TEST(ReportDecimation, RoundForDisplayKeepsSixSignificantDigits) {
+  EXPECT_EQ(RoundForDisplay(0.000123456789), 0.000123457);
+  EXPECT_EQ(RoundForDisplay(-98765.4321), -98765.4);
+  EXPECT_EQ(RoundForDisplay(0.0), 0.0);
+  EXPECT_TRUE(std::isnan(RoundForDisplay(std::numeric_limits<double>::quiet_NaN())));
+  EXPECT_EQ(RoundForDisplay(std::numeric_limits<double>::infinity()),
+            std::numeric_limits<double>::infinity());
+}
+
+TEST(ReportCsv, ReadsNumbersTextQuotesBomCrlfAndBlankLines) {
+  const std::string dir = FreshDir("csv");
+  WriteText(
+      dir + "/a.csv",
+      "\xEF\xBB\xBFscenario,x,y\r\n\"thrust, 5 kN\",1,+2.5\r\n\r\nb,nan,\r\n\"q\"\"\",3,-1e-3\r\n");
+  const auto t = ReadCsv(dir + "/a.csv");
+  ASSERT_EQ(t.names, (std::vector<std::string>{"scenario", "x", "y"}));
+  ASSERT_EQ(t.rows, 3u);
+  EXPECT_FALSE(t.IsNumeric(0));
+  EXPECT_TRUE(t.IsNumeric(1));
+  EXPECT_TRUE(t.IsNumeric(2));
+  EXPECT_EQ(t.text[0][0], "thrust, 5 kN");
+  EXPECT_EQ(t.text[0][2], "q\"");
+  EXPECT_EQ(t.numbers[2][0], 2.5);
+  EXPECT_TRUE(std::isnan(t.numbers[1][1]));
+  EXPECT_TRUE(std::isnan(t.numbers[2][1]));  // empty cell
+  EXPECT_EQ(t.numbers[2][2], -1e-3);
+  EXPECT_EQ(t.Find("y"), 2);
+  EXPECT_EQ(t.Find("z"), -1);
+}
+
+TEST(ReportCsv, RaggedRowNamesFileAndLine) {
+  const std::string dir = FreshDir("ragged");
+  WriteText(dir + "/b.csv", "a,b\n1,2\n3\n");
+  TD_EXPECT_THROW_WITH(ReadCsv(dir + "/b.csv"), InputError, "b.csv:3", "expected 2 fields");
+  TD_EXPECT_THROW_WITH(ReadCsv(dir + "/missing.csv"), InputError, "missing.csv");
+}
+
+TEST(ReportData, JsonForScriptCannotCloseTheScriptElement) {
+  nlohmann::ordered_json j = {{"message", "</script><!-- <b>"}, {"x", 1.5}};
+  const std::string s = JsonForScript(j);
+  EXPECT_EQ(s.find('<'), std::string::npos);
+  EXPECT_EQ(nlohmann::ordered_json::parse(s), j);
+}
+
+TEST(ReportData, EmptyDirectoryListsWhatWasExpected) {
+  const std::string dir = FreshDir("empty");
+  WriteText(dir + "/notes.txt", "nothing here");
+  TD_EXPECT_THROW_WITH(CollectReportData(dir), InputError, "none of the files", "summary.json",
+                       "timeseries.csv", "modes.json", "sweep.csv", "history.csv", "result.json");
+  TD_EXPECT_THROW_WITH(CollectReportData(dir + "/nope"), InputError, "not a directory");
+}
+
+TEST(ReportData, TimeseriesIsDecimatedPerChannelWithPeaksKept) {
+  const std::string dir = FreshDir("series");
+  std::string csv = "time,BB1.x,BB1.y,BB1.force,rotor.speed\n";
+  const size_t n = 30000;
+  for (size_t i = 0; i < n; ++i) {
+    const double t = 1e-4 * static_cast<double>(i);
+    const double f = i == 21111 ? 12345.0 : 10 * std::sin(t * 50);
+    csv += std::to_string(t) + "," + std::to_string(1e-4 * std::cos(t * 90)) + "," +
+           std::to_string(1e-4 * std::sin(t * 90)) + "," + std::to_string(f) + ",600\n";
+  }
+  WriteText(dir + "/timeseries.csv", csv);
+  WriteText(dir + "/summary.json", R"({"status": "completed", "drop_time": 0.05})");
+  const auto d = CollectReportData(dir);
+  EXPECT_EQ(d["kinds"], nlohmann::ordered_json::array({"simulation"}));
+  const auto& sim = d["simulation"];
+  EXPECT_EQ(sim["samples"], n);
+  const auto& force = sim["channels"]["BB1.force"];
+  EXPECT_LE(force["y"].size(), 4002u);
+  EXPECT_EQ(force["t"].size(), force["y"].size());
+  double peak = 0;
+  for (const auto& v : force["y"]) peak = std::max(peak, v.get<double>());
+  EXPECT_EQ(peak, 12345.0);
+  // Without model.json, a BB is a name with .x, .y and .force channels.
+  ASSERT_TRUE(sim["orbits"].contains("BB1"));
+  EXPECT_EQ(sim["orbits"]["BB1"]["x"].size(), sim["orbits"]["BB1"]["y"].size());
+  EXPECT_EQ(sim["summary"]["status"], "completed");
+}
+
+// Synthetic outputs of the commands still to come (SPEC sec. 7-8), as small as will do.
+void WriteSweepDir(const std::string& dir) {
+  std::string s = "scenario,axial_backup_bearings.ABB.radius,vval_max,peak_force.ABB\n";
+  for (const char* sc : {"thrust_5kN", "thrust_15kN"})
+    for (int i = 0; i < 6; ++i)
+      s += std::string(sc) + "," + std::to_string(0.02 + 0.03 * i) + "," +
+           std::to_string(150 - 200 * 0.03 * i) + "," + std::to_string(2e4 + 1e5 * 0.03 * i) + "\n";
+  WriteText(dir + "/sweep.csv", s);
+}
+
+void WriteOptimizationDir(const std::string& dir) {
+  std::string h =
+      "evaluation,axial_backup_bearings.ABB.radius,axial_backup_bearings.ABB.stiffness,"
+      "objective,peak_force.ABB,status\n";
+  for (int i = 1; i <= 12; ++i)
+    h += std::to_string(i) + "," + std::to_string(0.1 + 0.02 * std::sin(i)) + "," +
+         std::to_string(1e8 * (1 + 0.3 * std::cos(i))) + "," +
+         (i == 5 ? std::string("") : std::to_string(120 - i + 3 * std::sin(3 * i))) + "," +
+         std::to_string(3e4 + 100 * i) + "," + (i == 5 ? "failed" : "ok") + "\n";
+  WriteText(dir + "/history.csv", h);
+  WriteText(dir + "/result.json", R"({"best": {"axial_backup_bearings.ABB.radius": 0.118,
+    "axial_backup_bearings.ABB.stiffness": 1.2e8}, "objective": 108.5,
+    "constraints": {"peak_force.ABB": 31000}, "nlopt_result": "XTOL_REACHED",
+    "evaluations": 12, "failed_evaluations": 1})");
+  WriteText(dir + "/best.yaml", "problem: ../problems/turbo_2400kg.yaml\n");
+}
+
+void WriteIdentificationDir(const std::string& dir) {
+  WriteText(dir + "/result.json", R"({"parameters": {
+    "axial_backup_bearings.ABB.stiffness": {"value": 2.1e8, "std_error": 3e6, "initial": 1e8},
+    "axial_backup_bearings.ABB.damping": {"value": 4.2e3, "std_error": 400, "initial": 1e3}},
+    "correlation": [[1, 0.4], [0.4, 1]], "cost": 12.5, "rms": {"ABB.z": 1.1e-6},
+    "termination": "CONVERGENCE", "message": "converged"})");
+  std::string f = "time,ABB.z.measured,ABB.z.fitted\n";
+  for (int i = 0; i < 9000; ++i) {
+    const double t = 1e-4 * i, z = 1e-4 * std::sin(30 * t);
+    f += std::to_string(t) + "," + std::to_string(z + (i % 7) * 1e-7) + "," + std::to_string(z) +
+         "\n";
+  }
+  WriteText(dir + "/fit.csv", f);
+}
+
+TEST(ReportData, DetectsStudyOutputsByTheirFiles) {
+  const std::string sw = FreshDir("kind_sweep"), opt = FreshDir("kind_opt"),
+                    id = FreshDir("kind_id");
+  WriteSweepDir(sw);
+  WriteOptimizationDir(opt);
+  WriteIdentificationDir(id);
+  const auto a = CollectReportData(sw);
+  EXPECT_EQ(a["kinds"], nlohmann::ordered_json::array({"sweep"}));
+  EXPECT_EQ(a["sweep"]["rows"], 12);
+  EXPECT_FALSE(a["sweep"]["columns"][0]["numeric"].get<bool>());
+  const auto b = CollectReportData(opt);
+  EXPECT_EQ(b["kinds"], nlohmann::ordered_json::array({"optimization"}));
+  EXPECT_EQ(b["history"]["rows"], 12);
+  EXPECT_EQ(b["best_yaml"], "problem: ../problems/turbo_2400kg.yaml\n");
+  const auto c = CollectReportData(id);
+  EXPECT_EQ(c["kinds"], nlohmann::ordered_json::array({"identification"}));
+  EXPECT_LE(c["fit"]["channels"]["ABB.z.measured"]["y"].size(), 4002u);
+  // Parameter order is the file's (the correlation matrix rows follow it).
+  EXPECT_EQ(c["result"]["parameters"].begin().key(), "axial_backup_bearings.ABB.stiffness");
+}
+
+TEST(ReportCommand, WritesSelfContainedHtmlForStudyOutputs) {
+  const std::string dir = FreshDir("cmd_sweep");
+  WriteSweepDir(dir);
+  const Result r = RunCli("report " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, ::testing::HasSubstr(dir + "/report.html"));
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_THAT(html, ::testing::HasSubstr("id=\"td-data\""));
+  EXPECT_THAT(html, ::testing::HasSubstr("plotly.js v2"));  // inlined, not linked
+  EXPECT_EQ(html.find("<script src"), std::string::npos);   // nothing loaded from elsewhere
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_GT(html.size(), 4000000u);
+}
+
+TEST(ReportCommand, DirectoryWithoutOutputsIsExitTwo) {
+  const std::string dir = FreshDir("cmd_empty");
+  const Result r = RunCli("report " + dir);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("summary.json"));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("sweep.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/report.html"));
+  EXPECT_EQ(RunCli("report " + dir + "/missing").status, 2);
+}
+
+TEST(ReportCommand, MalformedJsonIsExitTwoNamingTheFile) {
+  const std::string dir = FreshDir("cmd_badjson");
+  WriteText(dir + "/summary.json", "{\"status\": ");
+  const Result r = RunCli("report " + dir);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("summary.json"));
+}
+
+}  // namespace
