@@ -5,7 +5,11 @@ TYPE     ?= Release
 JOBS     ?= $(shell nproc)
 PKGS     := cmake ninja-build ccache g++ pkg-config libeigen3-dev libyaml-cpp-dev libnlopt-cxx-dev \
             libceres-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libboost-dev \
-            nlohmann-json3-dev
+            nlohmann-json3-dev chromium
+# Node.js and npm (plotly.js for `touchdown report` comes from the npm registry at build time):
+# installed only if no npm is on PATH, since a Node.js from elsewhere (e.g. NodeSource's nodejs,
+# which conflicts with Debian's npm package) ships its own npm.
+NODE_PKGS := nodejs npm
 SUDO     := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CMAKE_FLAGS ?=
 
@@ -15,6 +19,7 @@ all: build
 
 deps:
 	@missing=$$(for p in $(PKGS); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || echo $$p; done); \
+	command -v npm >/dev/null 2>&1 || missing="$$missing $(NODE_PKGS)"; \
 	if [ -n "$$missing" ]; then \
 	  echo "make: installing missing Debian packages:" $$missing; \
 	  $(SUDO) apt-get update -qq && \

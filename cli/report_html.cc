@@ -357,7 +357,8 @@ constexpr const char* kApp = R"tdjs(
     if (!names.length) return;
     const s = sub(parent, 'Orbits',
         'Rotor centre relative to the BB housing centre (<BB>.x, <BB>.y) inside the clearance ' +
-        'circle (model.json). Grey: before the drop; coloured: after.');
+        'circle (model.json). Grey: before the drop; coloured: after. The centre goes beyond the ' +
+        'circle by the contact deflection.');
     const g = grid(s);
     for (const bb of names) {
       const o = S.orbits[bb];
