@@ -44,10 +44,10 @@ bool ParseNumber(const std::string& cell, double* v) {
   return r.ec == std::errc() && r.ptr == e;
 }
 
-// Splits CSV text into records of fields (quotes, "" escapes, CRLF, blank lines skipped).
-// `lines` gets the 1-based line number where each record starts.
-std::vector<std::vector<std::string>> SplitCsv(const std::string& text, std::vector<int>* lines) {
-  std::vector<std::vector<std::string>> records;
+// Calls on_record(fields, line) for each record of CSV text (quotes, "" escapes, CRLF, blank
+// lines skipped); `line` is the 1-based line where the record starts. `fields` is reused.
+template <typename F>
+void ForEachCsvRecord(const std::string& text, F&& on_record) {
   std::vector<std::string> record;
   std::string field;
   bool quoted = false, any = false;
@@ -56,8 +56,7 @@ std::vector<std::vector<std::string>> SplitCsv(const std::string& text, std::vec
   auto end_record = [&] {
     if (any || !record.empty()) {
       record.push_back(Trim(field));
-      records.push_back(std::move(record));
-      lines->push_back(record_line);
+      on_record(record, record_line);
     }
     record.clear();
     field.clear();
@@ -93,7 +92,6 @@ std::vector<std::vector<std::string>> SplitCsv(const std::string& text, std::vec
     }
   }
   end_record();
-  return records;
 }
 
 nlohmann::ordered_json ReadJsonFile(const std::string& path) {
@@ -192,32 +190,48 @@ int Table::Find(const std::string& name) const {
 Table ReadCsv(const std::string& path) {
   Table t;
   t.path = path;
-  std::vector<int> lines;
-  const std::vector<std::vector<std::string>> rec = SplitCsv(ReadFile(path), &lines);
-  if (rec.empty())
+  const std::string text = ReadFile(path);
+  // Pass 1: header, row count, field counts, which columns are numeric (nothing stored, so a
+  // long timeseries.csv costs its numbers only, not a string per cell).
+  bool header = true;
+  std::vector<bool> numeric;
+  ForEachCsvRecord(text, [&](const std::vector<std::string>& rec, int line) {
+    if (header) {
+      t.names = rec;
+      numeric.assign(rec.size(), true);
+      header = false;
+      return;
+    }
+    if (rec.size() != t.names.size())
+      throw sim::InputError("report: " + path + ":" + std::to_string(line) + ": expected " +
+                            std::to_string(t.names.size()) + " fields (as in the header), found " +
+                            std::to_string(rec.size()));
+    double v;
+    for (size_t c = 0; c < rec.size(); ++c)
+      if (numeric[c] && !rec[c].empty() && !ParseNumber(rec[c], &v)) numeric[c] = false;
+    ++t.rows;
+  });
+  if (header)
     throw sim::InputError("report: " + path + ": expected a header line, found an empty file");
-  t.names = rec[0];
+  // Pass 2: numbers (NaN where empty or not a number) and the text of text columns.
   const size_t nc = t.names.size();
-  t.rows = rec.size() - 1;
   t.numbers.assign(nc, std::vector<double>(t.rows, kNaN));
   t.text.assign(nc, {});
-  std::vector<bool> numeric(nc, true);
-  for (size_t r = 1; r < rec.size(); ++r) {
-    if (rec[r].size() != nc)
-      throw sim::InputError("report: " + path + ":" + std::to_string(lines[r]) + ": expected " +
-                            std::to_string(nc) + " fields (as in the header), found " +
-                            std::to_string(rec[r].size()));
-    for (size_t c = 0; c < nc; ++c) {
-      const std::string& cell = rec[r][c];
-      if (cell.empty()) continue;
-      if (!ParseNumber(cell, &t.numbers[c][r - 1])) numeric[c] = false;
-    }
-  }
   for (size_t c = 0; c < nc; ++c)
-    if (!numeric[c]) {
-      t.text[c].reserve(t.rows);
-      for (size_t r = 1; r < rec.size(); ++r) t.text[c].push_back(rec[r][c]);
+    if (!numeric[c]) t.text[c].reserve(t.rows);
+  size_t r = 0;
+  header = true;
+  ForEachCsvRecord(text, [&](const std::vector<std::string>& rec, int) {
+    if (header) {
+      header = false;
+      return;
     }
+    for (size_t c = 0; c < nc; ++c) {
+      if (!rec[c].empty()) ParseNumber(rec[c], &t.numbers[c][r]);
+      if (!numeric[c]) t.text[c].push_back(rec[c]);
+    }
+    ++r;
+  });
   return t;
 }
 
