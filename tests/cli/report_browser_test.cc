@@ -55,7 +55,7 @@ std::string DumpDom(const std::string& chromium, const std::string& html) {
   const std::string profile = FreshDir("profile_" + std::to_string(getpid()) + "_" +
                                        fs::path(html).parent_path().filename().string());
   const std::string cmd =
-      "timeout 90 " + chromium +
+      "HOME=" + profile + " timeout 90 " + chromium +
       " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
       " --disable-background-networking --disable-component-update --disable-sync"
       " --user-data-dir=" +
