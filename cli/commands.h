@@ -9,10 +9,10 @@ namespace touchdown::cli {
 
 /// Options every problem-reading command shares.
 struct CommonOptions {
-  std::string problem;               ///< problem or study file
-  std::vector<std::string> sets;     ///< raw "PATH=VALUE" overrides
-  bool json = false;                 ///< machine-readable output where supported
-  bool quiet = false;                ///< no progress output
+  std::string problem;            ///< problem or study file
+  std::vector<std::string> sets;  ///< raw "PATH=VALUE" overrides
+  bool json = false;              ///< machine-readable output where supported
+  bool quiet = false;             ///< no progress output
 };
 
 /// Adds `--set` (repeatable) and the positional PROBLEM to a subcommand.

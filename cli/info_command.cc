@@ -19,14 +19,16 @@ void PrintText(const sim::Model& m) {
   std::printf("cg        %.6g m\n", m.rotor.cg);
   std::printf("components:\n");
   for (const sim::Attachment& a : m.attachments)
-    std::printf("  %-12s %-11s at %8.4f m  node %d\n", a.name.c_str(), a.kind.c_str(), a.at, a.node);
+    std::printf("  %-12s %-11s at %8.4f m  node %d\n", a.name.c_str(), a.kind.c_str(), a.at,
+                a.node);
 }
 
 }  // namespace
 
 void RegisterInfo(CLI::App& app) {
   auto* opts = new CommonOptions;  // lives as long as the process
-  CLI::App* cmd = app.add_subcommand("info", "model summary: nodes, DOFs, length, mass, inertias, components");
+  CLI::App* cmd =
+      app.add_subcommand("info", "model summary: nodes, DOFs, length, mass, inertias, components");
   AddCommonOptions(cmd, opts, "problem file (YAML)");
   cmd->add_flag("--json", opts->json, "print JSON");
   cmd->callback([opts] {

@@ -60,8 +60,10 @@ int RunModes(const ModesOptions& o) {
   if (speeds.empty()) speeds = {0.0, model->spec.speed_rpm};
   speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
   for (double s : speeds)
-    if (s < 0) throw sim::InputError("--speed-rpm: expected a speed >= 0, found " + std::to_string(s));
-  double max_rpm = o.max_rpm > 0 ? o.max_rpm : 1.25 * *std::max_element(speeds.begin(), speeds.end());
+    if (s < 0)
+      throw sim::InputError("--speed-rpm: expected a speed >= 0, found " + std::to_string(s));
+  double max_rpm =
+      o.max_rpm > 0 ? o.max_rpm : 1.25 * *std::max_element(speeds.begin(), speeds.end());
 
   nlohmann::json j;
   j["speeds_rpm"] = speeds;
@@ -74,7 +76,8 @@ int RunModes(const ModesOptions& o) {
     j["modes"].push_back(row);
   }
   const std::vector<sim::CriticalSpeed> crit =
-      max_rpm > 0 ? sim::CriticalSpeeds(*model, max_rpm, o.grid, mo) : std::vector<sim::CriticalSpeed>{};
+      max_rpm > 0 ? sim::CriticalSpeeds(*model, max_rpm, o.grid, mo)
+                  : std::vector<sim::CriticalSpeed>{};
   j["critical_speeds_rpm"] = nlohmann::json::array();
   j["critical_speeds"] = nlohmann::json::array();
   for (const sim::CriticalSpeed& c : crit) {
@@ -132,8 +135,10 @@ void RegisterModes(CLI::App& app) {
   cmd->add_option("--basis", o->basis, "undamped supported modes in the projection basis")
       ->capture_default_str();
   cmd->add_flag("--full", o->full, "solve on the full FE model (slow for large meshes)");
-  cmd->add_option("--max-rpm", o->max_rpm, "critical-speed search limit (default 1.25 x max speed)");
-  cmd->add_option("--grid", o->grid, "speeds scanned for the critical-speed search")->capture_default_str();
+  cmd->add_option("--max-rpm", o->max_rpm,
+                  "critical-speed search limit (default 1.25 x max speed)");
+  cmd->add_option("--grid", o->grid, "speeds scanned for the critical-speed search")
+      ->capture_default_str();
   cmd->add_flag("--json", o->common.json, "print JSON");
   cmd->add_option("-o,--output", o->output_dir,
                   "also write DIR/modes.json (the --json content plus a Campbell grid)");

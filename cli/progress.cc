@@ -7,7 +7,8 @@
 namespace touchdown::cli {
 
 ProgressLine::ProgressLine(std::string label, bool quiet)
-    : label_(std::move(label)), active_(!quiet && isatty(STDERR_FILENO)),
+    : label_(std::move(label)),
+      active_(!quiet && isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()) {}
 
 void ProgressLine::Update(double done, double total, const std::string& unit) {

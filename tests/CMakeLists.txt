@@ -31,3 +31,9 @@ endif()
 add_test(NAME package_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package_find_package PROPERTIES TIMEOUT 300)
+
+# Code style: the tree follows .clang-format (skipped where clang-format is not installed).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME clang_format_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+endif()

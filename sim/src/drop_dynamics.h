@@ -104,7 +104,7 @@ class DropDynamics {
   double axial_bias_ = 0;          // total axial AMB bias force, N
   // Per-run workspace (a DropDynamics belongs to one run; the Model is shared).
   mutable Eigen::VectorXd f_, work_;
-  int c_split_ = 0;           // > 0: C is diag(c_diag_) on the first c_split_ coordinates
+  int c_split_ = 0;  // > 0: C is diag(c_diag_) on the first c_split_ coordinates
   Eigen::VectorXd c_diag_;
   mutable std::vector<double> pad_force_;  // per-pad force of one ABB, N
   double omega0_ = 0;                      // spin speed before the drop, rad/s

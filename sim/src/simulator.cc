@@ -41,7 +41,8 @@ class WeightedErrorChecker {
   using value_type = double;
   using algebra_type = odeint::range_algebra;
   using operations_type = odeint::default_operations;
-  WeightedErrorChecker(std::vector<double> atol, double rtol) : atol_(std::move(atol)), rtol_(rtol) {}
+  WeightedErrorChecker(std::vector<double> atol, double rtol)
+      : atol_(std::move(atol)), rtol_(rtol) {}
   template <class S, class D, class E, class T>
   double error(const S& x, const D& dxdt, E& err, T dt) const {
     double m = 0;
@@ -170,8 +171,9 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
       dyn.Rhs(xv.data(), dxdt.data(), tv, failed_phase);
     };
     using Dopri = odeint::runge_kutta_dopri5<State>;
-    using Controlled = odeint::controlled_runge_kutta<Dopri, WeightedErrorChecker,
-                                                      odeint::default_step_adjuster<double, double>>;
+    using Controlled =
+        odeint::controlled_runge_kutta<Dopri, WeightedErrorChecker,
+                                       odeint::default_step_adjuster<double, double>>;
     odeint::dense_output_runge_kutta<Controlled> stepper(
         Controlled(WeightedErrorChecker(atol, sim.rtol),
                    odeint::default_step_adjuster<double, double>(max_step), Dopri()));
