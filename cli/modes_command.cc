@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "common.h"
+#include "progress.h"
 #include "touchdown/sim/modal_analysis.h"
 
 namespace touchdown::cli {
@@ -33,15 +34,16 @@ nlohmann::json ModeJson(const sim::Mode& m) {
 
 // Campbell grid for DIR/modes.json: `points` equally spaced speeds over 0..max_rpm (rpm), the
 // modes at each (as in "modes"), and the problem's operating speed (rpm).
-nlohmann::json CampbellJson(const sim::Model& model, double max_rpm, int points,
-                            const sim::ModalOptions& mo) {
+nlohmann::json CampbellJson(const sim::Model& model, const sim::ModalAnalyzer& analyzer,
+                            double max_rpm, int points, ProgressLine* progress) {
   nlohmann::json c;
   c["speeds_rpm"] = nlohmann::json::array();
   c["modes"] = nlohmann::json::array();
   for (int i = 0; i < points; ++i) {
     const double s = points > 1 ? max_rpm * i / (points - 1) : 0.0;
     nlohmann::json row = nlohmann::json::array();
-    for (const sim::Mode& m : sim::ComputeModes(model, s, mo)) row.push_back(ModeJson(m));
+    for (const sim::Mode& m : analyzer.At(s)) row.push_back(ModeJson(m));
+    if (progress) progress->Update(i + 1, points, "Campbell speeds");
     c["speeds_rpm"].push_back(s);
     c["modes"].push_back(row);
   }
@@ -56,6 +58,7 @@ int RunModes(const ModesOptions& o) {
   mo.basis_modes = o.full ? 0 : o.basis;
   std::string why;
   if (!mo.IsValid(&why)) throw sim::InputError("modes: " + why);
+  const sim::ModalAnalyzer analyzer(*model, mo);  // speed-independent part, computed once
   std::vector<double> speeds = o.speeds_rpm;
   if (speeds.empty()) speeds = {0.0, model->spec.speed_rpm};
   speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
@@ -70,7 +73,7 @@ int RunModes(const ModesOptions& o) {
   j["modes"] = nlohmann::json::array();
   std::vector<std::vector<sim::Mode>> table;
   for (double s : speeds) {
-    table.push_back(sim::ComputeModes(*model, s, mo));
+    table.push_back(analyzer.At(s));
     nlohmann::json row = nlohmann::json::array();
     for (const sim::Mode& m : table.back()) row.push_back(ModeJson(m));
     j["modes"].push_back(row);
@@ -90,7 +93,9 @@ int RunModes(const ModesOptions& o) {
       throw sim::InputError("--campbell-points: expected at least 2, found " +
                             std::to_string(o.campbell_points));
     nlohmann::json file = j;
-    file["campbell"] = CampbellJson(*model, max_rpm, o.campbell_points, mo);
+    ProgressLine progress("modes", o.common.quiet);
+    file["campbell"] = CampbellJson(*model, analyzer, max_rpm, o.campbell_points, &progress);
+    progress.Done();
     WriteJsonFile(o.output_dir, "modes.json", file);
   }
   if (o.common.json) {
@@ -140,6 +145,7 @@ void RegisterModes(CLI::App& app) {
   cmd->add_option("--grid", o->grid, "speeds scanned for the critical-speed search")
       ->capture_default_str();
   cmd->add_flag("--json", o->common.json, "print JSON");
+  cmd->add_flag("-q,--quiet", o->common.quiet, "no progress line");
   cmd->add_option("-o,--output", o->output_dir,
                   "also write DIR/modes.json (the --json content plus a Campbell grid)");
   cmd->add_option("--campbell-points", o->campbell_points,
