@@ -540,9 +540,9 @@ DropSpec ReadDrop(const YamlMap& root, const std::vector<std::string>& amb_names
 
 SimulationSpec ReadSimulation(const YamlMap& root) {
   SimulationSpec sim;
-  auto m = OptionalStrictMap(
-      root, "simulation",
-      {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step", "max_steps"});
+  auto m = OptionalStrictMap(root, "simulation",
+                             {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step",
+                              "max_steps", "max_penetration"});
   if (!m) return sim;
   sim.duration = m->Number("duration", sim.duration, Bounds::Positive());           // s
   sim.sample_rate = m->Number("sample_rate", sim.sample_rate, Bounds::Positive());  // Hz
@@ -551,6 +551,8 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   sim.max_step = m->Number("max_step", sim.max_step, Bounds::NonNegative());  // s, 0 = 1/fs
   sim.min_step = m->Number("min_step", sim.min_step, Bounds::Positive());     // s
   sim.max_steps = m->Integer("max_steps", sim.max_steps, 1, std::numeric_limits<long>::max());
+  sim.max_penetration =
+      m->Number("max_penetration", sim.max_penetration, Bounds::NonNegative());  // x clearance
   return sim;
 }
 

@@ -25,7 +25,8 @@ struct BearingMetrics {
   VvalAccumulator vval;
   WhirlEstimator whirl;
   PeakTracker force;
-  bool scored = false;  // listed in metrics.bearings
+  bool scored = false;   // listed in metrics.bearings
+  double clearance = 0;  // m
 };
 
 struct AbbMetrics {
@@ -122,6 +123,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
                      WhirlEstimator(),
                      PeakTracker(),
                      list.empty() || std::find(list.begin(), list.end(), b.name) != list.end()};
+    m.clearance = b.clearance;
     bms.push_back(std::move(m));
   }
   std::vector<AbbMetrics> ams;
@@ -142,6 +144,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
   double next_progress = options.progress_interval;
   bool failed_phase = false, stopped = false;
   std::string failure;
+  std::string invalid;  // set by process_sample when the contact model leaves its validity
   double t = 0;
 
   auto process_sample = [&](double ts, const State& xv) {
@@ -152,6 +155,15 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
     const double speed = values[ispeed];
     if (omega_drop < 0) omega_drop = speed;
     for (BearingMetrics& m : bms) {
+      const double penetration = std::hypot(values[m.ix], values[m.iy]) - m.clearance;
+      if (sim.max_penetration > 0 && penetration > sim.max_penetration * m.clearance &&
+          invalid.empty())
+        invalid = "contact penetration at " + m.name + " reached " +
+                  std::to_string(penetration * 1e6) +
+                  " um (> simulation.max_penetration = " + std::to_string(sim.max_penetration) +
+                  " x clearance) at t = " + std::to_string(ts) +
+                  " s: the penalty contact is outside its range of validity (raise the contact "
+                  "stiffness, or the rotor has left the bearing)";
       m.vval.Add(ts, values[m.ix], values[m.iy]);
       m.whirl.Add(ts, values[m.ix], values[m.iy], values[m.iforce] > 0);
       m.force.Add(ts, values[m.iforce]);
@@ -214,6 +226,10 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
         stepper.calc_state(ts, xs);
         process_sample(sample_time(sample), xs);
         ++sample;
+      }
+      if (!invalid.empty()) {
+        failure = invalid;
+        break;
       }
       if ((summary.steps & 255) == 0 && options.progress && wall() >= next_progress) {
         options.progress(stepper.current_time(), t_end);

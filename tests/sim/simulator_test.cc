@@ -69,6 +69,23 @@ TEST(Simulator, FreeFallTimeToContact) {
   }
 }
 
+TEST(Simulator, PenetrationBeyondClearanceFailsTheRun) {
+  // A contact 1e4 times too soft lets the journal sink deeper than the clearance: the penalty
+  // model is then meaningless, and the run must say so instead of reporting numbers.
+  const SimulationSummary s = RunDrop(
+      kShortRotor, {"backup_bearings.BB1.contact.stiffness=1e4",
+                    "backup_bearings.BB2.contact.stiffness=1e4", "simulation.duration=0.2"});
+  EXPECT_EQ(s.status, SimulationStatus::kFailed);
+  EXPECT_THAT(s.message, ::testing::HasSubstr("simulation.max_penetration"));
+  EXPECT_THAT(s.message, ::testing::HasSubstr("BB1"));
+  // The check can be switched off.
+  const SimulationSummary off =
+      RunDrop(kShortRotor, {"backup_bearings.BB1.contact.stiffness=1e4",
+                            "backup_bearings.BB2.contact.stiffness=1e4", "simulation.duration=0.05",
+                            "simulation.max_penetration=0"});
+  EXPECT_TRUE(off.IsSuccess()) << off.message;
+}
+
 TEST(Simulator, EnergyBalanceCloses) {
   // Drop while spinning at 3000 rpm with friction, contact damping and material damping: the
   // change of mechanical energy equals input work minus dissipation. The accounts are

@@ -181,6 +181,9 @@ struct SimulationSpec {
   double max_step = 0;         ///< s, 0 = 1/sample_rate
   double min_step = 1e-14;     ///< s, a step below this fails the run
   long max_steps = 200000000;  ///< safety bound on accepted steps
+  /// Validity bound of the penalty contact: a radial BB penetration above this multiple of its
+  /// clearance fails the run (0 = no check), -.
+  double max_penetration = 1.0;
 };
 
 struct MetricsSpec {
