@@ -31,13 +31,28 @@ AbbLoads EvaluateAbb(const AxialBackupBearingSpec& s, const AbbKinematics& k, do
       out.axial_force -= side * fn;
       // Eq. (5): M_ABB = F_N R about the axis perpendicular to the tilt, restoring.
       out.lateral.tail<2>() -= fn * R * th / reg;
-      // Eqs. (3)-(4): braking torque; the friction also acts laterally at the contact point,
-      // along the spin's tangent there (for side +z the point is at R (-thy, thx) / phi).
-      const double mu = s.friction * std::tanh(omega * R / s.friction_velocity);
-      out.spin_torque -= mu * fn * R;
-      const Eigen::Vector2d f_lat = side * mu * fn * th / reg;
-      out.lateral.head<2>() += f_lat;
-      out.friction_power += mu * fn * R * omega - f_lat.dot(k.lateral_rate);
+      // Eqs. (3)-(4) with the friction located where the contact is: a tilted ring touches at
+      // one point r_P (radius R, for side +z at direction (-thy, thx) / phi), an untilted one all
+      // round. Weight w = phi / hypot(phi, phi_0) of the point part: friction against the full
+      // slip u' + Omega z x r_P there (lateral force and its moment about the axis); the rest
+      // (1 - w) is a uniform ring: braking torque only. For pure spin the torque is exactly
+      // -mu F_N R (eq. (4)); every part dissipates.
+      const double w = phi / reg;
+      Eigen::Vector2d dir = Eigen::Vector2d::Zero();  // unit vector to the contact point
+      if (phi > 0) dir = side * Eigen::Vector2d(-th(1), th(0)) / phi;
+      const Eigen::Vector2d rp = R * dir;
+      const Eigen::Vector2d v = k.lateral_rate + omega * Eigen::Vector2d(-rp(1), rp(0));
+      const double vn = v.norm();
+      if (w > 0 && vn > 0) {
+        const Eigen::Vector2d ff =
+            -s.friction * fn * w * std::tanh(vn / s.friction_velocity) * v / vn;
+        out.lateral.head<2>() += ff;
+        out.spin_torque += rp(0) * ff(1) - rp(1) * ff(0);
+        out.friction_power -= ff.dot(v);
+      }
+      const double mu_u = s.friction * (1 - w) * std::tanh(omega * R / s.friction_velocity);
+      out.spin_torque -= mu_u * fn * R;
+      out.friction_power += mu_u * fn * R * omega;
       out.damping_power += (fn - s.stiffness * p) * pd;
       out.elastic_energy += 0.5 * s.stiffness * p * p;
       out.normal_force += fn;

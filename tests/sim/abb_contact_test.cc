@@ -94,6 +94,35 @@ TEST(AbbContact, BrakingTorqueAndFriction) {
   EXPECT_LT(l.lateral.norm(), 1e-9 * fn);
 }
 
+TEST(AbbContact, RingFrictionDissipatesForAnyMotion) {
+  // Friction power >= 0 for tilted and untilted rings under lateral sliding in every direction,
+  // both spin senses and both faces; and eq. (4) holds exactly for pure spin when tilted.
+  AxialBackupBearingSpec s = Ring();
+  s.side = AxialBackupBearingSpec::Side::kBoth;
+  for (double tilt : {0.0, 1e-8, 1e-4}) {
+    for (double z : {0.31e-3, -0.31e-3}) {
+      for (double spin : {600.0, -50.0, 0.0}) {
+        for (int a = 0; a < 12; ++a) {
+          AbbKinematics k;
+          k.z = z;
+          k.tilt = {tilt * std::cos(0.3), tilt * std::sin(0.3)};
+          k.spin = spin;
+          k.lateral_rate = 5.0 * Eigen::Vector2d(std::cos(a * 0.5236), std::sin(a * 0.5236));
+          const AbbLoads l = EvaluateAbb(s, k);
+          ASSERT_GT(l.normal_force, 0.0);
+          EXPECT_GE(l.friction_power, -1e-9 * l.normal_force) << tilt << " " << z << " " << spin;
+        }
+      }
+    }
+  }
+  AbbKinematics k;
+  k.z = 0.31e-3;
+  k.tilt = {0, 1e-4};
+  k.spin = 600;
+  const AbbLoads l = EvaluateAbb(s, k);
+  EXPECT_TRUE(testing::IsNear(l.spin_torque, -0.1 * l.normal_force * 0.12, 1e-9));
+}
+
 TEST(AbbContact, TwoSidedCentres) {
   AxialBackupBearingSpec s = Ring();
   s.side = AxialBackupBearingSpec::Side::kBoth;
