@@ -18,20 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out;
-};
-
-Result Shell(const std::string& cmd) {
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 65536> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  r.status = WEXITSTATUS(pclose(p));
-  return r;
-}
+using Result = touchdown::testing::ShellResult;
+Result Shell(const std::string& cmd) { return touchdown::testing::RunShell(cmd); }
 
 std::string Bin() { return TOUCHDOWN_BIN; }
 

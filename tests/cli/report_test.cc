@@ -19,6 +19,10 @@
 
 namespace {
 
+touchdown::testing::ShellResult RunCli(const std::string& args) {
+  return touchdown::testing::RunTouchdown(TOUCHDOWN_BIN, args);
+}
+
 namespace fs = std::filesystem;
 using touchdown::cli::report::CollectReportData;
 using touchdown::cli::report::DecimationIndices;
@@ -37,27 +41,6 @@ std::string FreshDir(const std::string& name) {
 void WriteText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-struct Result {
-  int status = -1;
-  std::string out;  // stdout + stderr
-};
-
-Result RunCli(const std::string& args) {
-  const std::string cmd = std::string(TOUCHDOWN_BIN) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  r.status = WEXITSTATUS(pclose(p));
-  return r;
 }
 
 // A noisy oscillation with isolated spikes (up and down) at known places.
@@ -296,10 +279,10 @@ TEST(ReportData, DetectsStudyOutputsByTheirFiles) {
 TEST(ReportCommand, WritesSelfContainedHtmlForStudyOutputs) {
   const std::string dir = FreshDir("cmd_sweep");
   WriteSweepDir(dir);
-  const Result r = RunCli("report " + dir);
+  const auto r = RunCli("report " + dir);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, ::testing::HasSubstr(dir + "/report.html"));
-  const std::string html = ReadText(dir + "/report.html");
+  const std::string html = touchdown::testing::ReadTextFile(dir + "/report.html");
   EXPECT_THAT(html, ::testing::HasSubstr("id=\"td-data\""));
   EXPECT_THAT(html, ::testing::HasSubstr("plotly.js v2"));  // inlined, not linked
   EXPECT_EQ(html.find("<script src"), std::string::npos);   // nothing loaded from elsewhere
@@ -309,7 +292,7 @@ TEST(ReportCommand, WritesSelfContainedHtmlForStudyOutputs) {
 
 TEST(ReportCommand, DirectoryWithoutOutputsIsExitTwo) {
   const std::string dir = FreshDir("cmd_empty");
-  const Result r = RunCli("report " + dir);
+  const auto r = RunCli("report " + dir);
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_THAT(r.out, ::testing::HasSubstr("summary.json"));
   EXPECT_THAT(r.out, ::testing::HasSubstr("sweep.csv"));
@@ -320,7 +303,7 @@ TEST(ReportCommand, DirectoryWithoutOutputsIsExitTwo) {
 TEST(ReportCommand, MalformedJsonIsExitTwoNamingTheFile) {
   const std::string dir = FreshDir("cmd_badjson");
   WriteText(dir + "/summary.json", "{\"status\": ");
-  const Result r = RunCli("report " + dir);
+  const auto r = RunCli("report " + dir);
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_THAT(r.out, ::testing::HasSubstr("summary.json"));
 }

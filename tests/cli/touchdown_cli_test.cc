@@ -9,21 +9,8 @@
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;  // stdout + stderr
-};
-
-Result RunCli(const std::string& args) {
-  const std::string cmd = std::string(TOUCHDOWN_BIN) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int raw = pclose(p);
-  r.status = WEXITSTATUS(raw);
-  return r;
+touchdown::testing::ShellResult RunCli(const std::string& args) {
+  return touchdown::testing::RunTouchdown(TOUCHDOWN_BIN, args);
 }
 
 std::string Problem(const std::string& name) {
@@ -31,7 +18,7 @@ std::string Problem(const std::string& name) {
 }
 
 TEST(TouchdownCli, InfoJsonHasSpecKeys) {
-  const Result r = RunCli("info " + Problem("turbo_2400kg.yaml") + " --json");
+  const auto r = RunCli("info " + Problem("turbo_2400kg.yaml") + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* k :
@@ -43,7 +30,7 @@ TEST(TouchdownCli, InfoJsonHasSpecKeys) {
 }
 
 TEST(TouchdownCli, ModesJsonAscendingWithCriticalSpeeds) {
-  const Result r = RunCli("modes " + Problem("two_disk.yaml") + " --speed-rpm 0 4000 --json");
+  const auto r = RunCli("modes " + Problem("two_disk.yaml") + " --speed-rpm 0 4000 --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["modes"].size(), 2u);
@@ -56,22 +43,22 @@ TEST(TouchdownCli, ModesJsonAscendingWithCriticalSpeeds) {
 }
 
 TEST(TouchdownCli, BadOverrideIsExitTwoWithKeyPath) {
-  const Result r =
+  const auto r =
       RunCli("info " + Problem("turbo_2400kg.yaml") + " --set backup_bearings.BB1.clearence=1e-3");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_THAT(r.out, ::testing::HasSubstr("clearance"));  // did you mean
 }
 
 TEST(TouchdownCli, MissingFileIsExitTwo) {
-  const Result r = RunCli("info /nonexistent/problem.yaml");
+  const auto r = RunCli("info /nonexistent/problem.yaml");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_THAT(r.out, ::testing::HasSubstr("/nonexistent/problem.yaml"));
 }
 
 TEST(TouchdownCli, SimulateWritesOutputs) {
   const std::string dir = ::testing::TempDir() + "/td_cli_sim";
-  const Result r = RunCli("simulate " + Problem("turbo_2400kg.yaml") + " -o " + dir +
-                          " --set simulation.duration=0.08 --quiet");
+  const auto r = RunCli("simulate " + Problem("turbo_2400kg.yaml") + " -o " + dir +
+                        " --set simulation.duration=0.08 --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   FILE* f = fopen((dir + "/summary.json").c_str(), "r");
   ASSERT_NE(f, nullptr);

@@ -1,6 +1,11 @@
 #include "util/test_util.h"
 
+#include <sys/wait.h>
 #include <algorithm>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #ifndef TOUCHDOWN_SOURCE_DIR
@@ -30,6 +35,27 @@ namespace touchdown::testing {
       if (!r) return r << " at (" << i << "," << j << ")";
     }
   return ::testing::AssertionSuccess();
+}
+
+ShellResult RunShell(const std::string& command) {
+  ShellResult r;
+  FILE* p = popen(command.c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 65536> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+ShellResult RunTouchdown(const std::string& binary, const std::string& args) {
+  return RunShell(binary + " " + args + " 2>&1");
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 std::string SourcePath(const std::string& relative) {

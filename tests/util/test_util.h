@@ -24,6 +24,21 @@ inline double RelErr(double actual, double reference) {
   return std::abs(actual - reference) / std::abs(reference);
 }
 
+/// Exit status and combined output of a shell command.
+struct ShellResult {
+  int status = -1;
+  std::string out;  ///< stdout (and stderr if the command redirects it)
+};
+
+/// Runs `command` through /bin/sh and captures its stdout.
+ShellResult RunShell(const std::string& command);
+
+/// Runs the `touchdown` executable given by `binary` with `args`, stderr merged into stdout.
+ShellResult RunTouchdown(const std::string& binary, const std::string& args);
+
+/// Whole file as a string ("" if it cannot be read).
+std::string ReadTextFile(const std::string& path);
+
 /// Absolute path of a file in the source tree (e.g. "problems/two_disk.yaml").
 std::string SourcePath(const std::string& relative);
 
