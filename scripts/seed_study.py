@@ -20,8 +20,11 @@ largest tilt; `extra.json`) and then deletes it (3 MB per run) unless --keep-tim
 Two CSV files are written to --csv-dir (default docs/study-seed):
   <study>[-<variant>].csv       one row per run: variable, scenario, then the metrics;
   <study>[-<variant>]_mean.csv  one row per grid point: statistics over the scenarios
-                                (mean, min, max, sample std, and every scenario's value).
---table prints the per-point curve as a markdown table with a sparkline.
+                                (mean, median, min, max, sample std, every scenario's value,
+                                and the mean without runaway runs, see --runaway-force).
+--history also writes <study>[-<variant>]_history.csv (speed and Vval per 0.1 s window; needs
+the timeseries, so run with --keep-timeseries or --reextract). --table prints the per-point
+curve as a markdown table with sparklines. docs/study-seed.md shows what came out of it.
 """
 
 import argparse
@@ -290,8 +293,9 @@ def lookup(d, dotted):
     return cur
 
 
-def timeseries_extra(run_dir, drop_time):
-    """ABB contact fraction, mean force and largest tilt after the drop (from timeseries.csv)."""
+def timeseries_extra(run_dir, drop_time, every=0.05):
+    """ABB contact fraction, mean force and largest tilt after the drop, and the spin speed every
+    `every` seconds (from timeseries.csv; None if the file is gone)."""
     path = os.path.join(run_dir, "timeseries.csv")
     if not os.path.exists(path):
         return None
@@ -299,13 +303,17 @@ def timeseries_extra(run_dir, drop_time):
         rd = csv.reader(fh)
         head = next(rd)
         col = {h: i for i, h in enumerate(head)}
-        if "ABB.force" not in col:
-            return {}
-        it, iF, iT = col["time"], col["ABB.force"], col.get("ABB.tilt")
+        it, iF, iT = col["time"], col.get("ABB.force"), col.get("ABB.tilt")
+        iW = col.get("rotor.speed")
         n = contact = 0
         fsum = tmax = 0.0
+        speed, next_t = [], 0.0
         for row in rd:
-            if float(row[it]) < drop_time - 1e-12:
+            t = float(row[it])
+            if iW is not None and t >= next_t - 1e-9:
+                speed.append([round(t, 6), float(row[iW])])
+                next_t += every
+            if t < drop_time - 1e-12 or iF is None:
                 continue
             f = float(row[iF])
             n += 1
@@ -313,9 +321,10 @@ def timeseries_extra(run_dir, drop_time):
             fsum += f
             if iT is not None:
                 tmax = max(tmax, abs(float(row[iT])))
-    if n == 0:
-        return {}
-    return {"ABB": {"contact_fraction": contact / n, "mean_force": fsum / n, "tilt_max": tmax}}
+    out = {"speed_history": speed}
+    if n:
+        out["ABB"] = {"contact_fraction": contact / n, "mean_force": fsum / n, "tilt_max": tmax}
+    return out
 
 
 def vval_max_time(summary):
@@ -396,6 +405,54 @@ class Runner:
                   f" 1/s, {dt:.1f} s; elapsed {el:.0f} s, ETA {eta:.0f} s", flush=True)
         return "ran"
 
+    def reextract(self):
+        """Recompute extra.json of every run whose timeseries.csv is still there."""
+        for v in self.study.values:
+            for sc in self.study.scenarios:
+                d = os.path.join(self.root, self.point_name(v, sc))
+                if not os.path.exists(os.path.join(d, "timeseries.csv")):
+                    continue
+                with open(os.path.join(d, "summary.json")) as fh:
+                    summary = json.load(fh)
+                extra = timeseries_extra(d, summary.get("drop_time", 0.0)) or {}
+                extra["vval_max_time"] = vval_max_time(summary)
+                with open(os.path.join(d, "extra.json"), "w") as fh:
+                    json.dump(extra, fh, indent=1)
+                print(f"  re-extracted {d}")
+
+    def write_history(self):
+        """<tag>_history.csv: per run and Vval window, the spin speed at the window start and the
+        window's Vval at each BB (plot data for run-downs)."""
+        path = os.path.join(self.args.csv_dir, f"{self.tag}_history.csv")
+        n = 0
+        with open(path, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow([self.study.variable, "scenario", "t_start", "t_end", "speed_rpm",
+                        "vval.BB1", "vval.BB2"])
+            for v in self.study.values:
+                for sc in self.study.scenarios:
+                    d = os.path.join(self.root, self.point_name(v, sc))
+                    if not os.path.exists(os.path.join(d, "summary.json")):
+                        continue
+                    with open(os.path.join(d, "summary.json")) as f2:
+                        summary = json.load(f2)
+                    extra = {}
+                    if os.path.exists(os.path.join(d, "extra.json")):
+                        with open(os.path.join(d, "extra.json")) as f2:
+                            extra = json.load(f2)
+                    hist = extra.get("speed_history") or []
+                    wins = summary.get("vval_windows") or {}
+                    bb1, bb2 = wins.get("BB1") or [], wins.get("BB2") or []
+                    for k, win in enumerate(bb1):
+                        t0 = win["t_start"]
+                        sp = [o for t, o in hist if abs(t - t0) < 1e-6]
+                        w.writerow([cell(v), sc, cell(t0), cell(win["t_end"]),
+                                    cell(sp[0] * 60 / (2 * math.pi)) if sp else "",
+                                    cell(win["vval"]),
+                                    cell(bb2[k]["vval"]) if k < len(bb2) else ""])
+                        n += 1
+        print(f"{self.tag}: {n} windows -> {path}")
+
     def run(self):
         todo = [(v, s) for v in self.values() for s in self.scenario_names()]
         pending = [(v, s) for v, s in todo if not os.path.exists(
@@ -456,8 +513,13 @@ class Runner:
                 row = {self.study.variable: v, "scenario": s}
                 for m in METRICS:
                     row[m] = lookup(summary, m)
-                vm = row["vval_max"]
-                row["runaway"] = int(isinstance(vm, (int, float)) and vm >= self.args.runaway_vval)
+                peaks = [row[k] for k in ("peak_force.BB1", "peak_force.BB2")
+                         if isinstance(row[k], (int, float))]
+                # Newer simulators stop such a run themselves (simulation.max_penetration).
+                stopped = (row["status"] == "failed" and
+                           "max_penetration" in str(summary.get("message", "")))
+                row["runaway"] = int(stopped or (bool(peaks) and
+                                                 max(peaks) >= self.args.runaway_force))
                 rows.append(row)
         return rows
 
@@ -524,7 +586,8 @@ class Runner:
                      num(p.get("extra.ABB.contact_fraction.mean"), 3),
                      num(p.get("speed_final.mean"), 2)]
             print("| " + " | ".join(vals) + " |")
-        print(f"\n(table of {m}, 1/s; runaway = runs with {m} >= {self.args.runaway_vval:g})")
+        print(f"\n(table of {m}, 1/s; runaway = runs with a BB peak force >= "
+              f"{self.args.runaway_force:g} N)")
         for label in ("mean", "median", "mean_no_runaway"):
             ys = [p.get(f"{m}.{label}") for p in points]
             good = [y for y in ys if y is not None]
@@ -582,11 +645,17 @@ def main():
     ap.add_argument("--scenarios", default="", help="comma-separated subset of the scenarios")
     ap.add_argument("--keep-timeseries", action="store_true")
     ap.add_argument("--collect-only", action="store_true", help="only write the CSV files")
+    ap.add_argument("--reextract", action="store_true",
+                    help="recompute extra.json from the timeseries.csv files that were kept")
+    ap.add_argument("--history", action="store_true",
+                    help="also write <study>[-<variant>]_history.csv (speed and Vval per window)")
     ap.add_argument("--dry-run", action="store_true", help="list the runs, run nothing")
     ap.add_argument("--table", action="store_true", help="print the per-point markdown table")
-    ap.add_argument("--runaway-vval", type=float, default=2000.0,
-                    help="a run with vval_max at or above this (1/s) counts as a runaway whip "
-                         "(column `runaway`; the per-point table also gives the mean without them)")
+    ap.add_argument("--runaway-force", type=float, default=5e5,
+                    help="a run whose BB1 or BB2 peak force reaches this (N), or that the simulator "
+                         "stopped for exceeding simulation.max_penetration, counts as a runaway "
+                         "whip (column `runaway`; the per-point table also gives the mean without "
+                         "them). Default 0.5 MN: 1 mm BB penetration at 5e8 N/m, four clearances")
     args = ap.parse_args()
     if args.jobs < 1 or args.jobs > 2:
         ap.error("--jobs must be 1 or 2 (the machine has 2 cores)")
@@ -597,10 +666,14 @@ def main():
     try:
         for path in args.study:
             r = Runner(args, Study(path))
+            if args.reextract:
+                r.reextract()
             if not args.collect_only:
                 r.run()
             if not args.dry_run:
                 pts = r.write_csv(r.collect())
+                if args.history:
+                    r.write_history()
                 if args.table and pts:
                     r.table(pts)
     except StudyError as e:
