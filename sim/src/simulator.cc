@@ -238,6 +238,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
     }
     if (!failure.empty()) {
       t = stepper.current_time();
+      x = stepper.current_state();  // speed_final and energies at the failure, not the drop
       break;
     }
     const double t_stop = std::min(stepper.current_time(), seg_end);
