@@ -19,6 +19,7 @@ namespace {
 constexpr long kMaxElementsPerSection = 100000;
 constexpr long kMaxModes = 100000;
 constexpr long kMaxPads = 1000;
+constexpr long kMaxRingPoints = 1000;        // Gauss-Legendre points of a distributed ring
 constexpr double kPositionTolerance = 1e-9;  ///< relative to rotor length, for `at` at the ends
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
@@ -415,8 +416,9 @@ BackupBearingSpec ReadBackupBearing(const YamlMap::Entry& entry, double length) 
 }
 
 AxialBackupBearingSpec ReadAxialBackupBearing(const YamlMap::Entry& entry, double length) {
-  const YamlMap m = StrictMap(entry.value, {"at", "side", "radius", "airgap", "stiffness",
-                                            "damping", "friction", "friction_velocity", "pads"});
+  const YamlMap m =
+      StrictMap(entry.value, {"at", "side", "radius", "airgap", "stiffness", "damping", "friction",
+                              "friction_velocity", "pads", "ring_model", "ring_points"});
   AxialBackupBearingSpec b;
   b.name = entry.key;
   b.where = entry.key_where;
@@ -435,6 +437,21 @@ AxialBackupBearingSpec ReadAxialBackupBearing(const YamlMap::Entry& entry, doubl
     b.pads = static_cast<int>(pads->AsInteger(0, kMaxPads));
     if (b.pads == 1 || b.pads == 2)
       pads->Fail("0 (a continuous ring) or a number of pads >= 3", FormatNumber(b.pads));
+  }
+  // Ring law (pads: 0 only): the seed's edge-point model or its distributed continuous limit.
+  for (const char* key : {"ring_model", "ring_points"}) {
+    if (auto v = m.Find(key); v && b.pads > 0)
+      v->Fail(std::string("pads: 0 for '") + key + "' (it applies to the continuous ring only)",
+              "pads: " + FormatNumber(b.pads));
+  }
+  b.ring_model = m.Choice("ring_model", {"seed", "distributed"}, "seed") == "distributed"
+                     ? AxialBackupBearingSpec::RingModel::kDistributed
+                     : AxialBackupBearingSpec::RingModel::kSeed;
+  if (auto v = m.Find("ring_points")) {
+    if (b.ring_model != AxialBackupBearingSpec::RingModel::kDistributed)
+      v->Fail("ring_model: distributed for 'ring_points' (the seed ring has no quadrature)",
+              "ring_model: seed");
+    b.ring_points = static_cast<int>(v->AsInteger(2, kMaxRingPoints));
   }
   return b;
 }
@@ -542,7 +559,7 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   SimulationSpec sim;
   auto m = OptionalStrictMap(root, "simulation",
                              {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step",
-                              "max_steps", "max_penetration"});
+                              "max_steps", "max_penetration", "max_abb_tilt"});
   if (!m) return sim;
   sim.duration = m->Number("duration", sim.duration, Bounds::Positive());           // s
   sim.sample_rate = m->Number("sample_rate", sim.sample_rate, Bounds::Positive());  // Hz
@@ -553,6 +570,8 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   sim.max_steps = m->Integer("max_steps", sim.max_steps, 1, std::numeric_limits<long>::max());
   sim.max_penetration =
       m->Number("max_penetration", sim.max_penetration, Bounds::NonNegative());  // x clearance
+  sim.max_abb_tilt =
+      m->Number("max_abb_tilt", sim.max_abb_tilt, Bounds::NonNegative());  // R phi, x airgap
   return sim;
 }
 

@@ -33,6 +33,8 @@ struct AbbMetrics {
   std::string name;
   int iforce = -1;
   PeakTracker force;
+  int itilt = -1;
+  double radius = 0, airgap = 0;  ///< for the tilt validity check
 };
 
 /// Error control with one absolute tolerance per state component (odeint's default checker has
@@ -128,7 +130,8 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
   }
   std::vector<AbbMetrics> ams;
   for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings)
-    ams.push_back({b.name, ChannelIndex(channels, b.name + ".force"), PeakTracker()});
+    ams.push_back({b.name, ChannelIndex(channels, b.name + ".force"), PeakTracker(),
+                   ChannelIndex(channels, b.name + ".tilt"), b.radius, b.airgap});
   const int ispeed = ChannelIndex(channels, "rotor.speed");
 
   // Integration in two segments: before the drop, and after it (the drop is a discontinuity).
@@ -168,7 +171,18 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
       m.whirl.Add(ts, values[m.ix], values[m.iy], values[m.iforce] > 0);
       m.force.Add(ts, values[m.iforce]);
     }
-    for (AbbMetrics& m : ams) m.force.Add(ts, values[m.iforce]);
+    for (AbbMetrics& m : ams) {
+      // The ABB laws assume small tilt: the collar edge may move axially by R phi, but not by
+      // more than the airgap (beyond it the collar would sweep through the bearing face).
+      const double edge = m.radius * values[m.itilt];
+      if (sim.max_abb_tilt > 0 && edge > sim.max_abb_tilt * m.airgap && invalid.empty())
+        invalid = "collar tilt at " + m.name + " reached " + std::to_string(values[m.itilt]) +
+                  " rad: R_ABB * tilt = " + std::to_string(edge * 1e6) +
+                  " um (> simulation.max_abb_tilt = " + std::to_string(sim.max_abb_tilt) +
+                  " x airgap) at t = " + std::to_string(ts) +
+                  " s: the small-tilt ABB model is outside its range of validity";
+      m.force.Add(ts, values[m.iforce]);
+    }
     if (!summary.stop_time && omega_drop > 0 && std::abs(speed) < 1e-3 * omega_drop) {
       summary.stop_time = ts;
       if (options.stop_when_rotor_stopped) stopped = true;

@@ -4,8 +4,14 @@
 ///   (2) F_N = K (Z_r - Z_eff) + C d/dt(Z_r - Z_eff) if Z_r >= Z_eff, else 0;  Z_eff = R_ag - dZ_ag
 ///   (3) F_mu = mu F_N      (4) M_break = F_mu R_ABB      (5) M_ABB = F_N R_ABB
 /// for a continuous ring (pads = 0) or n >= 3 pads (each K/n, C/n, gap following the tilt at its
-/// own angle), one- or two-sided. Pure function of the kinematics; used by the drop simulator.
+/// own angle), one- or two-sided. The ring is either the seed's concentrated law above
+/// (ring_model kSeed: the whole F_N at the collar edge once tilted) or the continuous limit of the
+/// pad law (kDistributed): pressure (K/2pi) p(theta) + (C/2pi) p'(theta) per radian with
+/// p(theta) = Z_r + R (thx sin(theta) - thy cos(theta)) - R_ag, integrated over the seated arc by
+/// Gauss-Legendre quadrature, friction against the local slip at every theta.
+/// Pure function of the kinematics; used by the drop simulator. docs/physics.md section 8.
 #include <Eigen/Core>
+#include <vector>
 
 #include "touchdown/sim/problem_spec.h"
 
@@ -36,6 +42,13 @@ struct AbbLoads {
 /// Tilt below which a ring's resultant moves to the axis (untilted ring: no moment, no lateral
 /// friction), rad. Regularises the direction of eqs. (5) and the lateral friction at phi -> 0.
 constexpr double kAbbTiltRegularisation = 1e-7;
+
+/// Gauss-Legendre rule on [-1, 1] with n points (ascending nodes x, weights w), cached.
+struct GaussLegendreRule {
+  int n = 0;
+  std::vector<double> x, w;
+};
+const GaussLegendreRule& GaussLegendre(int n);
 
 /// Evaluates the ABB. `pad_forces` (size spec.pads, may be null) receives each pad's F_N.
 AbbLoads EvaluateAbb(const AxialBackupBearingSpec& spec, const AbbKinematics& k,

@@ -145,6 +145,12 @@ struct AxialBackupBearingSpec {
   double friction = 0;              ///< mu_ABB, -
   double friction_velocity = 1e-3;  ///< regularisation slip velocity, m/s
   int pads = 0;                     ///< 0 = continuous ring, n >= 3 discrete pads
+  /// Ring law for pads = 0: kSeed = the seed's eqs. (1)-(5), the whole contact at the collar
+  /// edge; kDistributed = the continuous limit of the pad law (pressure spread over the seated
+  /// arc). docs/physics.md section 8.
+  enum class RingModel { kSeed, kDistributed };
+  RingModel ring_model = RingModel::kSeed;
+  int ring_points = 16;  ///< Gauss-Legendre points over the seated arc (kDistributed)
   SourceLocation where;
 };
 
@@ -184,6 +190,9 @@ struct SimulationSpec {
   /// Validity bound of the penalty contact: a radial BB penetration above this multiple of its
   /// clearance fails the run (0 = no check), -.
   double max_penetration = 1.0;
+  /// Validity bound of the small-tilt ABB model: R_ABB phi above this multiple of the ABB's
+  /// airgap fails the run (0 = no check), -.
+  double max_abb_tilt = 1.0;
 };
 
 struct MetricsSpec {
