@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "touchdown/sim/modal_analysis.h"
-#include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/simulator.h"
 #include "touchdown/sim/timeseries_writer.h"
+#include "util/spec_builders.h"
 #include "util/test_util.h"
 
 namespace touchdown::sim {
@@ -20,39 +20,13 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kG = 9.81;
 
-// The short, stiff rotor of simulator_test.cc (0.5 m, 0.1 m shaft, 20 kg disk at mid-span,
-// 50.67 kg in all), symmetric about z = 0.25 m. Components are appended per test.
-constexpr const char* kRotor = R"(
-name: components
-rotor:
-  material: {E: 211e9, G: 81.2e9, rho: 7810}
-  shaft:
-    - {length: 0.05, od: 0.1, elements: 1}
-    - {length: 0.05, od: 0.1, elements: 1}
-    - {length: 0.3, od: 0.1, elements: 6}
-    - {length: 0.05, od: 0.1, elements: 1}
-    - {length: 0.05, od: 0.1, elements: 1}
-  disks:
-    D: {at: 0.25, mass: 20, Ip: 0.2, Id: 0.12}
-  reduction: {modes: 6}
-)";
+using testing::AssembleFromYaml;
+using testing::RunDrop;
+using testing::ShortRotorYaml;
 
-std::vector<Override> Overrides(const std::vector<std::string>& sets) {
-  std::vector<Override> o;
-  for (const auto& s : sets) o.push_back(ParseOverride(s));
-  return o;
-}
-
-std::shared_ptr<const Model> Assemble(const std::string& yaml,
-                                      const std::vector<std::string>& sets) {
-  return AssembleModel(LoadProblemFromString(yaml, "<inline>", Overrides(sets)));
-}
-
-SimulationSummary RunDrop(const Model& model, const std::string& dir) {
-  SimulateOptions opts;
-  opts.output_dir = dir;
-  return Simulate(model, opts);
-}
+// The tests use the short, stiff rotor of simulator_test.cc (ShortRotorYaml: 0.5 m, 0.1 m
+// shaft, 20 kg disk at mid-span, 50.67 kg in all), symmetric about z = 0.25 m, and append the
+// components per test.
 
 /// Value of `column` at the last sample with time <= t.
 double At(const TimeseriesReader& csv, const std::string& column, double t) {
@@ -90,8 +64,7 @@ constexpr double kAmbKeq = kAmbKi * kAmbKp + kAmbKs;
 
 std::string AxialAmbRotor(const std::string& pid, const std::string& axial_force,
                           double current_max = 0) {
-  return std::string(kRotor) + R"(
-magnetic_bearings:
+  return ShortRotorYaml() + R"(magnetic_bearings:
   AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
   AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
   AAMB: {type: axial, at: 0.25, ki: 100, ks: -2e5, pid: )" +
@@ -112,9 +85,8 @@ TEST(ComponentsPidAmb, StaticDeflectionIsLoadStepOverKiKpPlusKs) {
   // kd = 60: c_eq = ki kd = 6000 N s/m, zeta = 0.47 at 20 Hz, so the transient has decayed to
   // exp(-17) ~ 4e-8 by t = 0.3 s; tolerance 1e-5 (the sign error would be off by 33 %).
   const std::string dir = ::testing::TempDir() + "/td_comp_pid_static";
-  const auto model = Assemble(AxialAmbRotor("{kp: 1e4, ki: 0, kd: 60, tf: 1e-4}",
-                                            "{table: [[0, 500], [0.01, 500], [0.011, 600]]}"),
-                              {});
+  const auto model = AssembleFromYaml(AxialAmbRotor(
+      "{kp: 1e4, ki: 0, kd: 60, tf: 1e-4}", "{table: [[0, 500], [0.01, 500], [0.011, 600]]}"));
   const SimulationSummary s = RunDrop(*model, dir);
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
@@ -133,9 +105,10 @@ TEST(ComponentsPidAmb, IntegralActionRemovesSteadyDeflection) {
   // deflection is ~exp(-14) of the proportional one. Limit 1e-3 of 100 N / k_eq; the rotor must
   // first have deflected by a good part of it.
   const std::string dir = ::testing::TempDir() + "/td_comp_pid_integral";
-  const auto model = Assemble(AxialAmbRotor("{kp: 1e4, ki: 2e5, kd: 60, tf: 1e-4}",
-                                            "{table: [[0, 500], [0.01, 500], [0.011, 600]]}"),
-                              {"simulation.duration=0.6"});
+  const auto model =
+      AssembleFromYaml(AxialAmbRotor("{kp: 1e4, ki: 2e5, kd: 60, tf: 1e-4}",
+                                     "{table: [[0, 500], [0.01, 500], [0.011, 600]]}"),
+                       {"simulation.duration=0.6"});
   const SimulationSummary s = RunDrop(*model, dir);
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
@@ -159,9 +132,9 @@ TEST(ComponentsPidAmb, AxialModeOfModalAnalysisMatchesSimulatedFreeOscillation) 
   // damping, and the interpolated crossings are exact to ~1e-6 at 1000 samples per period).
   const std::string dir = ::testing::TempDir() + "/td_comp_pid_mode";
   const auto model =
-      Assemble(AxialAmbRotor("{kp: 1e4, ki: 0, kd: 5, tf: 1e-4}",
-                             "{table: [[0, 0], [0.005, 0], [0.006, 200], [0.007, 0]]}"),
-               {"simulation.duration=0.6", "simulation.sample_rate=20000"});
+      AssembleFromYaml(AxialAmbRotor("{kp: 1e4, ki: 0, kd: 5, tf: 1e-4}",
+                                     "{table: [[0, 0], [0.005, 0], [0.006, 200], [0.007, 0]]}"),
+                       {"simulation.duration=0.6", "simulation.sample_rate=20000"});
   const std::vector<Mode> modes = ComputeModes(*model, 0);
   const auto axial = std::find_if(modes.begin(), modes.end(),
                                   [](const Mode& m) { return m.kind == ModeKind::kAxial; });
@@ -201,9 +174,10 @@ TEST(ComponentsPidAmb, CurrentLimitSaturatesForceAtKiTimesCurrentMax) {
   // (expected -ki i_max = -300 N). A limit on the control part only (-5 A) or no limit would
   // hold the rotor at 200 N / k_eq = 2.5e-4 m. Tolerance 1e-5 (integration at rtol 1e-9).
   const std::string dir = ::testing::TempDir() + "/td_comp_pid_limit";
-  const auto model = Assemble(AxialAmbRotor("{kp: 1e4, ki: 0, kd: 60, tf: 1e-4}",
-                                            "{table: [[0, 200], [0.005, 200], [0.006, 400]]}", 3),
-                              {"simulation.duration=0.08"});
+  const auto model =
+      AssembleFromYaml(AxialAmbRotor("{kp: 1e4, ki: 0, kd: 60, tf: 1e-4}",
+                                     "{table: [[0, 200], [0.005, 200], [0.006, 400]]}", 3),
+                       {"simulation.duration=0.08"});
   const SimulationSummary s = RunDrop(*model, dir);
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
@@ -222,8 +196,7 @@ TEST(ComponentsPidAmb, RadialBiasCurrentHoldsRotorCentredUnderGravity) {
   // Radial current-stiffness AMBs: the bias current b/ki from the static equilibrium carries
   // gravity, so the AMB nodes stay centred (ks u = 0) for all time while nothing fails.
   const std::string dir = ::testing::TempDir() + "/td_comp_pid_radial";
-  const auto model = Assemble(std::string(kRotor) + R"(
-magnetic_bearings:
+  const auto model = AssembleFromYaml(ShortRotorYaml() + R"(magnetic_bearings:
   AMB1: {type: radial, at: 0.1, ki: 100, ks: -2e5, pid: {kp: 1e4, ki: 1e5, kd: 30, tf: 1e-4}}
   AMB2: {type: radial, at: 0.4, ki: 100, ks: -2e5, pid: {kp: 1e4, ki: 1e5, kd: 30, tf: 1e-4}}
 loads:
@@ -232,8 +205,7 @@ speed_rpm: 0
 drop: {time: 0.001, fail: []}
 simulation: {duration: 0.05, sample_rate: 10000, rtol: 1e-9, atol: 1e-14}
 metrics: {window: all}
-)",
-                              {});
+)");
   const SimulationSummary s = RunDrop(*model, dir);
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
@@ -254,8 +226,7 @@ std::string BbRotor(const std::string& bb_extra, const std::string& law, double 
            ", stiffness: " + std::to_string(stiffness) +
            ", damping: 2e4}, friction: " + std::to_string(friction) + bb_extra + "}\n";
   };
-  return std::string(kRotor) + R"(  damping: {rayleigh: {alpha: 300, beta: 1e-5}}
-magnetic_bearings:
+  return ShortRotorYaml("  damping: {rayleigh: {alpha: 300, beta: 1e-5}}\n") + R"(magnetic_bearings:
   AMB1: {type: radial, at: 0.05, stiffness: 2e6, damping: 2e3}
   AMB2: {type: radial, at: 0.45, stiffness: 2e6, damping: 2e3}
 backup_bearings:
@@ -292,7 +263,7 @@ TEST(ComponentsRollingBb, InnerRaceSpinsUpAtMuFnRrOverJThenRollsWithoutSlip) {
   // R_r^2 mu F_N / (J v0) = 2.5e4 1/s: the final race speed is the no-slip speed to 1e-6
   // (Omega R_j / R_j, i.e. ignoring the clearance in the race radius, would be off by 5e-3).
   const std::string dir = ::testing::TempDir() + "/td_comp_rolling";
-  const auto model = Assemble(RollingRotor(0), {"simulation.duration=0.25"});
+  const auto model = AssembleFromYaml(RollingRotor(0), {"simulation.duration=0.25"});
   const SimulationSummary s = RunDrop(*model, dir);
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
@@ -328,7 +299,7 @@ TEST(ComponentsRollingBb, SteadySlipBalancesRaceDragTorque) {
   // surface speed, resolved to ~1e-8 at rtol 1e-8: tolerance 1e-3 on the slip.
   const double drag = 1.0, v0 = 1e-3;
   const std::string dir = ::testing::TempDir() + "/td_comp_rolling_drag";
-  const auto model = Assemble(RollingRotor(drag), {"simulation.duration=0.35"});
+  const auto model = AssembleFromYaml(RollingRotor(drag), {"simulation.duration=0.35"});
   const SimulationSummary s = RunDrop(*model, dir);
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
@@ -354,7 +325,7 @@ struct Rest {
   double delta, force, ground;  // ground: |<AMB>.x,y| - c, the AMB sits at the BB node
 };
 std::vector<Rest> RestingState(const std::string& yaml, const std::string& dir) {
-  const auto model = Assemble(yaml, {});
+  const auto model = AssembleFromYaml(yaml);
   const SimulationSummary s = RunDrop(*model, dir);
   EXPECT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");
@@ -369,7 +340,7 @@ std::vector<Rest> RestingState(const std::string& yaml, const std::string& dir) 
   return r;
 }
 
-double HalfWeight(const std::string& yaml) { return Assemble(yaml, {})->rotor.mass * kG / 2; }
+double HalfWeight(const std::string& yaml) { return AssembleFromYaml(yaml)->rotor.mass * kG / 2; }
 
 TEST(ComponentsContact, HertzStaticPenetrationUnderGravity) {
   // K delta^1.5 = W/2 with K = 5e9 N/m^1.5: delta = (W / 2K)^(2/3) = 13.5 um (a linear law
@@ -422,24 +393,15 @@ TEST(ComponentsContact, HousingAddsSeriesCompliance) {
 // which tends to -Omega R_j / c = -166.7 Hz as delta / c -> 0. The centrifugal load
 // (~7.2 kN per BB) compresses the stiff contact (K = 1e10 N/m) by delta = 0.72 um = 2.9e-3 c.
 TEST(ComponentsWhirl, DryBackwardWhirlRollsAtMinusOmegaRjOverClearance) {
-  const std::string yaml = std::string(kRotor) + R"(  damping: {modal_ratio: 0.01}
-magnetic_bearings:
-  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
-  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
-backup_bearings:
-  BB1: {type: sliding, at: 0.05, clearance: 0.25e-3, journal_radius: 0.05,
-        contact: {law: linear, stiffness: 1e10, damping: 1e3}, friction: 0.5}
-  BB2: {type: sliding, at: 0.45, clearance: 0.25e-3, journal_radius: 0.05,
-        contact: {law: linear, stiffness: 1e10, damping: 1e3}, friction: 0.5}
-loads:
-  gravity: [0, -9.81, 0]
-speed_rpm: 50
-drop: {time: 0.002, fail: [AMB1, AMB2], decay: 0, drive: hold}
-simulation: {duration: 0.2, sample_rate: 20000, rtol: 1e-7, atol: 1e-11}
-metrics: {window: all}
-)";
+  // The drop of simulator_test.cc with a stiffer contact, more friction and a slow spin.
   const std::string dir = ::testing::TempDir() + "/td_comp_whirl";
-  const auto model = Assemble(yaml, {});
+  const auto model = AssembleFromYaml(
+      testing::ShortRotorDrop(),
+      {"backup_bearings.BB1.contact.stiffness=1e10", "backup_bearings.BB2.contact.stiffness=1e10",
+       "backup_bearings.BB1.friction=0.5", "backup_bearings.BB2.friction=0.5", "speed_rpm=50",
+       "drop.time=0.002", "drop.drive=hold", "simulation.duration=0.2",
+       "simulation.sample_rate=20000", "simulation.rtol=1e-7", "simulation.atol=1e-11",
+       "metrics.window=all"});
   const SimulationSummary s = RunDrop(*model, dir);
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const TimeseriesReader csv(dir + "/timeseries.csv");

@@ -498,6 +498,29 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"loads.axial_force", "{table: [[0, 1], [0, 2]]}",
                  "expected a time after the previous row's 0 s, found 0"}));
 
+TEST(ProblemLoaderErrors, MaxPenetrationIsANumberAtLeastZero) {
+  // simulation.max_penetration is a multiple of the BB clearance; 0 switches the check off.
+  const std::string base = kMinimal;
+  TD_EXPECT_THROW_WITH(Load(base + "simulation: {max_penetration: -0.5}\n"), InputError,
+                       "p.yaml:4:31", "simulation.max_penetration", "expected a number >= 0",
+                       "found -0.5");
+  TD_EXPECT_THROW_WITH(Load(base + "simulation: {max_penetration: deep}\n"), InputError,
+                       "p.yaml:4:31", "simulation.max_penetration", "expected a number >= 0",
+                       "found 'deep'");
+  TD_EXPECT_THROW_WITH(Load(base + "simulation: {max_penetration: [1, 2]}\n"), InputError,
+                       "p.yaml:4:31", "simulation.max_penetration", "expected a number >= 0",
+                       "found a sequence");
+  TD_EXPECT_THROW_WITH(LoadBaseWith("simulation.max_penetration", "-1"), InputError,
+                       "--set simulation.max_penetration=-1", "simulation.max_penetration",
+                       "expected a number >= 0", "found -1");
+  TD_EXPECT_THROW_WITH(LoadBaseWith("simulation.max_penetration", ".nan"), InputError,
+                       "simulation.max_penetration", "expected a finite number", "found .nan");
+  // Default 1 (x clearance); 0 is valid (no check), and a value is taken as given.
+  EXPECT_EQ(Load(kMinimal).simulation.max_penetration, 1.0);
+  EXPECT_EQ(LoadBaseWith("simulation.max_penetration", "0").simulation.max_penetration, 0.0);
+  EXPECT_EQ(LoadBaseWith("simulation.max_penetration", "0.5").simulation.max_penetration, 0.5);
+}
+
 TEST(ProblemLoaderErrors, UnknownEnumValues) {
   const std::string base = kBase;
   struct Case {

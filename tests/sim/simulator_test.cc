@@ -4,9 +4,12 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <string>
+#include <vector>
 
-#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/model.h"
 #include "touchdown/sim/timeseries_writer.h"
+#include "util/spec_builders.h"
 #include "util/test_util.h"
 
 namespace touchdown::sim {
@@ -14,47 +17,12 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// A short, stiff rotor (0.5 m, 0.1 m shaft, ~31 kg + disks) on two equivalent AMBs with a
-// sliding backup bearing next to each. Overrides select the case.
-constexpr const char* kShortRotor = R"(
-name: short-rotor
-rotor:
-  material: {E: 211e9, G: 81.2e9, rho: 7810}
-  shaft:
-    - {length: 0.05, od: 0.1, elements: 1}
-    - {length: 0.05, od: 0.1, elements: 1}
-    - {length: 0.3, od: 0.1, elements: 6}
-    - {length: 0.05, od: 0.1, elements: 1}
-    - {length: 0.05, od: 0.1, elements: 1}
-  disks:
-    D: {at: 0.25, mass: 20, Ip: 0.2, Id: 0.12}
-  damping: {modal_ratio: 0.01}
-  reduction: {modes: 6}
-magnetic_bearings:
-  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
-  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
-backup_bearings:
-  BB1: {type: sliding, at: 0.05, clearance: 0.25e-3, journal_radius: 0.05,
-        contact: {law: linear, stiffness: 1e8, damping: 1e3}, friction: 0.1}
-  BB2: {type: sliding, at: 0.45, clearance: 0.25e-3, journal_radius: 0.05,
-        contact: {law: linear, stiffness: 1e8, damping: 1e3}, friction: 0.1}
-loads:
-  gravity: [0, -9.81, 0]
-speed_rpm: 0
-drop: {time: 0.01, fail: [AMB1, AMB2], decay: 0}
-simulation: {duration: 0.05, sample_rate: 200000, rtol: 1e-8, atol: 1e-12}
-metrics: {window: 0.01}
-)";
+using testing::AssembleFromYaml;
+using testing::RunDrop;
 
-SimulationSummary RunDrop(const std::string& yaml, const std::vector<std::string>& sets,
-                          const std::string& dir = "") {
-  std::vector<Override> o;
-  for (const auto& s : sets) o.push_back(ParseOverride(s));
-  const auto model = AssembleModel(LoadProblemFromString(yaml, "<inline>", o));
-  SimulateOptions opts;
-  opts.output_dir = dir;
-  return Simulate(*model, opts);
-}
+// The short, stiff rotor (0.5 m, 0.1 m shaft, 50.67 kg) on two equivalent AMBs with a sliding
+// backup bearing next to each (tests/util/spec_builders.h). Overrides select the case.
+const std::string kShortRotor = testing::ShortRotorDrop();
 
 TEST(Simulator, FreeFallTimeToContact) {
   // Instant total AMB failure of a non-spinning rotor: contact after sqrt(2 c / g). Resolution
@@ -129,19 +97,8 @@ TEST(Simulator, ResultsIndependentOfToleranceOnceTight) {
 // the axial AMB fails; radial AMBs keep working. The friction torque mu F_N R_ABB decelerates
 // the spin; momentum balance gives int F_N dt = F_ax (t - t_c) + m v_c, so the stop time is
 //   t_stop = t_c + (Ip Omega0 / (mu R) - m v_c) / F_ax,  v_c = sqrt(2 F_ax R_ag / m).
-constexpr const char* kAxialRotor = R"(
-name: axial-rotor
-rotor:
-  material: {E: 211e9, G: 81.2e9, rho: 7810}
-  shaft:
-    - {length: 0.05, od: 0.1, elements: 1}
-    - {length: 0.05, od: 0.1, elements: 1}
-    - {length: 0.3, od: 0.1, elements: 6}
-    - {length: 0.1, od: 0.1, elements: 2}
-  disks:
-    D: {at: 0.25, mass: 20, Ip: 0.2, Id: 0.12}
-  reduction: {modes: 6}
-magnetic_bearings:
+// The same rotor without damping, its axial DOF on an AMB (radial AMBs as above).
+const std::string kAxialRotor = testing::ShortRotorYaml() + R"(magnetic_bearings:
   AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
   AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
   AAMB: {type: axial, at: 0.4, stiffness: 1e6, damping: 2e3}
@@ -158,7 +115,7 @@ metrics: {window: all}
 )";
 
 TEST(Simulator, SpinDownUnderConstantAbbFrictionTorque) {
-  const auto model = AssembleModel(LoadProblemFromString(kAxialRotor, "<inline>"));
+  const auto model = AssembleFromYaml(kAxialRotor);
   const SimulationSummary s = Simulate(*model);
   ASSERT_EQ(s.status, SimulationStatus::kRotorStopped) << s.message;
   const double m = model->rotor.mass, Ip = model->rotor.Ip;
@@ -204,7 +161,7 @@ std::pair<double, double> ClampedRestitution(double m, double k, double c, doubl
 
 TEST(Simulator, RestitutionOfClampedKelvinVoigtContact) {
   const double F = 10, Rag = 0.05, k = 1e8, zeta = 0.1;
-  const auto probe = AssembleModel(LoadProblemFromString(kAxialRotor, "<inline>"));
+  const auto probe = AssembleFromYaml(kAxialRotor);
   const double m = probe->rotor.mass, c = 2 * zeta * std::sqrt(k * m);
   const std::string dir = ::testing::TempDir() + "/td_restitution";
   const SimulationSummary s =

@@ -2,6 +2,10 @@
 
 #include <numbers>
 
+#include "touchdown/sim/model.h"
+#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/simulator.h"
+
 namespace touchdown::testing {
 
 sim::MaterialSpec Steel() { return {211e9, 81.2e9, 7810}; }
@@ -58,6 +62,58 @@ sim::ProblemSpec FriswellTwoDisk(int elements) {
   AddSupport(&p, "S1", 0.0, 1e6);
   AddSupport(&p, "S2", 1.5, 1e6);
   return p;
+}
+
+std::string ShortRotorYaml(const std::string& rotor_extra) {
+  return R"(name: short-rotor
+rotor:
+  material: {E: 211e9, G: 81.2e9, rho: 7810}
+  shaft:
+    - {length: 0.05, od: 0.1, elements: 1}
+    - {length: 0.05, od: 0.1, elements: 1}
+    - {length: 0.3, od: 0.1, elements: 6}
+    - {length: 0.05, od: 0.1, elements: 1}
+    - {length: 0.05, od: 0.1, elements: 1}
+  disks:
+    D: {at: 0.25, mass: 20, Ip: 0.2, Id: 0.12}
+  reduction: {modes: 6}
+)" + rotor_extra;
+}
+
+std::string ShortRotorDrop() {
+  return ShortRotorYaml("  damping: {modal_ratio: 0.01}\n") + R"(magnetic_bearings:
+  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
+  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
+backup_bearings:
+  BB1: {type: sliding, at: 0.05, clearance: 0.25e-3, journal_radius: 0.05,
+        contact: {law: linear, stiffness: 1e8, damping: 1e3}, friction: 0.1}
+  BB2: {type: sliding, at: 0.45, clearance: 0.25e-3, journal_radius: 0.05,
+        contact: {law: linear, stiffness: 1e8, damping: 1e3}, friction: 0.1}
+loads:
+  gravity: [0, -9.81, 0]
+speed_rpm: 0
+drop: {time: 0.01, fail: [AMB1, AMB2], decay: 0}
+simulation: {duration: 0.05, sample_rate: 200000, rtol: 1e-8, atol: 1e-12}
+metrics: {window: 0.01}
+)";
+}
+
+std::shared_ptr<const sim::Model> AssembleFromYaml(const std::string& yaml,
+                                                   const std::vector<std::string>& sets) {
+  std::vector<sim::Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(sim::ParseOverride(s));
+  return sim::AssembleModel(sim::LoadProblemFromString(yaml, "<inline>", overrides));
+}
+
+sim::SimulationSummary RunDrop(const sim::Model& model, const std::string& output_dir) {
+  sim::SimulateOptions opts;
+  opts.output_dir = output_dir;
+  return sim::Simulate(model, opts);
+}
+
+sim::SimulationSummary RunDrop(const std::string& yaml, const std::vector<std::string>& sets,
+                               const std::string& output_dir) {
+  return RunDrop(*AssembleFromYaml(yaml, sets), output_dir);
 }
 
 }  // namespace touchdown::testing

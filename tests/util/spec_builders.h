@@ -1,8 +1,16 @@
 #pragma once
-/// Programmatic problem specs for known-answer tests (no YAML needed).
+/// Problem fixtures for known-answer tests: programmatic specs (no YAML needed), the short-rotor
+/// drop as YAML, and assembling and running a drop from YAML with --set style overrides.
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "touchdown/sim/problem_spec.h"
+
+namespace touchdown::sim {
+struct Model;              // touchdown/sim/model.h
+struct SimulationSummary;  // touchdown/sim/simulator.h
+}  // namespace touchdown::sim
 
 namespace touchdown::testing {
 
@@ -23,5 +31,31 @@ void AddDisk(sim::ProblemSpec* p, const std::string& name, double at, double mas
 /// Friswell et al. (2010) Example 5.9.1: 1.5 m, 50 mm shaft in `elements` elements, steel disks
 /// (od 0.28 and 0.35 m, width 70 mm, bore 50 mm) at 0.5 and 1.0 m, supports 1 MN/m at the ends.
 sim::ProblemSpec FriswellTwoDisk(int elements);
+
+/// The short, stiff rotor of the drop tests as YAML (`name` and `rotor`): 0.5 m of 0.1 m steel
+/// shaft in ten 50 mm elements, a 20 kg disk at mid-span (50.67 kg in all), symmetric about
+/// z = 0.25 m, 6 modes, undamped. `rotor_extra` goes inside the rotor map (lines indented by two
+/// spaces, e.g. "  damping: {modal_ratio: 0.01}\n"); the caller appends the other sections.
+std::string ShortRotorYaml(const std::string& rotor_extra = "");
+
+/// ShortRotorYaml with modal damping 0.01 on two equivalent AMBs (AMB1, AMB2 at z = 0.1 and
+/// 0.4 m: 2e6 N/m, 2e3 N s/m) with a sliding backup bearing next to each (BB1, BB2 at z = 0.05
+/// and 0.45 m: clearance 0.25 mm, journal radius 50 mm, linear contact 1e8 N/m and 1e3 N s/m,
+/// friction 0.1). Not spinning, gravity -y; both AMBs fail at 10 ms (no decay). 50 ms at
+/// 200 kHz, rtol 1e-8, atol 1e-12, metrics window 10 ms. Overrides select the case.
+std::string ShortRotorDrop();
+
+/// Loads `yaml` (source "<inline>") with the overrides `sets` ("PATH=VALUE", as for --set) and
+/// assembles the model.
+std::shared_ptr<const sim::Model> AssembleFromYaml(const std::string& yaml,
+                                                   const std::vector<std::string>& sets = {});
+
+/// Simulates `model` with default options, writing the time series and summary to
+/// `output_dir` (nothing is written if empty).
+sim::SimulationSummary RunDrop(const sim::Model& model, const std::string& output_dir = "");
+
+/// RunDrop(*AssembleFromYaml(yaml, sets), output_dir).
+sim::SimulationSummary RunDrop(const std::string& yaml, const std::vector<std::string>& sets = {},
+                               const std::string& output_dir = "");
 
 }  // namespace touchdown::testing
