@@ -254,7 +254,9 @@ TEST(AbbDistributedRing, PartiallySeatedMatchesClosedForm) {
       EXPECT_TRUE(testing::IsNear(l.normal_force, ref.f, 1e-11)) << psi0 << " " << side;
       EXPECT_TRUE(testing::IsNear(l.axial_force, -side * ref.f, 1e-11)) << psi0;
       EXPECT_TRUE(testing::IsNear(l.lateral.tail<2>().norm(), ref.m, 1e-11)) << psi0;
-      EXPECT_TRUE(testing::IsNear(l.elastic_energy, ref.e, 1e-11)) << psi0;
+      // E ~ psi0^5 at small psi0: the closed form cancels terms of order psi0 (round-off
+      // amplified by psi0^-4 = 1.6e5 at psi0 = 0.05).
+      EXPECT_TRUE(testing::IsNear(l.elastic_energy, ref.e, 1e-9)) << psi0;
       // Restoring on either face: the moment is antiparallel to the tilt vector.
       EXPECT_TRUE(testing::IsNear(l.lateral.tail<2>().dot(k.tilt) / (phi * ref.m), -1, 1e-12));
       // No spin, no lateral motion: no friction.
