@@ -4,6 +4,7 @@
 #include <boost/numeric/odeint.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -14,6 +15,13 @@
 
 namespace touchdown::sim {
 namespace {
+
+/// A number with 4 significant digits, for messages.
+std::string Sig(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
 
 namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
@@ -176,10 +184,11 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
       // more than the airgap (beyond it the collar would sweep through the bearing face).
       const double edge = m.radius * values[m.itilt];
       if (sim.max_abb_tilt > 0 && edge > sim.max_abb_tilt * m.airgap && invalid.empty())
-        invalid = "collar tilt at " + m.name + " reached " + std::to_string(values[m.itilt]) +
-                  " rad: R_ABB * tilt = " + std::to_string(edge * 1e6) +
-                  " um (> simulation.max_abb_tilt = " + std::to_string(sim.max_abb_tilt) +
-                  " x airgap) at t = " + std::to_string(ts) +
+        invalid = "collar tilt at " + m.name + " reached " + Sig(values[m.itilt]) +
+                  " rad: R_ABB * tilt = " + Sig(edge * 1e6) +
+                  " um (> simulation.max_abb_tilt = " + Sig(sim.max_abb_tilt) +
+                  " x airgap = " + Sig(sim.max_abb_tilt * m.airgap * 1e6) +
+                  " um) at t = " + std::to_string(ts) +
                   " s: the small-tilt ABB model is outside its range of validity";
       m.force.Add(ts, values[m.iforce]);
     }
