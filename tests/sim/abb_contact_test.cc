@@ -632,6 +632,10 @@ TEST(AbbTiltCheck, RunFailsWhenTheCollarTiltLeavesTheModelsRange) {
     const std::string ring = std::string("axial_backup_bearings.ABB.ring_model=") + model;
     const SimulationSummary ok = Simulate(*AssembleModel(LoadAbb({ring})));
     EXPECT_TRUE(ok.IsSuccess()) << model << ": " << ok.message;
+    // The ABB is in contact, and the energy account closes with its contact energy (measured
+    // 8e-8 (seed) and 2e-10 (distributed) of the friction work; tolerance 1e-6).
+    EXPECT_GT(ok.peak_force.at("ABB"), 1e3) << model;
+    EXPECT_LT(std::abs(ok.energy_balance_error), 1e-6 * ok.energy_friction) << model;
     const SimulationSummary bad =
         Simulate(*AssembleModel(LoadAbb({ring, "simulation.max_abb_tilt=1e-3"})));
     EXPECT_EQ(bad.status, SimulationStatus::kFailed) << model;
