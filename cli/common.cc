@@ -44,6 +44,10 @@ void AddComponentDetails(const sim::ProblemSpec& spec, const sim::Attachment& a,
                        : b.side == sim::AxialBackupBearingSpec::Side::kMinus ? "-z"
                                                                              : "both";
         (*c)["pads"] = b.pads;
+        if (b.pads == 0)
+          (*c)["ring_model"] = b.ring_model == sim::AxialBackupBearingSpec::RingModel::kDistributed
+                                   ? "distributed"
+                                   : "seed";
       }
   }
 }

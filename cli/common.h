@@ -20,7 +20,8 @@ std::shared_ptr<const sim::Model> LoadModel(const CommonOptions& options);
 /// The `info --json` object (SPEC sec. 3): nodes, elements, length (m), mass (kg), Ip, Id_cg
 /// (kg m^2), cg (m), reduced modes, speed_rpm, and `components` {name: {type, at (m), node, ...}}
 /// with each component's geometry where it has one: disk mass (kg), Ip, Id (kg m^2); bb bb_type,
-/// clearance and journal_radius (m); abb radius, airgap (m), side, pads.
+/// clearance and journal_radius (m); abb radius, airgap (m), side, pads (and ring_model for
+/// pads = 0: "seed" or "distributed").
 nlohmann::json InfoJson(const sim::Model& m);
 
 /// InfoJson plus what a drawing of the rotor needs (written by `simulate` as DIR/model.json):

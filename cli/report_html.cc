@@ -292,7 +292,8 @@ constexpr const char* kApp = R"tdjs(
       if (c.journal_radius !== undefined) parts.push('journal radius ' + fmt(c.journal_radius) + ' m');
       if (c.radius !== undefined) parts.push('R_ABB ' + fmt(c.radius) + ' m');
       if (c.airgap !== undefined) parts.push('airgap ' + fmt(c.airgap * UM) + ' \u00b5m');
-      if (c.pads !== undefined) parts.push(c.pads ? c.pads + ' pads' : 'ring');
+      if (c.pads !== undefined)
+        parts.push(c.pads ? c.pads + ' pads' : (c.ring_model === 'distributed' ? 'distributed ring' : 'ring'));
       if (c.mass !== undefined) parts.push('mass ' + fmt(c.mass) + ' kg, Ip ' + fmt(c.Ip) + ' kg m\u00b2');
       return parts.join('<br>');
     };

@@ -29,6 +29,21 @@ TEST(TouchdownCli, InfoJsonHasSpecKeys) {
   EXPECT_EQ(j["components"]["BB1"]["type"], "bb");
 }
 
+TEST(TouchdownCli, InfoJsonNamesTheRingModel) {
+  // The file's ring ABB has no ring_model: the seed's law (default); --set switches it; pads
+  // have no ring_model.
+  auto j = nlohmann::json::parse(RunCli("info " + Problem("turbo_2400kg.yaml") + " --json").out);
+  EXPECT_EQ(j["components"]["ABB"]["pads"], 0);
+  EXPECT_EQ(j["components"]["ABB"]["ring_model"], "seed");
+  j = nlohmann::json::parse(RunCli("info " + Problem("turbo_2400kg.yaml") +
+                                   " --json --set axial_backup_bearings.ABB.ring_model=distributed")
+                                .out);
+  EXPECT_EQ(j["components"]["ABB"]["ring_model"], "distributed");
+  j = nlohmann::json::parse(RunCli("info " + Problem("vertical_flywheel.yaml") + " --json").out);
+  EXPECT_EQ(j["components"]["ABB"]["pads"], 3);
+  EXPECT_FALSE(j["components"]["ABB"].contains("ring_model"));
+}
+
 TEST(TouchdownCli, ModesJsonAscendingWithCriticalSpeeds) {
   const auto r = RunCli("modes " + Problem("two_disk.yaml") + " --speed-rpm 0 4000 --json");
   ASSERT_EQ(r.status, 0) << r.out;
