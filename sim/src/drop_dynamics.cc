@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 namespace touchdown::sim {
@@ -36,14 +37,17 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   };
 
   for (const SupportSpec& s : spec.supports)
-    supports_.push_back({&s, rows2(model.Find(s.name)->node)});
+    supports_.push_back({&s, rows2(model.Find(s.name)->node), model.Find(s.name)->node});
   for (const MagneticBearingSpec& a : spec.magnetic_bearings) {
     Amb amb;
     amb.spec = &a;
     amb.fails = Fails(spec.drop, a.name);
     amb.bias.setZero();
     const bool radial = a.type == MagneticBearingSpec::Type::kRadial;
-    if (radial) amb.rows = rows2(model.Find(a.name)->node);
+    if (radial) {
+      amb.node = model.Find(a.name)->node;
+      amb.rows = rows2(amb.node);
+    }
     if (a.model == MagneticBearingSpec::Model::kCurrentStiffness) {
       amb.pid_state = next;
       next += radial ? 4 : 2;
@@ -53,7 +57,8 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   for (const BackupBearingSpec& b : spec.backup_bearings) {
     Bb bb;
     bb.spec = &b;
-    bb.rows = rows2(model.Find(b.name)->node);
+    bb.node = model.Find(b.name)->node;
+    bb.rows = rows2(bb.node);
     if (b.housing.present) {
       bb.housing_state = next;
       next += 4;
@@ -62,9 +67,12 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
     bbs_.push_back(bb);
   }
   for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings)
-    abbs_.push_back({&b, red_.NodeRows(model.Find(b.name)->node)});
-  for (const UnbalanceSpec& u : spec.loads.unbalance)
-    unbalances_.push_back({rows2(model.Find(u.name)->node), u.amount, u.phase_deg * kPi / 180});
+    abbs_.push_back({&b, red_.NodeRows(model.Find(b.name)->node), model.Find(b.name)->node});
+  for (const UnbalanceSpec& u : spec.loads.unbalance) {
+    const int node = model.Find(u.name)->node;
+    unbalances_.push_back({rows2(node), u.amount, u.phase_deg * kPi / 180, node});
+  }
+  BuildPorts();
   i_energy_ = next;
   size_ = next + 4;
   f_.resize(n_);
@@ -128,6 +136,33 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   omega0_ = spec.speed_rpm * 2 * kPi / 60;
 }
 
+void DropDynamics::BuildPorts() {
+  // Rows needed per node: 2 (x, y) for radial components, 4 where an ABB also takes moments.
+  std::map<int, int> need;
+  auto want = [&](int node, int r) { need[node] = std::max(need[node], r); };
+  for (const Support& s : supports_) want(s.node, 2);
+  for (const Amb& a : radial_ambs_) want(a.node, 2);
+  for (const Bb& b : bbs_) want(b.node, 2);
+  for (const Abb& b : abbs_) want(b.node, 4);
+  for (const Unbalance& u : unbalances_) want(u.node, 2);
+  std::map<int, int> offset;
+  int np = 0;
+  for (const auto& [node, r] : need) {
+    offset[node] = np;
+    np += r;
+  }
+  P_.resize(np, n_);
+  for (const auto& [node, r] : need) P_.middleRows(offset[node], r) = red_.NodeRows(node).topRows(r);
+  for (Support& s : supports_) s.port = offset.at(s.node);
+  for (Amb& a : radial_ambs_) a.port = offset.at(a.node);
+  for (Bb& b : bbs_) b.port = offset.at(b.node);
+  for (Abb& b : abbs_) b.port = offset.at(b.node);
+  for (Unbalance& u : unbalances_) u.port = offset.at(u.node);
+  u_.resize(np);
+  ud_.resize(np);
+  fp_.resize(np);
+}
+
 std::vector<double> DropDynamics::InitialState() const {
   std::vector<double> x(size_, 0.0);
   for (int i = 0; i < n_; ++i) x[i_q_ + i] = q0_(i);
@@ -164,6 +199,10 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
 
   Eigen::VectorXd& f = f_;  // modal force
   f = gravity_modal_;
+  // All port motions at once; components add their forces to fp_ (the same rows).
+  u_.noalias() = P_ * q;
+  ud_.noalias() = P_ * qd;
+  fp_.setZero();
   double p_in = qd.dot(gravity_modal_), p_friction = 0, p_contact = 0, p_other = 0;
   double torque = 0;                                                      // on the spin, N m
   double fz = AxialForce(t) + model_.rotor.mass * spec.loads.gravity[2];  // axial, N
@@ -171,12 +210,12 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
 
   // Linear supports.
   for (const Support& s : supports_) {
-    const Eigen::Vector2d u = s.rows * q, ud = s.rows * qd;
+    const Eigen::Vector2d u = u_.segment<2>(s.port), ud = ud_.segment<2>(s.port);
     Eigen::Matrix2d k, c;
     k << s.spec->kxx, s.spec->kxy, s.spec->kyx, s.spec->kyy;
     c << s.spec->cxx, s.spec->cxy, s.spec->cyx, s.spec->cyy;
     const Eigen::Vector2d fs = -k * u, fd = -c * ud;
-    f.noalias() += s.rows.transpose() * (fs + fd);
+    fp_.segment<2>(s.port) += fs + fd;
     p_in += fs.dot(ud);
     p_other -= fd.dot(ud);
   }
@@ -197,10 +236,10 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   };
   for (const Amb& a : radial_ambs_) {
     const double s = FailFactor(t, failed, a.fails);
-    const Eigen::Vector2d u = a.rows * q, ud = a.rows * qd;
+    const Eigen::Vector2d u = u_.segment<2>(a.port), ud = ud_.segment<2>(a.port);
     const Eigen::Vector2d fa(amb_axis(a, 0, u(0), ud(0), a.bias(0), s),
                              amb_axis(a, 1, u(1), ud(1), a.bias(1), s));
-    f.noalias() += a.rows.transpose() * fa;
+    fp_.segment<2>(a.port) += fa;
     p_in += fa.dot(ud);
   }
   for (const Amb& a : axial_ambs_) {
@@ -214,7 +253,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   for (size_t b = 0; b < bbs_.size(); ++b) {
     const Bb& bb = bbs_[b];
     const BackupBearingSpec& s = *bb.spec;
-    const Eigen::Vector2d u = bb.rows * q, ud = bb.rows * qd;
+    const Eigen::Vector2d u = u_.segment<2>(bb.port), ud = ud_.segment<2>(bb.port);
     Eigen::Vector2d h = Eigen::Vector2d::Zero(), hd = Eigen::Vector2d::Zero();
     if (bb.housing_state >= 0) {
       h << x[bb.housing_state], x[bb.housing_state + 1];
@@ -241,7 +280,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
       p_friction += mu * fn * slip;
       p_contact += (fn - f_el) * delta_d;
     }
-    f.noalias() += bb.rows.transpose() * f_rotor;
+    fp_.segment<2>(bb.port) += f_rotor;
     if (bb.housing_state >= 0) {
       const int ih = bb.housing_state;
       const HousingSpec& hs = s.housing;
@@ -270,8 +309,8 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   }
   for (size_t b = 0; b < abbs_.size(); ++b) {
     const AxialBackupBearingSpec& s = *abbs_[b].spec;
-    const auto& rows = abbs_[b].rows;
-    const Eigen::Vector4d u = rows * q, ud = rows * qd;
+    const int port = abbs_[b].port;
+    const Eigen::Vector4d u = u_.segment<4>(port), ud = ud_.segment<4>(port);
     AbbKinematics k;
     k.z = z;
     k.z_rate = zd;
@@ -282,7 +321,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     const AbbLoads l = EvaluateAbb(s, k, pad_force_.data());
     fz += l.axial_force;
     torque += l.spin_torque;
-    f.noalias() += rows.transpose() * l.lateral;
+    fp_.segment<4>(port) += l.lateral;
     p_friction += l.friction_power;
     p_contact += l.damping_power;
     if (out) {
@@ -298,9 +337,10 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     const double a = x[i_phi_] + ub.phase;
     const Eigen::Vector2d fu =
         ub.amount * omega * omega * Eigen::Vector2d(std::cos(a), std::sin(a));
-    f.noalias() += ub.rows.transpose() * fu;
-    p_in += fu.dot(ub.rows * qd);
+    fp_.segment<2>(ub.port) += fu;
+    p_in += fu.dot(ud_.segment<2>(ub.port));
   }
+  f.noalias() += P_.transpose() * fp_;
 
   // Lateral equations (mass-normalised basis).
   dq = qd;
@@ -369,6 +409,16 @@ double DropDynamics::MechanicalEnergy(const double* x) const {
 
 std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {
   std::vector<double> a(size_, atol);
+  // Rates: a rate error e_v on a coordinate oscillating at omega_i moves its displacement by
+  // about e_v / omega_i, so `modal` gives the rate atol * omega_i (floored at the first flexible
+  // frequency, for the rigid-body coordinates); `uniform` gives atol in m/s.
+  const bool modal = model_.spec.simulation.rate_tolerance == SimulationSpec::RateTolerance::kModal;
+  double omega_floor = 0;
+  for (int i = 0; i < n_; ++i) {
+    const double w = std::sqrt(std::max(red_.omega2(i), 0.0));
+    if (w > 1e-3 && (omega_floor == 0 || w < omega_floor)) omega_floor = w;
+  }
+  if (omega_floor == 0) omega_floor = 1.0;
   // A reduced coordinate's scale: its largest displacement at a force port (rotations weighted
   // by 0.1 m, a typical collar radius).
   for (int i = 0; i < n_; ++i) {
@@ -378,7 +428,11 @@ std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {
       s = std::max({s, std::abs(rows(0, i)), std::abs(rows(1, i)), 0.1 * std::abs(rows(2, i)),
                     0.1 * std::abs(rows(3, i))});
     }
-    if (s > 0) a[i_q_ + i] = a[i_qd_ + i] = atol / s;
+    if (s > 0) {
+      a[i_q_ + i] = atol / s;
+      const double w = std::max(std::sqrt(std::max(red_.omega2(i), 0.0)), omega_floor);
+      a[i_qd_ + i] = modal ? atol / s * w : atol / s;
+    }
   }
   a[i_phi_] = a[i_omega_] = 1e3 * atol;  // rad, rad/s: the relative tolerance governs
   for (int i = i_energy_; i < size_; ++i) a[i] = 1e300;  // energy accounts: not controlled

@@ -67,26 +67,32 @@ class DropDynamics {
     Eigen::Vector2d bias;  // static bias force, N (radial x, y) or (axial, 0)
     bool fails = false;
     int pid_state = -1;  // index of the first controller state, -1 if equivalent
+    int node = -1, port = 0;  // FE node; first row in the stacked port rows P_
   };
   struct Bb {
     const BackupBearingSpec* spec;
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
     int housing_state = -1;
     int race_state = -1;
+    int node = -1, port = 0;
   };
   struct Abb {
     const AxialBackupBearingSpec* spec;
     Eigen::Matrix<double, 4, Eigen::Dynamic> rows;  // 4 x n (x, y, thx, thy)
+    int node = -1, port = 0;
   };
   struct Unbalance {
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
     double amount = 0, phase = 0;
+    int node = -1, port = 0;
   };
   struct Support {
     const SupportSpec* spec;
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
+    int node = -1, port = 0;
   };
 
+  void BuildPorts();
   double FailFactor(double t, bool failed, bool fails) const;
   double AxialForce(double t) const;
 
@@ -104,6 +110,11 @@ class DropDynamics {
   double axial_bias_ = 0;          // total axial AMB bias force, N
   // Per-run workspace (a DropDynamics belongs to one run; the Model is shared).
   mutable Eigen::VectorXd f_, work_;
+  // Stacked port rows: for every node where a component acts, its x, y (and thx, thy where an
+  // ABB acts) rows of the basis, so that all port motions are two products and all port forces
+  // one (np x n).
+  Eigen::MatrixXd P_;
+  mutable Eigen::VectorXd u_, ud_, fp_;  // port displacements, rates, forces (np)
   int c_split_ = 0;  // > 0: C is diag(c_diag_) on the first c_split_ coordinates
   Eigen::VectorXd c_diag_;
   mutable std::vector<double> pad_force_;  // per-pad force of one ABB, N

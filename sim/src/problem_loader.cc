@@ -542,7 +542,7 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   SimulationSpec sim;
   auto m = OptionalStrictMap(root, "simulation",
                              {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step",
-                              "max_steps", "max_penetration"});
+                              "max_steps", "max_penetration", "rate_tolerance"});
   if (!m) return sim;
   sim.duration = m->Number("duration", sim.duration, Bounds::Positive());           // s
   sim.sample_rate = m->Number("sample_rate", sim.sample_rate, Bounds::Positive());  // Hz
@@ -553,6 +553,10 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   sim.max_steps = m->Integer("max_steps", sim.max_steps, 1, std::numeric_limits<long>::max());
   sim.max_penetration =
       m->Number("max_penetration", sim.max_penetration, Bounds::NonNegative());  // x clearance
+  if (auto v = m->Find("rate_tolerance"))
+    sim.rate_tolerance = v->AsChoice({"modal", "uniform"}) == "modal"
+                             ? SimulationSpec::RateTolerance::kModal
+                             : SimulationSpec::RateTolerance::kUniform;
   return sim;
 }
 

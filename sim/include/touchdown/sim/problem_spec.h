@@ -178,6 +178,11 @@ struct SimulationSpec {
   double sample_rate = 10000;  ///< Hz
   double rtol = 1e-6;          ///< relative tolerance of the integrator
   double atol = 1e-9;          ///< absolute tolerance of the integrator
+  /// How the absolute tolerance of a reduced coordinate's rate is set: `kModal` (atol at the
+  /// ports times max(omega_i, omega_1), the coordinate's own frequency, floored at the first
+  /// flexible one), `kUniform` (atol in m/s for every rate). See docs/problem-format.md.
+  enum class RateTolerance { kModal, kUniform };
+  RateTolerance rate_tolerance = RateTolerance::kModal;
   double max_step = 0;         ///< s, 0 = 1/sample_rate
   double min_step = 1e-14;     ///< s, a step below this fails the run
   long max_steps = 200000000;  ///< safety bound on accepted steps

@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+"""Accuracy of integrator tolerance schemes on a chaotic drop, judged on an ensemble.
+
+A rotor drop is chaotic after a few impacts: a single run's Vval moves by 10-20 % with the last
+bit of rounding (see docs/validation.md), so one run cannot show whether a tolerance is tight
+enough. This script runs every scheme on the same ensemble of unbalance phases and compares
+(1) the early, deterministic part of each run against the tightest scheme (first-window Vval,
+first-contact times, peak forces, the BB orbit up to a time), and (2) the ensemble mean and
+standard error of the whole-record metrics.
+
+  bench/tolerance_ensemble.py BUILD/bin/touchdown problems/turbo_2400kg.yaml OUTDIR [--members 8]
+
+Each run goes to OUTDIR/<scheme>/m<k>/; finished runs are reused, so the study resumes.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+SCHEMES = {  # name: (rate_tolerance, rtol); atol = 1e-3 rtol as in the problem files
+    "uniform_1e-8": ("uniform", 1e-8),
+    "uniform_1e-6": ("uniform", 1e-6),
+    "modal_1e-6": ("modal", 1e-6),
+    "modal_1e-7": ("modal", 1e-7),
+    "modal_1e-8": ("modal", 1e-8),
+}
+REFERENCE = "uniform_1e-8"
+
+
+def run(exe, problem, out, scheme, member, members):
+    rate, rtol = SCHEMES[scheme]
+    d = os.path.join(out, scheme, f"m{member}")
+    if os.path.exists(os.path.join(d, "summary.json")):
+        return d
+    phase = 360.0 * member / members
+    cmd = [exe, "simulate", problem, "-o", d, "--quiet",
+           "--set", f"simulation.rate_tolerance={rate}",
+           "--set", f"simulation.rtol={rtol}", "--set", f"simulation.atol={rtol * 1e-3}",
+           "--set", f"loads.unbalance.U1.phase_deg={phase}"]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    return d
+
+
+def orbit(d, t_end):
+    with open(os.path.join(d, "timeseries.csv")) as f:
+        rows = csv.DictReader(f)
+        out = []
+        for r in rows:
+            t = float(r["time"])
+            if t > t_end:
+                break
+            out.append((t, float(r["BB1.x"]), float(r["BB1.y"])))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("exe")
+    ap.add_argument("problem")
+    ap.add_argument("out")
+    ap.add_argument("--members", type=int, default=8)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--orbit-until", type=float, default=0.1, help="s, end of the orbit comparison")
+    a = ap.parse_args()
+    jobs = [(s, m) for s in SCHEMES for m in range(a.members)]
+    with ThreadPoolExecutor(a.jobs) as ex:
+        dirs = dict(zip(jobs, ex.map(lambda j: run(a.exe, a.problem, a.out, j[0], j[1], a.members), jobs)))
+    summ = {j: json.load(open(os.path.join(d, "summary.json"))) for j, d in dirs.items()}
+    print(f"{'scheme':14} {'steps':>8} {'cpu s':>6} | early vs {REFERENCE}: "
+          f"{'orbit':>8} {'win1':>8} {'peakBB1':>8} | ensemble mean +- s.e.: "
+          f"{'vval_max':>14} {'vval BB1':>14} {'vval BB2':>14}")
+    for s in SCHEMES:
+        steps = [summ[(s, m)]["steps"] for m in range(a.members)]
+        wall = [summ[(s, m)]["wall_time"] for m in range(a.members)]
+        e_orbit, e_win, e_peak = 0.0, 0.0, 0.0
+        for m in range(a.members):
+            ref, cur = summ[(REFERENCE, m)], summ[(s, m)]
+            o_ref, o_cur = orbit(dirs[(REFERENCE, m)], a.orbit_until), orbit(dirs[(s, m)], a.orbit_until)
+            scale = max(math.hypot(x, y) for _, x, y in o_ref)
+            e_orbit = max(e_orbit, max(math.hypot(x1 - x2, y1 - y2)
+                                       for (_, x1, y1), (_, x2, y2) in zip(o_ref, o_cur)) / scale)
+            w_ref = ref["vval_windows"]["BB1"][0]["vval"]
+            e_win = max(e_win, abs(cur["vval_windows"]["BB1"][0]["vval"] - w_ref) / w_ref)
+            e_peak = max(e_peak, abs(cur["peak_force"]["BB1"] - ref["peak_force"]["BB1"]) /
+                         ref["peak_force"]["BB1"])
+
+        def ms(key):
+            v = [key(summ[(s, m)]) for m in range(a.members)]
+            return f"{statistics.mean(v):7.1f}+-{statistics.stdev(v) / math.sqrt(len(v)):5.1f}"
+        print(f"{s:14} {statistics.mean(steps):8.0f} {statistics.mean(wall):6.2f} | "
+              f"{' ' * 18}{e_orbit:8.1e} {e_win:8.1e} {e_peak:8.1e} | {' ' * 22}"
+              f"{ms(lambda d: d['vval_max'])} {ms(lambda d: d['vval']['BB1'])} "
+              f"{ms(lambda d: d['vval']['BB2'])}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
