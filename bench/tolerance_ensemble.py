@@ -29,6 +29,9 @@ SCHEMES = {  # name: (rate_tolerance, rtol); atol = 1e-3 rtol as in the problem 
     "modal_1e-7": ("modal", 1e-7),
     "modal_1e-8": ("modal", 1e-8),
 }
+for extra in os.environ.get("EXTRA_SCHEMES", "").split():
+    name, rate, rtol = extra.split(":")  # name:rate_tolerance:rtol
+    SCHEMES[name] = (rate, float(rtol))
 REFERENCE = "uniform_1e-8"
 
 
@@ -54,7 +57,7 @@ def orbit(d, t_end):
             t = float(r["time"])
             if t > t_end:
                 break
-            out.append((t, float(r["BB1.x"]), float(r["BB1.y"])))
+            out.append((t, float(r["BB1.x"]), float(r["BB1.y"]), float(r["BB1.force"])))
     return out
 
 
@@ -72,7 +75,7 @@ def main():
         dirs = dict(zip(jobs, ex.map(lambda j: run(a.exe, a.problem, a.out, j[0], j[1], a.members), jobs)))
     summ = {j: json.load(open(os.path.join(d, "summary.json"))) for j, d in dirs.items()}
     print(f"{'scheme':14} {'steps':>8} {'cpu s':>6} | early vs {REFERENCE}: "
-          f"{'orbit':>8} {'win1':>8} {'peakBB1':>8} | ensemble mean +- s.e.: "
+          f"{'orbit':>8} {'win1':>8} {'peak BB1 early':>8} | ensemble mean +- s.e.: "
           f"{'vval_max':>14} {'vval BB1':>14} {'vval BB2':>14}")
     for s in SCHEMES:
         steps = [summ[(s, m)]["steps"] for m in range(a.members)]
@@ -81,13 +84,13 @@ def main():
         for m in range(a.members):
             ref, cur = summ[(REFERENCE, m)], summ[(s, m)]
             o_ref, o_cur = orbit(dirs[(REFERENCE, m)], a.orbit_until), orbit(dirs[(s, m)], a.orbit_until)
-            scale = max(math.hypot(x, y) for _, x, y in o_ref)
-            e_orbit = max(e_orbit, max(math.hypot(x1 - x2, y1 - y2)
-                                       for (_, x1, y1), (_, x2, y2) in zip(o_ref, o_cur)) / scale)
+            scale = max(math.hypot(r[1], r[2]) for r in o_ref)
+            e_orbit = max(e_orbit, max(math.hypot(r1[1] - r2[1], r1[2] - r2[2])
+                                       for r1, r2 in zip(o_ref, o_cur)) / scale)
             w_ref = ref["vval_windows"]["BB1"][0]["vval"]
             e_win = max(e_win, abs(cur["vval_windows"]["BB1"][0]["vval"] - w_ref) / w_ref)
-            e_peak = max(e_peak, abs(cur["peak_force"]["BB1"] - ref["peak_force"]["BB1"]) /
-                         ref["peak_force"]["BB1"])
+            p_ref, p_cur = max(r[3] for r in o_ref), max(r[3] for r in o_cur)
+            e_peak = max(e_peak, abs(p_cur - p_ref) / p_ref)
 
         def ms(key):
             v = [key(summ[(s, m)]) for m in range(a.members)]
