@@ -1,8 +1,10 @@
 // Rotor-drop simulation cost (docs/performance.md). Run pinned: taskset -c 1 touchdown_bench.
 //   BM_TurboDrop/rtol_exp:E   the full problems/turbo_2400kg.yaml run (1 s, drop at 0.05 s from
 //                             6000 rpm into BB1, BB2 and the ABB) with simulation.rtol = 1e-E and
-//                             simulation.atol = 1e-(E+3); E = 6 is the file's own setting. No files
+//                             simulation.atol = 1e-(E+3); E = 7 is the file's own setting. No files
 //                             are written (output_dir ""), the metrics are still computed online.
+//   BM_TurboDropUniformRate/rtol_exp:E  the same with simulation.rate_tolerance = uniform (atol in
+//                             m/s on every rate, the scheme before 2026-12-13).
 //   BM_TurboDropNoStaticCorrection  the same at rtol 1e-6 without the static-correction shapes.
 //   BM_TurboPhase/duration_us:D     the same run cut at D us: step budget by phase.
 //   BM_MeshAssemble/scale_pct:P  LoadProblem + AssembleModel with every shaft section's
@@ -96,14 +98,27 @@ void BM_TurboDrop(benchmark::State& state) {
 }
 BENCHMARK(BM_TurboDrop)
     ->ArgName("rtol_exp")
-    ->Arg(6)
-    ->Arg(5)
-    ->Arg(4)
     ->Arg(7)
+    ->Arg(6)
+    ->Arg(8)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
-// The same 1 s drop (rtol 1e-6) without the static-correction shapes (rotor.reduction =
+void BM_TurboDropUniformRate(benchmark::State& state) {
+  const int e = static_cast<int>(state.range(0));
+  const std::vector<sim::Override> o = {{"simulation.rtol", "1e-" + std::to_string(e)},
+                                        {"simulation.atol", "1e-" + std::to_string(e + 3)},
+                                        {"simulation.rate_tolerance", "uniform"}};
+  const auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
+  RunDrop(state, *model);
+}
+BENCHMARK(BM_TurboDropUniformRate)
+    ->ArgName("rtol_exp")
+    ->Arg(6)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+// The same 1 s drop (file tolerances) without the static-correction shapes (rotor.reduction =
 // {modes: 20, static_correction: false}: 4 rigid + 20 flexible = 24 coordinates). Less accurate
 // at the contact ports; shows how much of the step count the high Ritz frequencies cost.
 void BM_TurboDropNoStaticCorrection(benchmark::State& state) {

@@ -80,5 +80,5 @@ loads:
   unbalance: {U1: {at: 1.90, amount: 2e-3, phase_deg: 0}}       # kg m
 speed_rpm: 6000
 drop: {time: 0.05, fail: [AAMB, AMB1, AMB2], decay: 0.002, drive: off}   # s, -, s, -
-simulation: {duration: 1.0, sample_rate: 10000, rtol: 1e-6, atol: 1e-9}  # s, Hz
+simulation: {duration: 1.0, sample_rate: 10000, rtol: 1e-7, atol: 1e-10}  # s, Hz, -, m
 metrics: {window: 0.1, bearings: [BB1, BB2]}                            # s

@@ -152,7 +152,8 @@ void DropDynamics::BuildPorts() {
     np += r;
   }
   P_.resize(np, n_);
-  for (const auto& [node, r] : need) P_.middleRows(offset[node], r) = red_.NodeRows(node).topRows(r);
+  for (const auto& [node, r] : need)
+    P_.middleRows(offset[node], r) = red_.NodeRows(node).topRows(r);
   for (Support& s : supports_) s.port = offset.at(s.node);
   for (Amb& a : radial_ambs_) a.port = offset.at(a.node);
   for (Bb& b : bbs_) b.port = offset.at(b.node);

@@ -66,7 +66,7 @@ class DropDynamics {
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n (x, y) for radial
     Eigen::Vector2d bias;  // static bias force, N (radial x, y) or (axial, 0)
     bool fails = false;
-    int pid_state = -1;  // index of the first controller state, -1 if equivalent
+    int pid_state = -1;       // index of the first controller state, -1 if equivalent
     int node = -1, port = 0;  // FE node; first row in the stacked port rows P_
   };
   struct Bb {

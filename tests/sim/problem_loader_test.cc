@@ -537,7 +537,9 @@ TEST(ProblemLoaderErrors, UnknownEnumValues) {
         Case{"drop.drive", "stop", "expected one of off, hold, found 'stop'"},
         Case{"backup_bearings.BB1.type", "slidng",
              "expected one of sliding, rolling, found 'slidng'"},
-        Case{"rotor.reduction", "none", "expected one of full, found 'none'"}}) {
+        Case{"rotor.reduction", "none", "expected one of full, found 'none'"},
+        Case{"simulation.rate_tolerance", "modl",
+             "expected one of modal, uniform, found 'modl'"}}) {
     TD_EXPECT_THROW_WITH(LoadBaseWith(c.path, c.value), InputError, c.path, c.expected);
   }
   const std::string yaml =

@@ -93,6 +93,30 @@ TEST(Simulator, ResultsIndependentOfToleranceOnceTight) {
   }
 }
 
+TEST(Simulator, RateToleranceSchemesAgreeOnTheFirstImpacts) {
+  // `modal` loosens the rate tolerance of the high coordinates (atol * omega_i instead of
+  // atol in m/s); it takes fewer steps and must converge to the same first impacts. At rtol 1e-8
+  // the turbo ensemble (docs/performance.md) agrees with the strict scheme to < 1e-6 over the
+  // first impact; here 1e-4 on peak forces and Vval, 1e-9 s on the contact times, and the modal
+  // scheme must take fewer steps.
+  const std::vector<std::string> base = {"speed_rpm=3000", "simulation.duration=0.03",
+                                         "simulation.rtol=1e-8", "simulation.atol=1e-12"};
+  auto with = [&](const char* scheme) {
+    auto v = base;
+    v.push_back(std::string("simulation.rate_tolerance=") + scheme);
+    return RunDrop(kShortRotor, v);
+  };
+  const SimulationSummary m = with("modal"), u = with("uniform");
+  ASSERT_EQ(m.status, SimulationStatus::kCompleted) << m.message;
+  ASSERT_EQ(u.status, SimulationStatus::kCompleted) << u.message;
+  for (const char* bb : {"BB1", "BB2"}) {
+    EXPECT_TRUE(testing::IsNear(m.peak_force.at(bb), u.peak_force.at(bb), 1e-4)) << bb;
+    EXPECT_NEAR(*m.first_contact_time.at(bb), *u.first_contact_time.at(bb), 1e-9) << bb;
+    EXPECT_TRUE(testing::IsNear(m.vval.at(bb), u.vval.at(bb), 1e-4)) << bb;
+  }
+  EXPECT_LT(m.steps, u.steps);
+}
+
 // Axial: a rotor spinning at 3000 rpm pushed by a constant axial force onto a ring ABB after
 // the axial AMB fails; radial AMBs keep working. The friction torque mu F_N R_ABB decelerates
 // the spin; momentum balance gives int F_N dt = F_ax (t - t_c) + m v_c, so the stop time is

@@ -182,11 +182,11 @@ struct DropSpec {
 struct SimulationSpec {
   double duration = 1.0;       ///< s
   double sample_rate = 10000;  ///< Hz
-  double rtol = 1e-6;          ///< relative tolerance of the integrator
-  double atol = 1e-9;          ///< absolute tolerance of the integrator
-  /// How the absolute tolerance of a reduced coordinate's rate is set: `kModal` (atol at the
-  /// ports times max(omega_i, omega_1), the coordinate's own frequency, floored at the first
-  /// flexible one), `kUniform` (atol in m/s for every rate). See docs/problem-format.md.
+  double rtol = 1e-7;          ///< relative tolerance of the integrator
+  double atol = 1e-10;         ///< absolute tolerance of the integrator, m at the force ports
+  /// How the absolute tolerance of a reduced coordinate's rate is set: `kModal` (atol times
+  /// max(omega_i, omega_1): the coordinate's own frequency, floored at the first flexible one,
+  /// 1/s), `kUniform` (atol in m/s for every rate). See docs/problem-format.md.
   enum class RateTolerance { kModal, kUniform };
   RateTolerance rate_tolerance = RateTolerance::kModal;
   double max_step = 0;         ///< s, 0 = 1/sample_rate
