@@ -77,25 +77,40 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   size_ = next + 4;
   f_.resize(n_);
   // Block structure of the reduced damping: modal/Rayleigh damping is diagonal on the kept
-  // free-free modes and couples them to nothing (the static shapes are made of the other modes).
-  c_split_ = red_.n - red_.static_shapes;
-  const double c_scale = red_.C.cwiseAbs().maxCoeff();
-  Eigen::MatrixXd off = red_.C.topRows(c_split_);
-  off.leftCols(c_split_).diagonal().setZero();
-  if (c_scale > 0 && off.cwiseAbs().maxCoeff() > 1e-12 * c_scale) c_split_ = 0;  // dense
-  c_diag_ = red_.C.diagonal().head(std::max(c_split_, 0));
+  // free-free modes and couples them to nothing (the static shapes are made of the other modes);
+  // checked here, dense otherwise.
+  {
+    Eigen::MatrixXd rest = red_.C;
+    c_diag_ = red_.C.diagonal();
+    for (const auto& [first, count] : red_.static_blocks) {
+      c_blocks_.push_back({first, red_.C.block(first, first, count, count)});
+      rest.block(first, first, count, count).setZero();
+      c_diag_.segment(first, count).setZero();
+    }
+    rest.diagonal() -= c_diag_;
+    const double scale = red_.C.cwiseAbs().maxCoeff();
+    c_dense_ = scale > 0 && rest.cwiseAbs().maxCoeff() > 1e-12 * scale;
+  }
+  // Gyroscopic: only the plane-A / plane-B blocks are non-zero when the basis is split.
+  if (red_.plane_a > 0) {
+    const int nb = n_ - n_a_;
+    const double g = red_.G.cwiseAbs().maxCoeff();
+    const double diag_blocks = std::max(red_.G.topLeftCorner(n_a_, n_a_).cwiseAbs().maxCoeff(),
+                                        red_.G.bottomRightCorner(nb, nb).cwiseAbs().maxCoeff());
+    TD_CHECK(diag_blocks <= 1e-10 * g, "gyroscopic matrix couples a bending plane to itself");
+    G_ab_ = red_.G.topRightCorner(n_a_, nb);
+    G_ba_ = red_.G.bottomLeftCorner(nb, n_a_);
+  } else {
+    G_ab_ = red_.G;
+  }
   size_t max_pads = 0;
   for (const Abb& b : abbs_) max_pads = std::max(max_pads, static_cast<size_t>(b.spec->pads));
   pad_force_.assign(max_pads, 0.0);
   work_.resize(n_);
 
-  // Gravity as modal force: basis^T M r g, r the rigid translation in x / y.
-  Eigen::VectorXd g_full = Eigen::VectorXd::Zero(model.n_dof);
-  for (int k = 0; k < model.n_nodes; ++k) {
-    g_full(Model::Dof(k, 0)) = spec.loads.gravity[0];
-    g_full(Model::Dof(k, 1)) = spec.loads.gravity[1];
-  }
-  gravity_modal_ = red_.basis.transpose() * (model.M * g_full);
+  // Gravity as modal force: basis^T M (r_x g_x + r_y g_y), precomputed per model.
+  gravity_modal_ = red_.translation_force.col(0) * spec.loads.gravity[0] +
+                   red_.translation_force.col(1) * spec.loads.gravity[1];
 
   // Static equilibrium before the drop: the radial AMBs hold their nodes centred (Lagrange
   // multipliers = bias forces), supports deflect.
@@ -137,7 +152,8 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
 }
 
 void DropDynamics::BuildPorts() {
-  // Rows needed per node: 2 (x, y) for radial components, 4 where an ABB also takes moments.
+  n_a_ = red_.plane_a > 0 ? red_.plane_a : n_;
+  // Rows needed per node: x, y for radial components, also thx, thy where an ABB acts.
   std::map<int, int> need;
   auto want = [&](int node, int r) { need[node] = std::max(need[node], r); };
   for (const Support& s : supports_) want(s.node, 2);
@@ -145,20 +161,41 @@ void DropDynamics::BuildPorts() {
   for (const Bb& b : bbs_) want(b.node, 2);
   for (const Abb& b : abbs_) want(b.node, 4);
   for (const Unbalance& u : unbalances_) want(u.node, 2);
-  std::map<int, int> offset;
-  int np = 0;
-  for (const auto& [node, r] : need) {
-    offset[node] = np;
-    np += r;
-  }
-  P_.resize(np, n_);
+  // Each basis row goes to plane A or B (by where it is non-zero), or to A if not split.
+  const int nb = n_ - n_a_;
+  std::vector<std::pair<int, int>> rows_a, rows_b;  // (node, dof)
+  auto in_b = [&](int node, int dof) {
+    if (red_.plane_a == 0) return false;
+    const auto row = red_.basis.row(Model::Dof(node, dof));
+    const double a = row.head(n_a_).cwiseAbs().maxCoeff(), b = row.tail(nb).cwiseAbs().maxCoeff();
+    TD_CHECK(a == 0 || b == 0, "a basis row spans both bending planes");
+    return b > 0;
+  };
   for (const auto& [node, r] : need)
-    P_.middleRows(offset[node], r) = red_.NodeRows(node).topRows(r);
-  for (Support& s : supports_) s.port = offset.at(s.node);
-  for (Amb& a : radial_ambs_) a.port = offset.at(a.node);
-  for (Bb& b : bbs_) b.port = offset.at(b.node);
-  for (Abb& b : abbs_) b.port = offset.at(b.node);
-  for (Unbalance& u : unbalances_) u.port = offset.at(u.node);
+    for (int d = 0; d < r; ++d) (in_b(node, d) ? rows_b : rows_a).push_back({node, d});
+  np_a_ = static_cast<int>(rows_a.size());
+  const int np = np_a_ + static_cast<int>(rows_b.size());
+  P_a_.resize(np_a_, n_a_);
+  P_b_.resize(np - np_a_, nb);
+  std::map<std::pair<int, int>, int> index;
+  for (int i = 0; i < np_a_; ++i) {
+    P_a_.row(i) = red_.basis.row(Model::Dof(rows_a[i].first, rows_a[i].second)).head(n_a_);
+    index[rows_a[i]] = i;
+  }
+  for (int i = 0; i < np - np_a_; ++i) {
+    P_b_.row(i) = red_.basis.row(Model::Dof(rows_b[i].first, rows_b[i].second)).tail(nb);
+    index[rows_b[i]] = np_a_ + i;
+  }
+  auto ports = [&](int node, int r) {
+    std::array<int, 4> p{};
+    for (int d = 0; d < r; ++d) p[d] = index.at({node, d});
+    return p;
+  };
+  for (Support& s : supports_) s.port = ports(s.node, 2);
+  for (Amb& a : radial_ambs_) a.port = ports(a.node, 2);
+  for (Bb& b : bbs_) b.port = ports(b.node, 2);
+  for (Abb& b : abbs_) b.port = ports(b.node, 4);
+  for (Unbalance& u : unbalances_) u.port = ports(u.node, 2);
   u_.resize(np);
   ud_.resize(np);
   fp_.resize(np);
@@ -201,9 +238,20 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   Eigen::VectorXd& f = f_;  // modal force
   f = gravity_modal_;
   // All port motions at once; components add their forces to fp_ (the same rows).
-  u_.noalias() = P_ * q;
-  ud_.noalias() = P_ * qd;
+  const int nb = n_ - n_a_, npb = static_cast<int>(u_.size()) - np_a_;
+  u_.head(np_a_).noalias() = P_a_ * q.head(n_a_);
+  ud_.head(np_a_).noalias() = P_a_ * qd.head(n_a_);
+  if (npb > 0) {
+    u_.tail(npb).noalias() = P_b_ * q.tail(nb);
+    ud_.tail(npb).noalias() = P_b_ * qd.tail(nb);
+  }
   fp_.setZero();
+  auto u2 = [&](const std::array<int, 4>& p) { return Eigen::Vector2d(u_[p[0]], u_[p[1]]); };
+  auto ud2 = [&](const std::array<int, 4>& p) { return Eigen::Vector2d(ud_[p[0]], ud_[p[1]]); };
+  auto add2 = [&](const std::array<int, 4>& p, const Eigen::Vector2d& v) {
+    fp_[p[0]] += v(0);
+    fp_[p[1]] += v(1);
+  };
   double p_in = qd.dot(gravity_modal_), p_friction = 0, p_contact = 0, p_other = 0;
   double torque = 0;                                                      // on the spin, N m
   double fz = AxialForce(t) + model_.rotor.mass * spec.loads.gravity[2];  // axial, N
@@ -211,12 +259,12 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
 
   // Linear supports.
   for (const Support& s : supports_) {
-    const Eigen::Vector2d u = u_.segment<2>(s.port), ud = ud_.segment<2>(s.port);
+    const Eigen::Vector2d u = u2(s.port), ud = ud2(s.port);
     Eigen::Matrix2d k, c;
     k << s.spec->kxx, s.spec->kxy, s.spec->kyx, s.spec->kyy;
     c << s.spec->cxx, s.spec->cxy, s.spec->cyx, s.spec->cyy;
     const Eigen::Vector2d fs = -k * u, fd = -c * ud;
-    fp_.segment<2>(s.port) += fs + fd;
+    add2(s.port, fs + fd);
     p_in += fs.dot(ud);
     p_other -= fd.dot(ud);
   }
@@ -237,10 +285,10 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   };
   for (const Amb& a : radial_ambs_) {
     const double s = FailFactor(t, failed, a.fails);
-    const Eigen::Vector2d u = u_.segment<2>(a.port), ud = ud_.segment<2>(a.port);
+    const Eigen::Vector2d u = u2(a.port), ud = ud2(a.port);
     const Eigen::Vector2d fa(amb_axis(a, 0, u(0), ud(0), a.bias(0), s),
                              amb_axis(a, 1, u(1), ud(1), a.bias(1), s));
-    fp_.segment<2>(a.port) += fa;
+    add2(a.port, fa);
     p_in += fa.dot(ud);
   }
   for (const Amb& a : axial_ambs_) {
@@ -254,7 +302,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   for (size_t b = 0; b < bbs_.size(); ++b) {
     const Bb& bb = bbs_[b];
     const BackupBearingSpec& s = *bb.spec;
-    const Eigen::Vector2d u = u_.segment<2>(bb.port), ud = ud_.segment<2>(bb.port);
+    const Eigen::Vector2d u = u2(bb.port), ud = ud2(bb.port);
     Eigen::Vector2d h = Eigen::Vector2d::Zero(), hd = Eigen::Vector2d::Zero();
     if (bb.housing_state >= 0) {
       h << x[bb.housing_state], x[bb.housing_state + 1];
@@ -281,7 +329,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
       p_friction += mu * fn * slip;
       p_contact += (fn - f_el) * delta_d;
     }
-    fp_.segment<2>(bb.port) += f_rotor;
+    add2(bb.port, f_rotor);
     if (bb.housing_state >= 0) {
       const int ih = bb.housing_state;
       const HousingSpec& hs = s.housing;
@@ -310,8 +358,9 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   }
   for (size_t b = 0; b < abbs_.size(); ++b) {
     const AxialBackupBearingSpec& s = *abbs_[b].spec;
-    const int port = abbs_[b].port;
-    const Eigen::Vector4d u = u_.segment<4>(port), ud = ud_.segment<4>(port);
+    const std::array<int, 4>& port = abbs_[b].port;
+    const Eigen::Vector4d u(u_[port[0]], u_[port[1]], u_[port[2]], u_[port[3]]);
+    const Eigen::Vector4d ud(ud_[port[0]], ud_[port[1]], ud_[port[2]], ud_[port[3]]);
     AbbKinematics k;
     k.z = z;
     k.z_rate = zd;
@@ -322,7 +371,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     const AbbLoads l = EvaluateAbb(s, k, pad_force_.data());
     fz += l.axial_force;
     torque += l.spin_torque;
-    fp_.segment<4>(port) += l.lateral;
+    for (int d = 0; d < 4; ++d) fp_[port[d]] += l.lateral(d);
     p_friction += l.friction_power;
     p_contact += l.damping_power;
     if (out) {
@@ -338,24 +387,30 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     const double a = x[i_phi_] + ub.phase;
     const Eigen::Vector2d fu =
         ub.amount * omega * omega * Eigen::Vector2d(std::cos(a), std::sin(a));
-    fp_.segment<2>(ub.port) += fu;
-    p_in += fu.dot(ud_.segment<2>(ub.port));
+    add2(ub.port, fu);
+    p_in += fu.dot(ud2(ub.port));
   }
-  f.noalias() += P_.transpose() * fp_;
+  f.head(n_a_).noalias() += P_a_.transpose() * fp_.head(np_a_);
+  if (npb > 0) f.tail(nb).noalias() += P_b_.transpose() * fp_.tail(npb);
 
   // Lateral equations (mass-normalised basis).
   dq = qd;
-  if (c_split_ > 0) {
-    // Material damping is diagonal on the modes and dense only among the static shapes.
-    const int ns = n_ - c_split_;
-    work_.head(c_split_) = c_diag_.cwiseProduct(qd.head(c_split_));
-    work_.tail(ns).noalias() = red_.C.bottomRightCorner(ns, ns) * qd.tail(ns);
-  } else {
+  if (c_dense_) {
     work_.noalias() = red_.C * qd;
+  } else {
+    // Material damping is diagonal on the modes and dense only among the static shapes.
+    work_ = c_diag_.cwiseProduct(qd);
+    for (const auto& [first, block] : c_blocks_)
+      work_.segment(first, block.rows()).noalias() += block * qd.segment(first, block.rows());
   }
   p_other += qd.dot(work_);
   dqd = f - red_.omega2.cwiseProduct(q) - work_;
-  work_.noalias() = red_.G * qd;
+  if (nb > 0 && red_.plane_a > 0) {
+    work_.head(n_a_).noalias() = G_ab_ * qd.tail(nb);
+    work_.tail(nb).noalias() = G_ba_ * qd.head(n_a_);
+  } else {
+    work_.noalias() = G_ab_ * qd;
+  }
   dqd -= omega * work_;
 
   // Spin and axial.

@@ -11,7 +11,9 @@
 //   per current-stiffness AMB axis: integral of displacement (m s), filtered displacement (m)
 //   energy accounts (J):     friction, contact damping, other damping, input work
 #include <Eigen/Core>
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "touchdown/sim/model.h"
@@ -66,30 +68,35 @@ class DropDynamics {
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n (x, y) for radial
     Eigen::Vector2d bias;  // static bias force, N (radial x, y) or (axial, 0)
     bool fails = false;
-    int pid_state = -1;       // index of the first controller state, -1 if equivalent
-    int node = -1, port = 0;  // FE node; first row in the stacked port rows P_
+    int pid_state = -1;         // index of the first controller state, -1 if equivalent
+    int node = -1;              // FE node
+    std::array<int, 4> port{};  // x, y, thx, thy rows in the stacked port vector u_
   };
   struct Bb {
     const BackupBearingSpec* spec;
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
     int housing_state = -1;
     int race_state = -1;
-    int node = -1, port = 0;
+    int node = -1;
+    std::array<int, 4> port{};
   };
   struct Abb {
     const AxialBackupBearingSpec* spec;
     Eigen::Matrix<double, 4, Eigen::Dynamic> rows;  // 4 x n (x, y, thx, thy)
-    int node = -1, port = 0;
+    int node = -1;
+    std::array<int, 4> port{};
   };
   struct Unbalance {
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
     double amount = 0, phase = 0;
-    int node = -1, port = 0;
+    int node = -1;
+    std::array<int, 4> port{};
   };
   struct Support {
     const SupportSpec* spec;
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
-    int node = -1, port = 0;
+    int node = -1;
+    std::array<int, 4> port{};
   };
 
   void BuildPorts();
@@ -112,13 +119,21 @@ class DropDynamics {
   mutable Eigen::VectorXd f_, work_;
   // Stacked port rows: for every node where a component acts, its x, y (and thx, thy where an
   // ABB acts) rows of the basis, so that all port motions are two products and all port forces
-  // one (np x n).
-  Eigen::MatrixXd P_;
+  // one. With the basis split into bending planes (ReducedModel::plane_a), the rows of plane A
+  // come first and touch only the plane-A coordinates: P_a_ (np_a x n_a), P_b_ (np_b x n_b).
+  Eigen::MatrixXd P_a_, P_b_;
+  int n_a_ = 0, np_a_ = 0;
   mutable Eigen::VectorXd u_, ud_, fp_;  // port displacements, rates, forces (np)
-  int c_split_ = 0;  // > 0: C is diag(c_diag_) on the first c_split_ coordinates
+  // Gyroscopic matrix: the off-diagonal blocks G_ab_ (n_a x n_b), G_ba_ when split, else G_ab_ =
+  // G (n x n).
+  Eigen::MatrixXd G_ab_, G_ba_;
+  // Material damping: diag(c_diag_) outside the static blocks, dense inside (c_blocks_), or
+  // dense everywhere (c_dense_).
+  bool c_dense_ = true;
   Eigen::VectorXd c_diag_;
-  mutable std::vector<double> pad_force_;  // per-pad force of one ABB, N
-  double omega0_ = 0;                      // spin speed before the drop, rad/s
+  std::vector<std::pair<int, Eigen::MatrixXd>> c_blocks_;  // (first coordinate, block)
+  mutable std::vector<double> pad_force_;                  // per-pad force of one ABB, N
+  double omega0_ = 0;                                      // spin speed before the drop, rad/s
 };
 
 }  // namespace touchdown::sim

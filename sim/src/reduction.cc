@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include "touchdown/sim/model.h"
 
@@ -27,6 +30,56 @@ Eigen::MatrixXd RitzOrthogonalise(const Eigen::MatrixXd& U, const Eigen::MatrixX
   const Eigen::MatrixXd W = U * T;  // M-orthonormal
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ek(W.transpose() * K * W);
   return W * ek.eigenvectors();
+}
+
+/// Rows of the bending plane that a DOF belongs to, for the pairing (x, theta_p) / (y, theta_q):
+/// `pair_thy` true pairs x with theta_y (DOF 3) and y with theta_x (DOF 2).
+std::vector<int> PlaneDofs(int n_nodes, bool plane_a, bool pair_thy) {
+  std::vector<int> d;
+  for (int k = 0; k < n_nodes; ++k) {
+    d.push_back(Model::Dof(k, plane_a ? 0 : 1));
+    d.push_back(Model::Dof(k, plane_a == pair_thy ? 3 : 2));
+  }
+  return d;
+}
+
+double CrossNorm(const Eigen::MatrixXd& A, const std::vector<int>& a, const std::vector<int>& b) {
+  double s = 0;
+  for (int i : a)
+    for (int j : b) s = std::max(s, std::abs(A(i, j)));
+  return s;
+}
+
+/// The two bending planes of an axisymmetric rotor, if M, K, C and G decouple them as planes
+/// A = {x, theta_a} and B = {y, theta_b} (G couples A with B only). Empty if not.
+std::optional<std::pair<std::vector<int>, std::vector<int>>> BendingPlanes(const Model& m) {
+  for (bool pair_thy : {true, false}) {
+    auto a = PlaneDofs(m.n_nodes, true, pair_thy), b = PlaneDofs(m.n_nodes, false, pair_thy);
+    bool ok = true;
+    for (const Eigen::MatrixXd* A : {&m.M, &m.K, &m.C}) {
+      const double scale = A->cwiseAbs().maxCoeff();
+      if (CrossNorm(*A, a, b) > 1e-13 * scale) ok = false;
+    }
+    const double g = m.G.cwiseAbs().maxCoeff();
+    if (CrossNorm(m.G, a, a) > 1e-13 * g || CrossNorm(m.G, b, b) > 1e-13 * g) ok = false;
+    if (ok) return std::make_pair(a, b);
+  }
+  return std::nullopt;
+}
+
+/// Splits the columns of `group` (a span that is closed under the plane projections) into
+/// Ritz vectors of plane A and of plane B. Empty if the projections need more columns than
+/// `group` has (the span is not plane-closed, e.g. a degenerate pair cut by the mode cut-off).
+std::optional<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> SplitGroup(
+    const Eigen::MatrixXd& group, const std::vector<int>& b_rows, const std::vector<int>& a_rows,
+    const Model& m) {
+  if (group.cols() == 0) return std::make_pair(group, group);
+  Eigen::MatrixXd ga = group, gb = group;
+  for (int i : b_rows) ga.row(i).setZero();
+  for (int i : a_rows) gb.row(i).setZero();
+  Eigen::MatrixXd sa = RitzOrthogonalise(ga, m.M, m.K), sb = RitzOrthogonalise(gb, m.M, m.K);
+  if (sa.cols() + sb.cols() != group.cols()) return std::nullopt;
+  return std::make_pair(std::move(sa), std::move(sb));
 }
 
 }  // namespace
@@ -79,10 +132,52 @@ void BuildReduction(Model* m) {
     basis.conservativeResize(Eigen::NoChange, basis.cols() + S.cols());
     basis.rightCols(S.cols()) = S;
   }
+  // Split into the two bending planes where the rotor allows it (same span, so the same model):
+  // coordinates [0, plane_a) move only plane A, the rest only plane B, each in the order rigid,
+  // flexible, static, so that G couples the two halves only and each port row touches one.
+  std::vector<bool> rigid_col(basis.cols(), false);
+  for (int i = 0; i < rigid; ++i) rigid_col[i] = true;
+  r.static_blocks = {{rigid + keep, r.static_shapes}};
+  if (auto planes = BendingPlanes(*m)) {
+    const auto& [a_rows, b_rows] = *planes;
+    const int groups[3][2] = {{0, rigid}, {rigid, keep}, {rigid + keep, r.static_shapes}};
+    std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> split;
+    for (const auto& g : groups) {
+      auto s = SplitGroup(basis.middleCols(g[0], g[1]), b_rows, a_rows, *m);
+      if (!s) break;
+      split.push_back(std::move(*s));
+    }
+    if (split.size() == 3) {
+      Eigen::MatrixXd b2(basis.rows(), basis.cols());
+      std::vector<bool> rc;
+      r.static_blocks.clear();
+      int c = 0;
+      for (int plane = 0; plane < 2; ++plane) {
+        for (int g = 0; g < 3; ++g) {
+          const Eigen::MatrixXd& part = plane == 0 ? split[g].first : split[g].second;
+          b2.middleCols(c, part.cols()) = part;
+          rc.insert(rc.end(), part.cols(), g == 0);
+          if (g == 2 && part.cols() > 0) r.static_blocks.push_back({c, int(part.cols())});
+          c += static_cast<int>(part.cols());
+        }
+        if (plane == 0) r.plane_a = c;
+      }
+      basis = std::move(b2);
+      rigid_col = std::move(rc);
+    }
+  }
   r.basis = std::move(basis);
   r.n = static_cast<int>(r.basis.cols());
   r.omega2 = (r.basis.transpose() * m->K * r.basis).diagonal();
-  for (int i = 0; i < rigid; ++i) r.omega2(i) = 0.0;
+  for (int i = 0; i < r.n; ++i)
+    if (rigid_col[i]) r.omega2(i) = 0.0;
+  // Modal force of a unit acceleration field in x and in y (gravity): basis^T M r.
+  Eigen::MatrixXd rxy = Eigen::MatrixXd::Zero(n_dof, 2);
+  for (int k = 0; k < m->n_nodes; ++k) {
+    rxy(Model::Dof(k, 0), 0) = 1.0;
+    rxy(Model::Dof(k, 1), 1) = 1.0;
+  }
+  r.translation_force = r.basis.transpose() * (m->M * rxy);
   r.G = r.basis.transpose() * m->G * r.basis;
   r.C = r.basis.transpose() * m->C * r.basis;
   r.max_frequency_hz = std::sqrt(r.omega2.maxCoeff()) / (2 * std::numbers::pi);

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "touchdown/sim/problem_spec.h"
@@ -44,14 +45,24 @@ struct Attachment {
 /// modes, then residual-flexibility (static correction) shapes at the force ports, Ritz-
 /// orthogonalised. Per-step cost depends on `n` and the ports only, not on the FE mesh.
 struct ReducedModel {
-  int n = 0;                    ///< reduced coordinates
-  int rigid = 0;                ///< rigid-body modes (first columns)
-  int flexible = 0;             ///< kept free-free flexible modes
-  int static_shapes = 0;        ///< static-correction shapes (last columns)
-  Eigen::MatrixXd basis;        ///< n_dof x n, basis^T M basis = I
-  Eigen::VectorXd omega2;       ///< basis^T K basis (diagonal), rad^2/s^2 (n)
-  Eigen::MatrixXd G;            ///< basis^T G basis, multiply by Omega (n x n)
-  Eigen::MatrixXd C;            ///< basis^T C basis, material damping (n x n)
+  int n = 0;              ///< reduced coordinates
+  int rigid = 0;          ///< rigid-body modes (first columns)
+  int flexible = 0;       ///< kept free-free flexible modes
+  int static_shapes = 0;  ///< static-correction shapes
+  /// > 0: the rotor's bending planes decouple, and coordinates [0, plane_a) move only plane A
+  /// (x with its bending rotation), [plane_a, n) only plane B; G couples A with B only. Each
+  /// plane is ordered rigid, flexible, static. 0: one block (rigid, flexible, static).
+  int plane_a = 0;
+  /// (first column, count) of each block of static-correction shapes; C is diagonal outside
+  /// these blocks for modal or Rayleigh damping.
+  std::vector<std::pair<int, int>> static_blocks;
+  Eigen::MatrixXd basis;   ///< n_dof x n, basis^T M basis = I
+  Eigen::VectorXd omega2;  ///< basis^T K basis (diagonal), rad^2/s^2 (n)
+  Eigen::MatrixXd G;       ///< basis^T G basis, multiply by Omega (n x n)
+  Eigen::MatrixXd C;       ///< basis^T C basis, material damping (n x n)
+  /// basis^T M r for a unit rigid translation r in x (column 0) and y (column 1): the modal
+  /// force per m/s^2 of a uniform lateral acceleration such as gravity, kg (n x 2).
+  Eigen::MatrixXd translation_force;
   std::vector<int> port_nodes;  ///< nodes where forces act (static correction applied)
   /// Rows of `basis` for the 4 lateral DOFs of `node` (4 x n).
   Eigen::MatrixXd NodeRows(int node) const { return basis.middleRows(4 * node, 4); }

@@ -1,0 +1,113 @@
+// Model reduction for the time simulation (sim/src/reduction.cc): free-free modes plus static
+// correction, and the split of the basis into the two bending planes.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <vector>
+
+#include "touchdown/sim/model.h"
+#include "util/spec_builders.h"
+#include "util/test_util.h"
+
+namespace touchdown::sim {
+namespace {
+
+using testing::AssembleFromYaml;
+
+// The drop-test rotor with its ports (BB1, BB2, AMB1, AMB2).
+std::shared_ptr<const Model> ShortRotor(const std::vector<std::string>& sets = {}) {
+  return AssembleFromYaml(testing::ShortRotorDrop(), sets);
+}
+
+TEST(Reduction, BasisIsMassOrthonormalAndStiffnessDiagonal) {
+  const auto m = ShortRotor();
+  const ReducedModel& r = m->reduced;
+  const Eigen::MatrixXd Mr = r.basis.transpose() * m->M * r.basis;
+  const Eigen::MatrixXd Kr = r.basis.transpose() * m->K * r.basis;
+  EXPECT_TRUE(testing::MatrixNear(Mr, Eigen::MatrixXd::Identity(r.n, r.n), 1e-9, 1e-9));
+  // K off the diagonal relative to the largest stiffness (Ritz vectors are exact to round-off).
+  Eigen::MatrixXd off = Kr;
+  off.diagonal().setZero();
+  EXPECT_LT(off.cwiseAbs().maxCoeff(), 1e-9 * Kr.diagonal().maxCoeff());
+  for (int i = 0; i < r.n; ++i)
+    if (r.omega2(i) != 0) EXPECT_TRUE(testing::IsNear(r.omega2(i), Kr(i, i), 1e-12)) << i;
+  // 4 rigid + 6 flexible + 4 DOFs at each of the 4 port nodes.
+  EXPECT_EQ(r.n, 4 + 6 + 16);
+  EXPECT_EQ(r.static_shapes, 16);
+}
+
+TEST(Reduction, AxisymmetricRotorSplitsIntoTwoBendingPlanes) {
+  const auto m = ShortRotor();
+  const ReducedModel& r = m->reduced;
+  ASSERT_EQ(r.plane_a, r.n / 2);
+  const int nb = r.n - r.plane_a;
+  // Every FE row lies in one plane: x and one rotation in A, y and the other in B.
+  for (int node = 0; node < m->n_nodes; ++node)
+    for (int d = 0; d < 4; ++d) {
+      const auto row = r.basis.row(Model::Dof(node, d));
+      const double a = row.head(r.plane_a).cwiseAbs().maxCoeff();
+      const double b = row.tail(nb).cwiseAbs().maxCoeff();
+      EXPECT_TRUE(a == 0 || b == 0) << "node " << node << " dof " << d;
+    }
+  // x is in plane A, y in B (at a node away from the ends, where both move).
+  EXPECT_GT(r.basis.row(Model::Dof(5, 0)).head(r.plane_a).cwiseAbs().maxCoeff(), 0);
+  EXPECT_GT(r.basis.row(Model::Dof(5, 1)).tail(nb).cwiseAbs().maxCoeff(), 0);
+  // The gyroscopic matrix couples the planes only; damping does not couple them.
+  const double g = r.G.cwiseAbs().maxCoeff();
+  ASSERT_GT(g, 0);
+  EXPECT_LT(r.G.topLeftCorner(r.plane_a, r.plane_a).cwiseAbs().maxCoeff(), 1e-12 * g);
+  EXPECT_LT(r.G.bottomRightCorner(nb, nb).cwiseAbs().maxCoeff(), 1e-12 * g);
+  const double c = r.C.cwiseAbs().maxCoeff();
+  ASSERT_GT(c, 0);
+  EXPECT_LT(r.C.topRightCorner(r.plane_a, nb).cwiseAbs().maxCoeff(), 1e-12 * c);
+  // One static block per plane.
+  ASSERT_EQ(r.static_blocks.size(), 2u);
+  EXPECT_EQ(r.static_blocks[0].second + r.static_blocks[1].second, r.static_shapes);
+}
+
+TEST(Reduction, SplitBasisSpansTheKeptModesAndHasTheirFrequencies) {
+  const auto m = ShortRotor();
+  const ReducedModel& r = m->reduced;
+  const FreeFreeModes& ff = m->free_free;
+  ASSERT_GT(r.plane_a, 0);
+  // Each kept free-free mode (rigid and flexible) lies in the span of the split basis:
+  // residual of its M-projection, relative to the mode (M-normalised, so norm 1 in M).
+  for (int k = 0; k < ff.rigid + r.flexible; ++k) {
+    const Eigen::VectorXd phi = ff.shapes.col(k);
+    const Eigen::VectorXd res = phi - r.basis * (r.basis.transpose() * (m->M * phi));
+    EXPECT_LT(std::sqrt(res.dot(m->M * res)), 1e-8) << "mode " << k;
+  }
+  // The flexible Ritz frequencies of each plane are the free-free pairs' frequencies, which
+  // are the lowest non-zero omega2 of the plane (the static shapes lie above them).
+  std::vector<double> expected, a, b;
+  for (int k = ff.rigid; k < ff.rigid + r.flexible; k += 2) expected.push_back(ff.omega(k));
+  auto plane_freqs = [&](int first, int count) {
+    std::vector<double> w;
+    for (int i = first; i < first + count; ++i)
+      if (r.omega2(i) > 0) w.push_back(std::sqrt(r.omega2(i)));
+    std::sort(w.begin(), w.end());
+    w.resize(expected.size());
+    return w;
+  };
+  a = plane_freqs(0, r.plane_a);
+  b = plane_freqs(r.plane_a, r.n - r.plane_a);
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_TRUE(testing::IsNear(a[i], expected[i], 1e-9)) << i;
+    EXPECT_TRUE(testing::IsNear(b[i], expected[i], 1e-9)) << i;
+  }
+}
+
+TEST(Reduction, ModeCutOffThroughAPairKeepsTheUnsplitBasis) {
+  // 5 flexible modes cut the third pair: the span is not closed under the plane projections,
+  // so the basis stays as built (one block) instead of gaining a sixth mode.
+  const auto m = ShortRotor({"rotor.reduction={modes: 5}"});
+  const ReducedModel& r = m->reduced;
+  EXPECT_EQ(r.plane_a, 0);
+  EXPECT_EQ(r.n, 4 + 5 + 16);
+  ASSERT_EQ(r.static_blocks.size(), 1u);
+  EXPECT_EQ(r.static_blocks[0].first, 4 + 5);
+}
+
+}  // namespace
+}  // namespace touchdown::sim
