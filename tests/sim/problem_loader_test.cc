@@ -52,8 +52,9 @@ loads:
   unbalance: {U1: {at: 1.0, amount: 1e-3, phase_deg: 90}, U2: {at: 2.0, amount: 2e-3}}
 speed_rpm: 6000
 drop: {time: 0.02, fail: [AMB1, AAMB], decay: 0.002, drive: hold}
-simulation: {duration: 0.5, sample_rate: 20000, rtol: 1e-7, atol: 1e-10, max_step: 1e-5,
-             min_step: 1e-13, max_steps: 5e6}
+simulation: {duration: 0.5, sample_rate: 20000, rtol: 1e-8, atol: 1e-11, max_step: 1e-5,
+             min_step: 1e-13, max_steps: 5e6, max_penetration: 0.5, max_abb_tilt: 0.8,
+             rate_tolerance: uniform}
 metrics: {window: all, bearings: [BB2]}
 )";
 
@@ -241,11 +242,14 @@ TEST(ProblemLoaderGood, FullProblemFillsEveryField) {
 
   EXPECT_EQ(p.simulation.duration, 0.5);
   EXPECT_EQ(p.simulation.sample_rate, 20000);
-  EXPECT_EQ(p.simulation.rtol, 1e-7);
-  EXPECT_EQ(p.simulation.atol, 1e-10);
+  EXPECT_EQ(p.simulation.rtol, 1e-8);
+  EXPECT_EQ(p.simulation.atol, 1e-11);
   EXPECT_EQ(p.simulation.max_step, 1e-5);
   EXPECT_EQ(p.simulation.min_step, 1e-13);
   EXPECT_EQ(p.simulation.max_steps, 5000000);
+  EXPECT_EQ(p.simulation.max_penetration, 0.5);
+  EXPECT_EQ(p.simulation.max_abb_tilt, 0.8);
+  EXPECT_EQ(p.simulation.rate_tolerance, SimulationSpec::RateTolerance::kUniform);
 
   EXPECT_EQ(p.metrics.window, 0.0);
   EXPECT_EQ(p.metrics.bearings, (std::vector<std::string>{"BB2"}));
@@ -281,6 +285,11 @@ TEST(ProblemLoaderGood, MinimalProblemTakesDefaultsOfProblemSpec) {
   EXPECT_EQ(p.simulation.max_step, d.simulation.max_step);
   EXPECT_EQ(p.simulation.min_step, d.simulation.min_step);
   EXPECT_EQ(p.simulation.max_steps, d.simulation.max_steps);
+  EXPECT_EQ(p.simulation.rate_tolerance, d.simulation.rate_tolerance);
+  // The documented integrator defaults (docs/problem-format.md, docs/performance.md).
+  EXPECT_EQ(d.simulation.rtol, 1e-7);
+  EXPECT_EQ(d.simulation.atol, 1e-10);
+  EXPECT_EQ(d.simulation.rate_tolerance, SimulationSpec::RateTolerance::kModal);
   EXPECT_EQ(p.metrics.window, d.metrics.window);
   EXPECT_TRUE(p.metrics.bearings.empty());
 }
