@@ -559,7 +559,7 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   SimulationSpec sim;
   auto m = OptionalStrictMap(root, "simulation",
                              {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step",
-                              "max_steps", "max_penetration", "max_abb_tilt"});
+                              "max_steps", "max_penetration", "max_abb_tilt", "rate_tolerance"});
   if (!m) return sim;
   sim.duration = m->Number("duration", sim.duration, Bounds::Positive());           // s
   sim.sample_rate = m->Number("sample_rate", sim.sample_rate, Bounds::Positive());  // Hz
@@ -572,6 +572,10 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
       m->Number("max_penetration", sim.max_penetration, Bounds::NonNegative());  // x clearance
   sim.max_abb_tilt =
       m->Number("max_abb_tilt", sim.max_abb_tilt, Bounds::NonNegative());  // R phi, x airgap
+  if (auto v = m->Find("rate_tolerance"))
+    sim.rate_tolerance = v->AsChoice({"modal", "uniform"}) == "modal"
+                             ? SimulationSpec::RateTolerance::kModal
+                             : SimulationSpec::RateTolerance::kUniform;
   return sim;
 }
 
