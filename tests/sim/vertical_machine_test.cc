@@ -35,6 +35,32 @@ TEST(VerticalMachine, AbbCarriesWeightPlusProcessForceSharedByPads) {
   EXPECT_TRUE(testing::IsNear(last[csv.ColumnIndex("ABB.z")], 0.25e-3 + load / 3e8, 1e-4));
 }
 
+TEST(VerticalMachine, DistributedRingAbbCarriesWeightPlusProcessForce) {
+  // The same rest state with the ABB as a distributed ring: seated all round and untilted, its
+  // force is K (Z_r - R_ag) = m g - F_ax, so Z_r = R_ag + F_N / K (tolerance 1e-4 as above).
+  const std::string dir = ::testing::TempDir() + "/td_vertical_ring";
+  const std::vector<Override> o = {
+      ParseOverride("speed_rpm=0"),
+      ParseOverride("loads.axial_force=-1000"),
+      ParseOverride("loads.unbalance={}"),
+      ParseOverride("simulation.duration=0.9"),
+      ParseOverride("axial_backup_bearings.ABB.pads=0"),
+      ParseOverride("axial_backup_bearings.ABB.ring_model=distributed")};
+  const auto model =
+      AssembleModel(LoadProblem(testing::SourcePath("problems/vertical_flywheel.yaml"), o));
+  SimulateOptions opts;
+  opts.output_dir = dir;
+  const SimulationSummary s = Simulate(*model, opts);
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  const double load = model->rotor.mass * 9.81 + 1000;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const std::vector<double>& last = csv.rows().back();
+  EXPECT_TRUE(testing::IsNear(last[csv.ColumnIndex("ABB.force")], load, 1e-4));
+  EXPECT_TRUE(testing::IsNear(last[csv.ColumnIndex("ABB.z")], 0.25e-3 + load / 3e8, 1e-4));
+  // Seated all round: R tilt < Z_r - R_ag.
+  EXPECT_LT(0.06 * last[csv.ColumnIndex("ABB.tilt")], load / 3e8);
+}
+
 TEST(VerticalMachine, SpinningDropStopsOnAbbFriction) {
   // From 15000 rpm the pads' braking torque mu F_N R dominates the spin-down.
   const auto model =
