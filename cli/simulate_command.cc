@@ -1,6 +1,8 @@
 // `touchdown simulate PROBLEM [-o DIR] [--set PATH=VALUE ...]`: one rotor drop.
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -10,6 +12,11 @@
 
 namespace touchdown::cli {
 namespace {
+
+// Ctrl-C / SIGTERM end the run cleanly: the simulator stops at the next step, writes the
+// summary of what it has, and the command exits 1 (a failed run).
+std::atomic<bool> g_interrupt{false};
+extern "C" void OnSignal(int) { g_interrupt.store(true); }
 
 struct SimulateCliOptions {
   CommonOptions common;
@@ -23,7 +30,12 @@ int RunSimulate(const SimulateCliOptions& o) {
   WriteJsonFile(o.output_dir, "model.json", ModelJson(*model));  // for `touchdown report`
   ProgressLine progress("simulate", o.common.quiet);
   so.progress = [&progress](double t, double t_end) { progress.Update(t, t_end, "s simulated"); };
+  so.interrupt = &g_interrupt;
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
   const sim::SimulationSummary s = sim::Simulate(*model, so);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   progress.Done();
   std::fputs(s.BriefReport().c_str(), stdout);
   std::printf("  wrote %s/timeseries.csv, %s/summary.json and %s/model.json\n",

@@ -238,6 +238,11 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
                   " s at t = " + std::to_string(stepper.current_time()) + " s";
         break;
       }
+      if (options.interrupt && options.interrupt->load(std::memory_order_relaxed)) {
+        failure = "interrupted at t = " + std::to_string(stepper.current_time()) +
+                  " s; the samples and metrics up to then are kept";
+        break;
+      }
       if (summary.steps >= sim.max_steps) {
         failure = "step budget simulation.max_steps = " + std::to_string(sim.max_steps) +
                   " exhausted at t = " + std::to_string(stepper.current_time()) + " s";

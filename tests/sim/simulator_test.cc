@@ -1,6 +1,8 @@
 // Known-answer tests of the drop simulator (docs/validation.md).
 #include "touchdown/sim/simulator.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -115,6 +117,34 @@ TEST(Simulator, RateToleranceSchemesAgreeOnTheFirstImpacts) {
     EXPECT_TRUE(testing::IsNear(m.vval.at(bb), u.vval.at(bb), 1e-4)) << bb;
   }
   EXPECT_LT(m.steps, u.steps);
+}
+
+TEST(Simulator, InterruptEndsTheRunWithWhatItHas) {
+  // The interrupt flag is raised from the progress callback once t > 20 ms; the run must stop
+  // within the next step, as a failed run whose summary and time series cover [0, t].
+  const std::string dir = ::testing::TempDir() + "td_interrupt";
+  std::filesystem::remove_all(dir);
+  const auto model = AssembleFromYaml(kShortRotor);
+  std::atomic<bool> stop{false};
+  SimulateOptions o;
+  o.output_dir = dir;
+  o.interrupt = &stop;
+  o.progress_interval = 1e-9;  // called every 256 steps
+  o.progress = [&](double t, double) {
+    if (t > 0.02) stop = true;
+  };
+  const SimulationSummary s = Simulate(*model, o);
+  ASSERT_EQ(s.status, SimulationStatus::kFailed);
+  EXPECT_NE(s.message.find("interrupted"), std::string::npos) << s.message;
+  EXPECT_GT(s.end_time, 0.02);
+  EXPECT_LT(s.end_time, 0.03);  // the full run is 50 ms
+  const std::string summary = testing::ReadTextFile(dir + "/summary.json");
+  EXPECT_NE(summary.find("interrupted"), std::string::npos);
+  // Samples at 200 kHz up to the interrupt, none after it.
+  const std::string csv = testing::ReadTextFile(dir + "/timeseries.csv");
+  const size_t rows = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n')) - 1;
+  EXPECT_EQ(rows, static_cast<size_t>(s.samples));
+  EXPECT_NEAR(static_cast<double>(s.samples), s.end_time * 200000 + 1, 2.0);
 }
 
 // Axial: a rotor spinning at 3000 rpm pushed by a constant axial force onto a ring ABB after

@@ -4,6 +4,7 @@
 /// that fails (step-size collapse, NaN, step budget) returns status kFailed with the time and the
 /// reason, it does not throw. Samples are streamed to DIR/timeseries.csv, metrics are computed
 /// online (no history is kept in memory).
+#include <atomic>
 #include <functional>
 #include <map>
 #include <optional>
@@ -22,6 +23,10 @@ struct SimulateOptions {
   std::function<void(double, double)> progress;
   double progress_interval = 0.5;       ///< s of wall time between progress calls
   bool stop_when_rotor_stopped = true;  ///< end the run at stop_time (status rotor_stopped)
+  /// When set and it becomes true (e.g. from a SIGINT handler), the run ends at the next step
+  /// with status kFailed and "interrupted" in the message; the samples so far are written and
+  /// the summary covers them. Read once per accepted step.
+  const std::atomic<bool>* interrupt = nullptr;
   bool IsValid(std::string* why) const;
 };
 
