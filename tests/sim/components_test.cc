@@ -1,9 +1,11 @@
 // Known-answer tests of the drop simulator's component models (docs/validation.md, drop
-// simulator section): the current-stiffness AMB with PID, the rolling backup bearing's inner
-// race, the Hertz and linear contact laws with and without a flexible housing, and the
-// pure-rolling backward whirl in a sliding backup bearing.
+// simulator section): the current-stiffness AMB with PID (axial and radial), the rolling backup
+// bearing's inner race (quasi-static, and in high-speed drops with impacts and whirl), the Hertz
+// and linear contact laws with and without a flexible housing, and the pure-rolling backward
+// whirl in a sliding backup bearing.
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -211,6 +213,154 @@ metrics: {window: all}
   const TimeseriesReader csv(dir + "/timeseries.csv");
   for (const char* c : {"AMB1.x", "AMB1.y", "AMB2.x", "AMB2.y"})
     for (double v : csv.Column(c)) ASSERT_LT(std::abs(v), 1e-12) << c;
+}
+
+// Radial current-stiffness AMBs (PID, kI = 0) at z = 0.1 and 0.4 m, symmetric about the centre
+// of mass: a load at the disk (z = 0.25 m) is shared equally, the rotor translates without
+// tilting (so gyroscopics do not act) and each AMB node moves as the rigid rotor. The flexible
+// modes get 5 % modal damping (it leaves the rigid-body modes undamped) so that the bending
+// transients die out. Bias: the static equilibrium carries gravity, b = W/2 per AMB in y.
+std::string RadialPidRotor(double current_max, const std::string& loads, double speed_rpm,
+                           double duration, double k_int = 0) {
+  const std::string amb =
+      ", ki: 100, ks: -2e5, pid: {kp: 1e4, ki: " + std::to_string(k_int) + ", kd: 60, tf: 1e-4}" +
+      (current_max > 0 ? ", current_max: " + std::to_string(current_max) : std::string()) + "}\n";
+  return ShortRotorYaml("  damping: {modal_ratio: 0.05}\n") +
+         "magnetic_bearings:\n  AMB1: {type: radial, at: 0.1" + amb +
+         "  AMB2: {type: radial, at: 0.4" + amb + "loads:\n  gravity: [0, -9.81, 0]\n" + loads +
+         "speed_rpm: " + std::to_string(speed_rpm) +
+         "\ndrop: {time: 0.001, fail: []}\nsimulation: {duration: " + std::to_string(duration) +
+         ", sample_rate: 10000, rtol: 1e-9, atol: 1e-14}\nmetrics: {window: all}\n";
+}
+
+/// Orbits of the AMB nodes over t >= t0 against the rigid-rotor harmonic response
+/// z = F e^{iOt} / (2 K(iO) - m O^2) to the unbalance me at the disk (F = me O^2), with
+/// K(s) = ki (kp + kI / s + kd s / (1 + tf s)) + ks: the reference, the last radius, and the
+/// largest relative radius error and phase error (rad) per AMB.
+struct OrbitCheck {
+  std::complex<double> z_ref;
+  double r_last[2], r_err[2], lag_err[2];
+};
+OrbitCheck CheckRadialOrbit(const Model& model, const TimeseriesReader& csv, double me,
+                            double omega, double k_int, double t0) {
+  using C = std::complex<double>;
+  const C s_i(0, omega);
+  const C k_dyn = kAmbKi * (kAmbKp + k_int / s_i + 60.0 * s_i / (1.0 + 1e-4 * s_i)) + kAmbKs;
+  OrbitCheck r{me * omega * omega / (2.0 * k_dyn - model.rotor.mass * omega * omega), {}, {}, {}};
+  const size_t it = csv.ColumnIndex("time");
+  for (int k = 0; k < 2; ++k) {
+    const std::string a = k == 0 ? "AMB1" : "AMB2";
+    const size_t ix = csv.ColumnIndex(a + ".x"), iy = csv.ColumnIndex(a + ".y");
+    for (const auto& row : csv.rows()) {
+      if (row[it] < t0) continue;
+      // z e^{-iOt}: the orbit in the frame turning with the force.
+      const C z = C(row[ix], row[iy]) * std::exp(C(0, -omega * row[it]));
+      r.r_last[k] = std::abs(z);
+      r.r_err[k] = std::max(r.r_err[k], testing::RelErr(std::abs(z), std::abs(r.z_ref)));
+      r.lag_err[k] = std::max(r.lag_err[k], std::abs(std::arg(z / r.z_ref)));
+    }
+  }
+  return r;
+}
+
+TEST(ComponentsPidAmb, RadialStiffnessUnderSlowRotatingLoadIsKiKpPlusKs) {
+  // The only time-varying lateral load is an unbalance (gravity is carried by the bias from
+  // t = 0): me = 2.5 kg m at the disk at 60 rpm, F = me Omega^2 = 98.7 N rotating with the spin.
+  // The rigid rotor (m = 50.67 kg) on two identical PID AMBs, z = x + i y, forced by F e^{iOt}:
+  //   m z'' = F e^{iOt} - 2 K(s) z,  K(s) = ki (kp + kd s / (1 + tf s)) + ks,
+  // so the steady orbit of each AMB node is the circle z = F e^{iOt} / (2 K(iO) - m O^2):
+  // radius 6.16918e-5 m, lagging the force by 0.04715 rad. At 60 rpm this is the static
+  // deflection (F/2) / (ki kp + ks) = 6.16850e-5 m to 1.1e-4 (the inertia and damping terms
+  // nearly cancel). Tolerance 1e-5 on the radius and 1e-5 rad on the lag (shaft bending under
+  // the inertia load changes the AMB-node motion by ~7e-7; the transient, zeta = 0.67 at
+  // 28 Hz, has decayed to e^-24 by t = 0.2 s). The wrong sign F = ki i + ks u would be 33 %
+  // off; x and y mixed up in the controller states would distort the circle.
+  const std::string dir = ::testing::TempDir() + "/td_comp_pid_radial_stiffness";
+  const auto model =
+      AssembleFromYaml(RadialPidRotor(0, "  unbalance: {U: {at: 0.25, amount: 2.5}}\n", 60, 0.3));
+  const SimulationSummary s = RunDrop(*model, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const double omega = 2 * kPi, f = 2.5 * omega * omega;
+  const OrbitCheck o = CheckRadialOrbit(*model, csv, 2.5, omega, 0, 0.2);
+  const double r_static = f / 2 / kAmbKeq;
+  for (int k = 0; k < 2; ++k) {
+    std::printf(
+        "AMB%d radial PID: r = %.9g m, harmonic %.9g m (max rel err %.2g), static F/2k_eq %.9g m "
+        "(%.2g); lag %.6f rad, max err %.2g rad\n",
+        k + 1, o.r_last[k], std::abs(o.z_ref), o.r_err[k], r_static,
+        testing::RelErr(o.r_last[k], r_static), -std::arg(o.z_ref), o.lag_err[k]);
+    EXPECT_LT(o.r_err[k], 1e-5) << k;
+    EXPECT_LT(o.lag_err[k], 1e-5) << k;
+    EXPECT_TRUE(testing::IsNear(o.r_last[k], r_static, 5e-4)) << k;
+  }
+}
+
+TEST(ComponentsPidAmb, RadialIntegralActionUnderSlowRotatingLoadAddsKiKIOverS) {
+  // The same load with kI = 4e5 A/(m s): the integral adds ki kI / (i Omega) = -6.4e6 i N/m at
+  // 60 rpm, 8x the proportional stiffness, so the orbit shrinks 8-fold (7.7363e-6 m) and leads
+  // the force by 1.4452 rad (the integral is a phase lag of the controller). Slow closed-loop pole
+  // ~ -ki kI / k_eq = -50 1/s (Routh: c k_eq = 4.8e9 > (m/2) ki kI = 1.0e9, stable), so the orbit
+  // is checked over [0.3, 0.4] s (transient e^-15), to the same 1e-5 in radius and 1e-5 rad in
+  // phase. Without the integral state (or with the axes sharing it) the orbit would be 8x larger or
+  // not circular.
+  const std::string dir = ::testing::TempDir() + "/td_comp_pid_radial_integral";
+  const auto model = AssembleFromYaml(
+      RadialPidRotor(0, "  unbalance: {U: {at: 0.25, amount: 2.5}}\n", 60, 0.4, 4e5));
+  const SimulationSummary s = RunDrop(*model, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const double omega = 2 * kPi;
+  const OrbitCheck o = CheckRadialOrbit(*model, csv, 2.5, omega, 4e5, 0.3);
+  const double r_prop = std::abs(CheckRadialOrbit(*model, csv, 2.5, omega, 0, 0.3).z_ref);
+  for (int k = 0; k < 2; ++k) {
+    std::printf(
+        "AMB%d radial PID with kI: r = %.9g m, harmonic %.9g m (max rel err %.2g; "
+        "kI = 0: %.4g m); lag %.6f rad, max err %.2g rad\n",
+        k + 1, o.r_last[k], std::abs(o.z_ref), o.r_err[k], r_prop, -std::arg(o.z_ref),
+        o.lag_err[k]);
+    EXPECT_LT(o.r_err[k], 1e-5) << k;
+    EXPECT_LT(o.lag_err[k], 1e-5) << k;
+    EXPECT_LT(o.r_last[k], 0.2 * r_prop) << k;
+  }
+}
+
+TEST(ComponentsPidAmb, RadialCurrentLimitBelowBiasLetsRotorRunAwayAtKiTimesCurrentMax) {
+  // The bias needs W/2 / ki = 2.485 A per AMB in y, but current_max = 2 A (the limit is on the
+  // total current): from t = 0 each AMB gives at most ki i_max - ks y = 200 N + |ks| y, and the
+  // rotor runs away downward. With both AMBs saturated the motion is linear,
+  //   m y'' = 2 (ki i_max + |ks| y) - W,  y = y* + A e^{lt} + B e^{-lt},  l^2 = 2|ks|/m,
+  // about the unstable equilibrium y* where, by statics, each saturated AMB carries W/2:
+  //   ki i_max = W/2 - |ks| y*   (exact also for the flexible rotor).
+  // Four equally spaced samples give cosh(l h) from the differences, three of them y*; the
+  // identified saturated force is compared with ki i_max = 200 N (tolerance 1e-6: integration at
+  // rtol 1e-9, bending transients under 5 % modal damping; achieved 4e-9), and l with
+  // sqrt(2|ks|/m) (1e-3: the flexible shaft moves it by 3.7e-5). Without a limit, or a limit on the
+  // control part only (bias 2.485 A + control), the rotor would stay levitated. x carries no
+  // load and must stay at 0 although y runs away by millimetres (axes independent).
+  const std::string dir = ::testing::TempDir() + "/td_comp_pid_radial_limit";
+  const auto model = AssembleFromYaml(RadialPidRotor(2, "", 0, 0.06));
+  const SimulationSummary s = RunDrop(*model, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const double m = model->rotor.mass, half_w = m * kG / 2, h = 0.01;
+  for (const char* amb : {"AMB1", "AMB2"}) {
+    const std::string a = amb;
+    std::vector<double> y;
+    for (int k = 0; k < 4; ++k) y.push_back(At(csv, a + ".y", 0.02 + k * h));
+    EXPECT_LT(y[3], -10 * half_w / kAmbKeq) << amb;                      // ran away downward, ~1 cm
+    const double c = (y[1] - y[0] + y[3] - y[2]) / (2 * (y[2] - y[1]));  // cosh(l h)
+    const double lambda = std::acosh(c) / h, lambda_rigid = std::sqrt(-2 * kAmbKs / m);
+    const double y_star = (y[0] + y[2] - 2 * c * y[1]) / (2 - 2 * c);
+    const double f_sat = half_w + kAmbKs * y_star;  // W/2 - |ks| y*
+    std::printf(
+        "%s radial current limit: y* = %.9g m, F_sat = %.12g N (expected 200, rel %.2g), "
+        "l = %.7g 1/s (rigid %.7g)\n",
+        amb, y_star, f_sat, testing::RelErr(f_sat, 200), lambda, lambda_rigid);
+    EXPECT_TRUE(testing::IsNear(f_sat, kAmbKi * 2, 1e-6)) << amb;
+    EXPECT_TRUE(testing::IsNear(lambda, lambda_rigid, 1e-3)) << amb;
+    for (double v : csv.Column(a + ".x")) ASSERT_LT(std::abs(v), 1e-12) << amb;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -448,6 +598,175 @@ TEST(ComponentsWhirl, DryBackwardWhirlRollsAtMinusOmegaRjOverClearance) {
     EXPECT_TRUE(testing::IsNear(s.whirl.at(b).frequency_hz, f_kin, 2e-2)) << bb;
     EXPECT_GT(s.whirl.at(b).contact_fraction, 0.8) << bb;
   }
+}
+
+// 6. Rolling BBs at high speed: the short rotor of ShortRotorDrop (modal damping 0.01, contact
+// 1e8 N/m, 1e3 N s/m) with rolling BBs dropped at 3000 rpm, drive off, so the spin decays
+// freely. On the rotor spin the BBs act with -R_j mu_eff F_N, on each race with +R_r mu_eff F_N
+// (the same friction force), so with no race drag (and nothing else acting on the spin)
+//   I_p (Omega0 - Omega) / R_j = J (omega_r1 + omega_r2) / R_r     at all times,
+// whatever the impacts and whirl do: the friction impulse taken from the journal surface goes
+// to the race surfaces.
+std::string HighSpeedRollingDrop(double mu, double unbalance, double drag) {
+  auto bb = [&](const char* name, double at) {
+    return std::string("  ") + name + ": {type: rolling, at: " + std::to_string(at) +
+           ", clearance: 0.25e-3, journal_radius: 0.05, contact: {law: linear, stiffness: 1e8, "
+           "damping: 1e3}, friction: " +
+           std::to_string(mu) +
+           ", inner_race: {inertia: 1e-3, drag_torque: " + std::to_string(drag) + "}}\n";
+  };
+  return ShortRotorYaml("  damping: {modal_ratio: 0.01}\n") + R"(magnetic_bearings:
+  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
+  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
+backup_bearings:
+)" + bb("BB1", 0.05) +
+         bb("BB2", 0.45) +
+         "loads:\n  gravity: [0, -9.81, 0]\n  unbalance: {U: {at: 0.25, amount: " +
+         std::to_string(unbalance) + R"(}}
+speed_rpm: 3000
+drop: {time: 0.002, fail: [AMB1, AMB2], decay: 0, drive: off}
+simulation: {duration: 0.15, sample_rate: 20000, rtol: 1e-8, atol: 1e-12}
+metrics: {window: all}
+)";
+}
+
+constexpr double kRaceJHigh = 1e-3;
+
+/// |balance_error| over the dissipated energy (friction + contact damping + other damping).
+double BalanceRatio(const SimulationSummary& s) {
+  return std::abs(s.energy_balance_error) /
+         (s.energy_friction + s.energy_contact_damping + s.energy_other_damping);
+}
+
+TEST(ComponentsRollingBb, HighSpeedWhirlingDropSharesSpinMomentumWithRacesAndRollsWithWhirl) {
+  // mu = 0.4, unbalance 1e-3 kg m (9.9 N at 3000 rpm): after the first bounces (~20 ms) the
+  // rotor locks into a steady backward whirl at about -111 Hz on r = 1.145 c (F_N 3-4.5 kN)
+  // while the races spin up to ~306 rad/s within 20 ms. Checks:
+  // (a) the momentum exchange above at every sample, to 1e-9 of the exchanged momentum (both
+  //     sides are integrated from the same friction force, so only round-off and the spin's
+  //     absolute tolerance remain: achieved 5e-12);
+  // (b) in the steady whirl ([0.05, 0.15] s) the race rolls on the whirling journal: with no
+  //     drag its mean torque, hence the mean slip v_s = t.u' + Omega R_j - omega_r R_r, is 0,
+  //     and t.u' = omega_w r for a circular whirl, so omega_r R_r = Omega R_j + omega_w r
+  //     (window means; omega_w from the swept angle, r the mean orbit radius). Tolerance 1e-4
+  //     of Omega R_j (the orbit ripples by +-3 % about its mean and the window is not a whole
+  //     number of ripple periods; the sample-wise slip stays within 6e-4); a race at the
+  //     journal surface speed (omega_r R_r = Omega R_j) would be 1.3e-2 off;
+  // (c) the energy balance, to 1e-6 of the dissipated energy (accounts integrated with the
+  //     state at rtol 1e-8).
+  const std::string dir = ::testing::TempDir() + "/td_comp_rolling_whirl";
+  const auto model = AssembleFromYaml(HighSpeedRollingDrop(0.4, 1e-3, 0));
+  const SimulationSummary s = RunDrop(*model, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const double ip = model->rotor.Ip, omega0 = 3000 * kPi / 30;
+  const std::vector<double> t = csv.Column("time"), spin = csv.Column("rotor.speed"),
+                            w1 = csv.Column("BB1.inner_race_speed"),
+                            w2 = csv.Column("BB2.inner_race_speed");
+  const double exchanged = ip * (omega0 - spin.back()) / kRj;
+  double momentum_err = 0;
+  for (size_t k = 0; k < t.size(); ++k)
+    momentum_err = std::max(
+        momentum_err, std::abs(ip * (omega0 - spin[k]) / kRj - kRaceJHigh * (w1[k] + w2[k]) / kRr));
+  std::printf(
+      "rolling whirl: exchanged momentum %.6g N s, max error %.2g (rel %.2g); spin %.6g "
+      "-> %.6g rad/s, races %.6g, %.6g rad/s\n",
+      exchanged, momentum_err, momentum_err / exchanged, omega0, spin.back(), w1.back(), w2.back());
+  EXPECT_GT(spin.back(), 0.98 * omega0);
+  EXPECT_LT(momentum_err, 1e-9 * exchanged);
+
+  for (const char* bb : {"BB1", "BB2"}) {
+    const std::string b = bb;
+    const std::vector<double> x = csv.Column(b + ".x"), y = csv.Column(b + ".y"),
+                              race = csv.Column(b + ".inner_race_speed");
+    double angle = 0, r_sum = 0, spin_sum = 0, race_sum = 0, n = 0, t0 = -1, t1 = 0;
+    for (size_t k = 1; k < t.size(); ++k) {
+      if (t[k - 1] < 0.05) continue;
+      if (t0 < 0) t0 = t[k - 1];
+      angle += std::atan2(x[k - 1] * y[k] - y[k - 1] * x[k], x[k - 1] * x[k] + y[k - 1] * y[k]);
+      t1 = t[k];
+      r_sum += std::hypot(x[k], y[k]);
+      spin_sum += spin[k];
+      race_sum += race[k];
+      n += 1;
+    }
+    const double w_whirl = angle / (t1 - t0), r = r_sum / n, v_j = spin_sum / n * kRj;
+    const double v_race = race_sum / n * kRr, v_rolling = v_j + w_whirl * r;
+    std::printf(
+        "%s: whirl %.4f Hz (summary %.4f Hz, contact %.3f), r/c %.4f; race surface %.7g m/s, "
+        "journal %.7g, journal + whirl %.7g: rel %.2g (vs journal %.2g); balance %.2g of "
+        "dissipated\n",
+        bb, w_whirl / (2 * kPi), s.whirl.at(b).frequency_hz, s.whirl.at(b).contact_fraction, r / kC,
+        v_race, v_j, v_rolling, std::abs(v_race - v_rolling) / v_j, std::abs(v_race - v_j) / v_j,
+        BalanceRatio(s));
+    EXPECT_GT(s.whirl.at(b).contact_fraction, 0.9) << bb;
+    EXPECT_LT(w_whirl / (2 * kPi), -50) << bb;  // backward whirl
+    EXPECT_LT(std::abs(v_race - v_rolling), 1e-4 * v_j) << bb;
+    EXPECT_GT(std::abs(v_race - v_j), 5e-3 * v_j) << bb;
+  }
+  EXPECT_LT(BalanceRatio(s), 1e-6);
+}
+
+TEST(ComponentsRollingBb, HighSpeedDropWithRaceDragClosesMomentumAndEnergyBalances) {
+  // mu = 0.2, unbalance 1e-4 kg m, race drag T_d = 0.5 N m: the rotor bounces in the BBs
+  // (contact ~1/3 of the time) while the races spin up. The drag takes momentum out of the
+  // races: I_p (Omega0 - Omega) / R_j = J (omega_r1 + omega_r2) / R_r + D / R_r with
+  // D = int sum T_d tanh(omega_r / 1 rad/s) dt, integrated here from the 20 kHz samples by the
+  // trapezoidal rule (its error comes from the few samples in which a race passes through the
+  // tanh ramp near 0; achieved 2e-6 of the exchanged momentum): tolerance 1e-5. The drag work
+  // enters the 'other damping' account: the balance must close to 1e-6 of the dissipated energy.
+  const double drag = 0.5;
+  const std::string dir = ::testing::TempDir() + "/td_comp_rolling_drag_fast";
+  const auto model =
+      AssembleFromYaml(HighSpeedRollingDrop(0.2, 1e-4, drag), {"simulation.duration=0.1"});
+  const SimulationSummary s = RunDrop(*model, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const double ip = model->rotor.Ip, omega0 = 3000 * kPi / 30;
+  const std::vector<double> t = csv.Column("time"), spin = csv.Column("rotor.speed"),
+                            w1 = csv.Column("BB1.inner_race_speed"),
+                            w2 = csv.Column("BB2.inner_race_speed");
+  auto drag_torque = [&](size_t k) { return drag * (std::tanh(w1[k]) + std::tanh(w2[k])); };
+  double impulse = 0, err = 0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (k > 0) impulse += 0.5 * (t[k] - t[k - 1]) * (drag_torque(k) + drag_torque(k - 1));
+    err = std::max(err, std::abs(ip * (omega0 - spin[k]) / kRj -
+                                 (kRaceJHigh * (w1[k] + w2[k]) + impulse) / kRr));
+  }
+  const double exchanged = ip * (omega0 - spin.back()) / kRj;
+  std::printf(
+      "rolling drag: exchanged %.6g N s (drag impulse %.6g N s), max error %.2g (rel "
+      "%.2g); races %.6g, %.6g rad/s; other damping %.6g J; balance %.2g of dissipated "
+      "(%.6g J)\n",
+      exchanged, impulse / kRr, err, err / exchanged, w1.back(), w2.back(), s.energy_other_damping,
+      BalanceRatio(s), s.energy_friction + s.energy_contact_damping + s.energy_other_damping);
+  EXPECT_GT(impulse / kRr, 0.1 * exchanged);  // the drag matters
+  EXPECT_LT(err, 1e-5 * exchanged);
+  EXPECT_LT(BalanceRatio(s), 1e-6);
+}
+
+TEST(ComponentsRollingBb, FrictionlessHighSpeedDropLeavesRacesAtRestAndSpinUnchanged) {
+  // mu = 0: no tangential force, so no torque on the spin or on the races: omega_r stays 0 and
+  // Omega = Omega0 exactly through the impacts (drive off), and friction does no work. The
+  // rotor bounces (peak force > 1 kN); the race drag (0.5 N m) does nothing on a race at rest.
+  // Energy balance: only 0.04 J is dissipated (contact and material damping) while E carries the
+  // spin energy I_p Omega0^2 / 2 = 1.2e4 J, so the absolute residual (~2e-7 J, 2e-11 of E at
+  // rtol 1e-8) is 6e-6 of the dissipated energy: tolerance 1e-4 of it.
+  const std::string dir = ::testing::TempDir() + "/td_comp_rolling_frictionless";
+  const auto model =
+      AssembleFromYaml(HighSpeedRollingDrop(0, 1e-4, 0.5), {"simulation.duration=0.1"});
+  const SimulationSummary s = RunDrop(*model, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  for (const char* c : {"BB1.inner_race_speed", "BB2.inner_race_speed"})
+    for (double v : csv.Column(c)) ASSERT_EQ(v, 0.0) << c;
+  for (double v : csv.Column("rotor.speed")) ASSERT_EQ(v, 3000 * kPi / 30);
+  std::printf("frictionless: peak force %.6g N, friction work %.3g J, balance %.2g of %.6g J\n",
+              s.peak_force.at("BB1"), s.energy_friction, BalanceRatio(s),
+              s.energy_contact_damping + s.energy_other_damping);
+  EXPECT_GT(s.peak_force.at("BB1"), 1e3);
+  EXPECT_EQ(s.energy_friction, 0.0);
+  EXPECT_LT(BalanceRatio(s), 1e-4);
 }
 
 }  // namespace
