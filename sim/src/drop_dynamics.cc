@@ -89,7 +89,9 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
     }
     rest.diagonal() -= c_diag_;
     const double scale = red_.C.cwiseAbs().maxCoeff();
-    c_dense_ = scale > 0 && rest.cwiseAbs().maxCoeff() > 1e-12 * scale;
+    // Off-block entries below 1e-9 of max|C| are round-off of nearly degenerate modal pairs
+    // (~1e-13 measured) and are dropped; anything larger keeps the dense product.
+    c_dense_ = scale > 0 && rest.cwiseAbs().maxCoeff() > 1e-9 * scale;
   }
   // Gyroscopic: only the plane-A / plane-B blocks are non-zero when the basis is split.
   if (red_.plane_a > 0) {

@@ -13,6 +13,10 @@
 namespace touchdown::sim {
 namespace {
 
+/// Largest cross-plane entry of C, relative to max|C|, that still counts as plane-decoupled:
+/// far above round-off (~1e-13), far below any physical cross-coupling.
+constexpr double kDampingCrossTolerance = 1e-9;
+
 /// M-orthonormalises the columns of U (dropping numerically dependent ones) and diagonalises K
 /// in their span (Rayleigh-Ritz). Returns the new columns, ascending in Ritz frequency.
 Eigen::MatrixXd RitzOrthogonalise(const Eigen::MatrixXd& U, const Eigen::MatrixXd& M,
@@ -55,11 +59,15 @@ double CrossNorm(const Eigen::MatrixXd& A, const std::vector<int>& a, const std:
 std::optional<std::pair<std::vector<int>, std::vector<int>>> BendingPlanes(const Model& m) {
   for (bool pair_thy : {true, false}) {
     auto a = PlaneDofs(m.n_nodes, true, pair_thy), b = PlaneDofs(m.n_nodes, false, pair_thy);
+    // M and K of an axisymmetric rotor decouple the planes exactly (their cross terms are 0);
+    // modal damping is built from free-free pairs that are degenerate only to round-off, which
+    // leaves cross terms of ~1e-13 of max|C| (they are dropped after the split, BuildReduction).
     bool ok = true;
-    for (const Eigen::MatrixXd* A : {&m.M, &m.K, &m.C}) {
+    for (const Eigen::MatrixXd* A : {&m.M, &m.K}) {
       const double scale = A->cwiseAbs().maxCoeff();
       if (CrossNorm(*A, a, b) > 1e-13 * scale) ok = false;
     }
+    if (CrossNorm(m.C, a, b) > kDampingCrossTolerance * m.C.cwiseAbs().maxCoeff()) ok = false;
     const double g = m.G.cwiseAbs().maxCoeff();
     if (CrossNorm(m.G, a, a) > 1e-13 * g || CrossNorm(m.G, b, b) > 1e-13 * g) ok = false;
     if (ok) return std::make_pair(a, b);
@@ -67,18 +75,54 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> BendingPlanes(const
   return std::nullopt;
 }
 
+/// The rigid-body pair of one plane, independent of round-off: the unit translation (M-
+/// normalised) and the rotation, the part of the plane's rigid span M-orthogonal to it, signed
+/// so that its rotation DOF at node 0 is positive. `g`: the rigid modes projected on the plane;
+/// `rows`: the plane's DOFs as (translation, rotation) per node. Empty if the translation is not
+/// in the span (then the caller keeps the Ritz vectors).
+std::optional<Eigen::MatrixXd> RigidPlanePair(const Eigen::MatrixXd& g,
+                                              const std::vector<int>& rows,
+                                              const Eigen::MatrixXd& M) {
+  const Eigen::MatrixXd W = RitzOrthogonalise(g, M, Eigen::MatrixXd::Zero(M.rows(), M.cols()));
+  if (W.cols() != 2) return std::nullopt;
+  auto project_out = [&](const Eigen::VectorXd& v, const Eigen::MatrixXd& B) {
+    return Eigen::VectorXd(v - B * (B.transpose() * (M * v)));
+  };
+  Eigen::VectorXd t = Eigen::VectorXd::Zero(M.rows());
+  for (size_t i = 0; i < rows.size(); i += 2) t(rows[i]) = 1.0;
+  t /= std::sqrt(t.dot(M * t));
+  if (std::sqrt(project_out(t, W).dot(M * project_out(t, W))) > 1e-8) return std::nullopt;
+  Eigen::MatrixXd out(M.rows(), 2);
+  out.col(0) = t;
+  Eigen::VectorXd r = project_out(W.col(0), out.leftCols(1));
+  const Eigen::VectorXd r1 = project_out(W.col(1), out.leftCols(1));
+  if (r1.dot(M * r1) > r.dot(M * r)) r = r1;
+  r /= std::sqrt(r.dot(M * r));
+  if (r(rows[1]) < 0) r = -r;
+  out.col(1) = r;
+  return out;
+}
+
 /// Splits the columns of `group` (a span that is closed under the plane projections) into
-/// Ritz vectors of plane A and of plane B. Empty if the projections need more columns than
-/// `group` has (the span is not plane-closed, e.g. a degenerate pair cut by the mode cut-off).
+/// Ritz vectors of plane A and of plane B (for the rigid group, RigidPlanePair). Empty if the
+/// projections need more columns than `group` has (the span is not plane-closed, e.g. a
+/// degenerate pair cut by the mode cut-off).
 std::optional<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> SplitGroup(
-    const Eigen::MatrixXd& group, const std::vector<int>& b_rows, const std::vector<int>& a_rows,
-    const Model& m) {
+    const Eigen::MatrixXd& group, const std::vector<int>& a_rows, const std::vector<int>& b_rows,
+    const Model& m, bool rigid) {
   if (group.cols() == 0) return std::make_pair(group, group);
   Eigen::MatrixXd ga = group, gb = group;
   for (int i : b_rows) ga.row(i).setZero();
   for (int i : a_rows) gb.row(i).setZero();
   Eigen::MatrixXd sa = RitzOrthogonalise(ga, m.M, m.K), sb = RitzOrthogonalise(gb, m.M, m.K);
   if (sa.cols() + sb.cols() != group.cols()) return std::nullopt;
+  if (rigid) {
+    auto pa = RigidPlanePair(ga, a_rows, m.M), pb = RigidPlanePair(gb, b_rows, m.M);
+    if (pa && pb && pa->cols() == sa.cols() && pb->cols() == sb.cols()) {
+      sa = std::move(*pa);
+      sb = std::move(*pb);
+    }
+  }
   return std::make_pair(std::move(sa), std::move(sb));
 }
 
@@ -143,7 +187,7 @@ void BuildReduction(Model* m) {
     const int groups[3][2] = {{0, rigid}, {rigid, keep}, {rigid + keep, r.static_shapes}};
     std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> split;
     for (const auto& g : groups) {
-      auto s = SplitGroup(basis.middleCols(g[0], g[1]), b_rows, a_rows, *m);
+      auto s = SplitGroup(basis.middleCols(g[0], g[1]), a_rows, b_rows, *m, &g == &groups[0]);
       if (!s) break;
       split.push_back(std::move(*s));
     }
@@ -180,6 +224,11 @@ void BuildReduction(Model* m) {
   r.translation_force = r.basis.transpose() * (m->M * rxy);
   r.G = r.basis.transpose() * m->G * r.basis;
   r.C = r.basis.transpose() * m->C * r.basis;
+  if (r.plane_a > 0) {
+    // Drop the round-off coupling of the planes in modal damping (BendingPlanes bounds it).
+    r.C.topRightCorner(r.plane_a, r.n - r.plane_a).setZero();
+    r.C.bottomLeftCorner(r.n - r.plane_a, r.plane_a).setZero();
+  }
   r.max_frequency_hz = std::sqrt(r.omega2.maxCoeff()) / (2 * std::numbers::pi);
   m->reduced_modes = r.flexible;
   m->reduced_dofs = r.n;

@@ -4,9 +4,13 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "touchdown/sim/model.h"
+#include "touchdown/sim/problem_loader.h"
 #include "util/spec_builders.h"
 #include "util/test_util.h"
 
@@ -96,6 +100,78 @@ TEST(Reduction, SplitBasisSpansTheKeptModesAndHasTheirFrequencies) {
     EXPECT_TRUE(testing::IsNear(a[i], expected[i], 1e-9)) << i;
     EXPECT_TRUE(testing::IsNear(b[i], expected[i], 1e-9)) << i;
   }
+}
+
+TEST(Reduction, ProblemFilesSplitWhateverTheRoundOff) {
+  // Modal damping leaves ~1e-13 cross-plane terms in C (round-off of degenerate pairs); the
+  // split must not hinge on them (it did with a 1e-13 threshold: two_disk with modal damping
+  // and the 235/497-node turbo fell back).
+  for (const auto& [file, sets] : std::vector<std::pair<std::string, std::vector<Override>>>{
+           {"problems/turbo_2400kg.yaml", {}},
+           {"problems/vertical_flywheel.yaml", {}},
+           {"problems/two_disk.yaml", {}},
+           {"problems/two_disk.yaml", {ParseOverride("rotor.damping={modal_ratio: 0.01}")}}}) {
+    const auto m = AssembleModel(LoadProblem(testing::SourcePath(file), sets));
+    EXPECT_EQ(m->reduced.plane_a, m->reduced.n / 2) << file;
+  }
+}
+
+TEST(Reduction, RigidCoordinatesAreTranslationAndRotationPerPlane) {
+  // Deterministic rigid coordinates (not a round-off rotation of the rigid span): in each
+  // plane, first the uniform translation, then the rotation about the point where it does not
+  // move the M-weighted mean, with a positive rotation DOF.
+  const auto m = ShortRotor();
+  const ReducedModel& r = m->reduced;
+  ASSERT_GT(r.plane_a, 0);
+  for (int first : {0, r.plane_a}) {
+    const Eigen::VectorXd t = r.basis.col(first), rot = r.basis.col(first + 1);
+    const int trans_dof = first == 0 ? 0 : 1;
+    double theta0 = 0;
+    for (int k = 0; k < m->n_nodes; ++k) {
+      EXPECT_NEAR(t(Model::Dof(k, trans_dof)), t(Model::Dof(0, trans_dof)), 1e-12);
+      for (int d = 0; d < 4; ++d)
+        if (d != trans_dof) EXPECT_EQ(t(Model::Dof(k, d)), 0.0);
+      // The rotation: equal rotation DOFs at every node, translation linear in z.
+      double th = 0;
+      for (int d = 2; d < 4; ++d) th += rot(Model::Dof(k, d));
+      if (k == 0) theta0 = th;
+      EXPECT_NEAR(th, theta0, 1e-9 * std::abs(theta0));
+    }
+    EXPECT_GT(theta0, 0);
+    EXPECT_EQ(r.omega2(first), 0.0);
+    EXPECT_EQ(r.omega2(first + 1), 0.0);
+  }
+}
+
+TEST(Reduction, StaticCorrectionGivesTheFullPortCompliance) {
+  // Flexible compliance at the port DOFs, sum over the non-rigid basis coordinates of
+  // b_i b_i^T / omega_i^2, equals that of the full free-free FE model (the static shapes span
+  // the residual flexibility exactly). Without static correction the ports are too stiff.
+  auto compliance = [](const Model& m, const Eigen::MatrixXd& B, const Eigen::VectorXd& w2) {
+    std::vector<int> dofs;
+    for (int node : m.reduced.port_nodes)
+      for (int d = 0; d < 4; ++d) dofs.push_back(Model::Dof(node, d));
+    Eigen::MatrixXd F = Eigen::MatrixXd::Zero(dofs.size(), dofs.size());
+    for (int i = 0; i < B.cols(); ++i) {
+      if (w2(i) <= 0) continue;
+      Eigen::VectorXd b(dofs.size());
+      for (size_t k = 0; k < dofs.size(); ++k) b(k) = B(dofs[k], i);
+      F += b * b.transpose() / w2(i);
+    }
+    return F;
+  };
+  const auto m = ShortRotor();
+  const FreeFreeModes& ff = m->free_free;
+  Eigen::VectorXd w2_full = ff.omega.cwiseAbs2();
+  w2_full.head(ff.rigid).setZero();
+  const Eigen::MatrixXd full = compliance(*m, ff.shapes, w2_full);
+  const Eigen::MatrixXd red = compliance(*m, m->reduced.basis, m->reduced.omega2);
+  const double scale = full.cwiseAbs().maxCoeff();
+  EXPECT_LT((red - full).cwiseAbs().maxCoeff(), 1e-8 * scale);
+  const auto no_sc = ShortRotor({"rotor.reduction={modes: 6, static_correction: false}"});
+  const Eigen::MatrixXd modes_only =
+      compliance(*no_sc, no_sc->reduced.basis, no_sc->reduced.omega2);
+  EXPECT_GT((modes_only - full).cwiseAbs().maxCoeff(), 1e-3 * scale);
 }
 
 TEST(Reduction, ModeCutOffThroughAPairKeepsTheUnsplitBasis) {
