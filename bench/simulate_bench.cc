@@ -5,7 +5,8 @@
 //                             are written (output_dir ""), the metrics are still computed online.
 //   BM_TurboDropUniformRate/rtol_exp:E  the same with simulation.rate_tolerance = uniform (atol in
 //                             m/s on every rate, the scheme before 2026-12-13).
-//   BM_TurboDropNoStaticCorrection  the same at rtol 1e-6 without the static-correction shapes.
+//   BM_TurboDropNoStaticCorrection  the same at the file tolerances without the static-correction
+//                             shapes.
 //   BM_TurboPhase/duration_us:D     the same run cut at D us: step budget by phase.
 //   BM_MeshAssemble/scale_pct:P  LoadProblem + AssembleModel with every shaft section's
 //                             `elements` scaled by P/100 (rotor.shaft[i].elements overrides):
@@ -16,7 +17,8 @@
 // Counters: steps (accepted); vval_max (1/s, the run's severity: what a looser rtol costs in
 // accuracy); sim_per_wall / sim_per_cpu (simulated s per wall / thread-CPU s, > 1 = faster than
 // real time); us_per_step / cpu_us_per_step (wall / thread CPU per accepted step); nodes;
-// reduced_dofs; basis_max_hz (highest frequency in the reduced basis).
+// reduced_dofs; plane_split (1 if the basis is split into the bending planes); basis_max_hz
+// (highest frequency in the reduced basis).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -86,6 +88,7 @@ void RunDrop(benchmark::State& state, const sim::Model& model) {
   state.counters["basis_max_hz"] = model.reduced.max_frequency_hz;
   state.counters["nodes"] = model.n_nodes;
   state.counters["reduced_dofs"] = model.reduced_dofs;
+  state.counters["plane_split"] = model.reduced.plane_a > 0 ? 1 : 0;
   if (!ok) state.SkipWithError("simulation failed");
 }
 

@@ -67,6 +67,7 @@ nlohmann::json InfoJson(const sim::Model& m) {
   j["cg"] = m.rotor.cg;
   j["reduced_modes"] = m.reduced_modes;
   j["reduced_dofs"] = m.reduced_dofs;
+  j["bending_plane_split"] = m.reduced.plane_a > 0;  // docs/physics.md section 4
   j["speed_rpm"] = m.spec.speed_rpm;
   nlohmann::json comps = nlohmann::json::object();
   for (const sim::Attachment& a : m.attachments) {

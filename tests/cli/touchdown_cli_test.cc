@@ -25,6 +25,7 @@ TEST(TouchdownCli, InfoJsonHasSpecKeys) {
        {"nodes", "elements", "length", "mass", "Ip", "Id_cg", "cg", "reduced_modes", "components"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["nodes"], 118);
+  EXPECT_EQ(j["bending_plane_split"], true);  // extra field, docs/report.md
   EXPECT_NEAR(j["length"].get<double>(), 3.8, 1e-9);
   EXPECT_EQ(j["components"]["BB1"]["type"], "bb");
 }
