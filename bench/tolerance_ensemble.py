@@ -68,13 +68,14 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--members", type=int, default=8)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--orbit-until", type=float, default=0.1, help="s, end of the orbit comparison")
+    ap.add_argument("--orbit-until", type=float, default=0.07,
+                    help="s, end of the orbit and early-peak comparison (first impact: 0.059 s)")
     a = ap.parse_args()
     jobs = [(s, m) for s in SCHEMES for m in range(a.members)]
     with ThreadPoolExecutor(a.jobs) as ex:
         dirs = dict(zip(jobs, ex.map(lambda j: run(a.exe, a.problem, a.out, j[0], j[1], a.members), jobs)))
     summ = {j: json.load(open(os.path.join(d, "summary.json"))) for j, d in dirs.items()}
-    print(f"{'scheme':14} {'steps':>8} {'cpu s':>6} | early vs {REFERENCE}: "
+    print(f"{'scheme':14} {'steps':>8} {'wall s':>6} | early vs {REFERENCE}: "
           f"{'orbit':>8} {'win1':>8} {'peak BB1 early':>8} | ensemble mean +- s.e.: "
           f"{'vval_max':>14} {'vval BB1':>14} {'vval BB2':>14}")
     for s in SCHEMES:
@@ -84,6 +85,9 @@ def main():
         for m in range(a.members):
             ref, cur = summ[(REFERENCE, m)], summ[(s, m)]
             o_ref, o_cur = orbit(dirs[(REFERENCE, m)], a.orbit_until), orbit(dirs[(s, m)], a.orbit_until)
+            if len(o_ref) != len(o_cur):
+                sys.exit(f"{s} m{m}: {len(o_cur)} samples to {a.orbit_until} s, reference has "
+                         f"{len(o_ref)} (a run that ended early?); see {dirs[(s, m)]}/summary.json")
             scale = max(math.hypot(r[1], r[2]) for r in o_ref)
             e_orbit = max(e_orbit, max(math.hypot(r1[1] - r2[1], r1[2] - r2[2])
                                        for r1, r2 in zip(o_ref, o_cur)) / scale)

@@ -46,7 +46,7 @@ struct Attachment {
 /// orthogonalised. Per-step cost depends on `n` and the ports only, not on the FE mesh.
 struct ReducedModel {
   int n = 0;              ///< reduced coordinates
-  int rigid = 0;          ///< rigid-body modes (first columns)
+  int rigid = 0;          ///< rigid-body coordinates (first in each plane, see plane_a)
   int flexible = 0;       ///< kept free-free flexible modes
   int static_shapes = 0;  ///< static-correction shapes
   /// > 0: the rotor's bending planes decouple, and coordinates [0, plane_a) move only plane A
