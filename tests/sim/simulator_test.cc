@@ -1,9 +1,14 @@
 // Known-answer tests of the drop simulator (docs/validation.md).
 #include "touchdown/sim/simulator.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <numbers>
 #include <string>
@@ -301,6 +306,312 @@ TEST(Simulator, ReductionConvergesToFullModel) {
   EXPECT_LT(e2, 1e-4);
   EXPECT_GT(e2_plain, 10 * e2);  // the static correction is what makes few modes enough
   EXPECT_TRUE(testing::IsNear(m6.vval.at("BB1"), full.vval.at("BB1"), 1e-3));
+}
+
+// Steady unbalance response at speed on linear supports: the time simulation against the
+// harmonic solution of the full finite-element model. An overhung disk (od 0.4 m, 40 mm wide:
+// 39.3 kg, Ip 0.785, Id 0.398 kg m^2) 0.2 m beyond the second of two supports tilts with the
+// whirl, so gyroscopics matter: at standstill the conical mode is at 162 Hz, just above the
+// 133 Hz of 8000 rpm; at 8000 rpm the forward one is at 330 Hz. A backup bearing with a 1 m
+// clearance at the disk is a probe that is never in contact: its channels P.x, P.y are the
+// disk centre's motion. Rayleigh damping (alpha M damps every mode, the rigid-body motion on the
+// supports included) and damped supports make the transient from rest decay at >= 25 1/s.
+const std::string kOverhungRotor = R"(name: overhung-gyro
+rotor:
+  shaft:
+    - {length: 0.4, od: 0.05, elements: 4}
+    - {length: 0.2, od: 0.05, elements: 2}
+  disks:
+    D: {at: 0.6, od: 0.4, width: 0.04}
+  damping: {rayleigh: {alpha: 60, beta: 2e-6}}
+  reduction: {modes: 6}
+supports:
+  S1: {at: 0.0, kxx: 1e7, kyy: 1e7, cxx: 2e4, cyy: 2e4}
+  S2: {at: 0.4, kxx: 1e7, kyy: 1e7, cxx: 2e4, cyy: 2e4}
+backup_bearings:
+  P: {at: 0.6, clearance: 1.0, journal_radius: 0.02, contact: {stiffness: 1e6}, friction: 0}
+loads:
+  unbalance: {U: {at: 0.6, amount: 1e-4, phase_deg: 30}}
+speed_rpm: 8000
+drop: {time: 0.5, fail: [], drive: hold}
+simulation: {duration: 0.6, sample_rate: 10000, rtol: 1e-9, atol: 1e-13}
+metrics: {window: all}
+)";
+
+using Phasor = std::complex<double>;
+
+/// What the harmonic reference includes: the defaults are the model's physics, the others are
+/// the errors the steady-response tests must tell apart from it.
+struct HarmonicPhysics {
+  double gyroscopic = 1;             ///< factor on Omega G (0: none, -1: the wrong sign)
+  bool unbalance_y = true;           ///< the y component of the unbalance force
+  bool cross_stiffness = true;       ///< support kxy, kyx
+  bool cross_damping = true;         ///< support cxy, cyx
+  bool transposed_supports = false;  ///< kxy with kyx and cxy with cyx swapped
+};
+
+/// Phasors (X, Y) of the steady unbalance response of the full FE model at `node`, at the
+/// model's spin speed W: x(t) = Re(X e^{iWt}), y(t) = Re(Y e^{iWt}). The simulator integrates
+/// M x'' + (C + C_s + W G) x' + (K + K_s) x = F (drop_dynamics.cc, Rhs, on the reduced basis),
+/// with the unbalance force a W^2 (cos(Wt + p), sin(Wt + p)) = Re(a W^2 e^{ip} (1, -i) e^{iWt})
+/// (the spin angle starts at 0), so (K + K_s - W^2 M + iW(C + C_s + W G)) X = a W^2 e^{ip} (1, -i).
+/// Every matrix is real and so is the motion: no forward/backward-whirl convention and no sign
+/// convention of G enters beyond the one the simulator uses; with G = 0 and isotropic supports
+/// Y = -iX, the forward circular orbit.
+std::pair<Phasor, Phasor> UnbalanceResponse(const Model& m, int node,
+                                            const HarmonicPhysics& ph = {}) {
+  const double W = m.spec.speed_rpm * kPi / 30;
+  Eigen::MatrixXd Ks, Cs;
+  ExternalLinearMatrices(m, /*include_amb=*/false, &Ks, &Cs);
+  for (const SupportSpec& s : m.spec.supports) {
+    const int i = Model::Dof(m.Find(s.name)->node, 0);
+    if (!ph.cross_stiffness) Ks(i, i + 1) -= s.kxy, Ks(i + 1, i) -= s.kyx;
+    if (!ph.cross_damping) Cs(i, i + 1) -= s.cxy, Cs(i + 1, i) -= s.cyx;
+  }
+  if (ph.transposed_supports) Ks.transposeInPlace(), Cs.transposeInPlace();
+  const Phasor I(0, 1);
+  const Eigen::MatrixXcd D = (m.K + Ks - W * W * m.M).cast<Phasor>() +
+                             I * W * (m.C + Cs + ph.gyroscopic * W * m.G).cast<Phasor>();
+  Eigen::VectorXcd F = Eigen::VectorXcd::Zero(m.n_dof);
+  for (const UnbalanceSpec& u : m.spec.loads.unbalance) {
+    const int n = m.Find(u.name)->node;
+    const Phasor f = u.amount * W * W * std::exp(I * (u.phase_deg * kPi / 180));
+    F(Model::Dof(n, 0)) += f;
+    if (ph.unbalance_y) F(Model::Dof(n, 1)) += -I * f;
+  }
+  const Eigen::VectorXcd X = D.fullPivLu().solve(F);
+  return {X(Model::Dof(node, 0)), X(Model::Dof(node, 1))};
+}
+
+/// Slowest decay rate (1/s) of free motion of the full FE model on its supports at the spin
+/// speed: -max Re(lambda) of the first-order system, overdamped real roots included.
+double SlowestDecayRate(const Model& m) {
+  const double W = m.spec.speed_rpm * kPi / 30;
+  Eigen::MatrixXd Ks, Cs;
+  ExternalLinearMatrices(m, /*include_amb=*/false, &Ks, &Cs);
+  const int n = m.n_dof;
+  const Eigen::LDLT<Eigen::MatrixXd> M(m.M);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n).setIdentity();
+  A.bottomLeftCorner(n, n) = -M.solve(m.K + Ks);
+  A.bottomRightCorner(n, n) = -M.solve(m.C + Cs + W * m.G);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
+  return -es.eigenvalues().real().maxCoeff();
+}
+
+/// Least-squares fit of v = a cos Wt + b sin Wt + c to one channel over [t0, t1]: returns the
+/// phasor a - ib (v = Re((a - ib) e^{iWt}) + c) and the rms residual.
+std::pair<Phasor, double> FitHarmonic(const TimeseriesReader& csv, const std::string& channel,
+                                      double W, double t0, double t1) {
+  const size_t it = csv.ColumnIndex("time"), ic = csv.ColumnIndex(channel);
+  std::vector<const std::vector<double>*> rows;
+  for (const auto& r : csv.rows())
+    if (r[it] >= t0 - 1e-9 && r[it] <= t1 + 1e-9) rows.push_back(&r);
+  Eigen::MatrixXd A(rows.size(), 3);
+  Eigen::VectorXd v(rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const double t = (*rows[k])[it];
+    A.row(static_cast<Eigen::Index>(k)) << std::cos(W * t), std::sin(W * t), 1.0;
+    v(static_cast<Eigen::Index>(k)) = (*rows[k])[ic];
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(v);
+  return {Phasor(c(0), -c(1)), (A * c - v).norm() / std::sqrt(static_cast<double>(rows.size()))};
+}
+
+/// Simulates `model` (probe P, 0.6 s) and returns the phasors of P.x, P.y over the last 0.1 s
+/// (13.3 whirl periods at 8000 rpm, 1000 samples); fails the test if P touched or the orbit
+/// is not a clean harmonic.
+std::pair<Phasor, Phasor> SimulatedSteadyOrbit(const Model& model, const std::string& dir) {
+  const SimulationSummary s = testing::RunDrop(model, dir);
+  EXPECT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  EXPECT_FALSE(s.first_contact_time.at("P").has_value());
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  const double W = model.spec.speed_rpm * kPi / 30;
+  const auto [X, rx] = FitHarmonic(csv, "P.x", W, 0.5, 0.6);
+  const auto [Y, ry] = FitHarmonic(csv, "P.y", W, 0.5, 0.6);
+  EXPECT_LT(std::max(rx, ry), 1e-6 * std::abs(X)) << "not a steady 1x orbit";
+  return {X, Y};
+}
+
+/// |a - b| / |b| for phasors: bounds both the relative amplitude error and the phase error (rad).
+double PhasorErr(Phasor a, Phasor b) { return std::abs(a - b) / std::abs(b); }
+
+/// Relative amplitude error and phase error (rad) of a against b, for the messages.
+std::string AmplitudePhaseErr(Phasor a, Phasor b) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "amplitude %.2e, phase %.2e rad", std::abs(a) / std::abs(b) - 1,
+                std::arg(a / b));
+  return buf;
+}
+
+TEST(Simulator, SteadyUnbalanceResponseAtSpeedIncludesGyroscopics) {
+  // Reference: the harmonic solution of the full FE model (UnbalanceResponse). Tolerance 1e-6
+  // on the phasors of x and y (amplitude and phase): the slowest free mode decays at >= 25 1/s
+  // (checked below), so the transient from rest is < e^-12 = 6e-6 of its start by 0.5 s
+  // (measured 1e-8 over 0.5-0.6 s); the reduction (6 modes + static correction at the ports) is
+  // < 1e-8 here (the same with 2 modes or `full`; 8e-2 without the static correction).
+  // Without gyroscopics the phasors are 32 % off (the amplitude 1.41x smaller), with G of the
+  // wrong sign 42 %, without the y component of the unbalance force 88 %: each would fail by
+  // > 1e5 x the tolerance.
+  const auto model = AssembleFromYaml(kOverhungRotor);
+  const int node = model->Find("D")->node;
+  const double rate = SlowestDecayRate(*model);
+  EXPECT_GT(rate * 0.5, 12.0) << "transient not decayed by 0.5 s: slowest rate " << rate;
+  const auto [Xr, Yr] = UnbalanceResponse(*model, node);
+  const auto [X, Y] = SimulatedSteadyOrbit(*model, ::testing::TempDir() + "/td_gyro_steady");
+  std::printf("disk orbit %.6g um, errors x: %s; y: %s; slowest decay %.1f 1/s\n",
+              std::abs(Xr) * 1e6, AmplitudePhaseErr(X, Xr).c_str(),
+              AmplitudePhaseErr(Y, Yr).c_str(), rate);
+  EXPECT_LT(PhasorErr(X, Xr), 1e-6) << AmplitudePhaseErr(X, Xr);
+  EXPECT_LT(PhasorErr(Y, Yr), 1e-6) << AmplitudePhaseErr(Y, Yr);
+  // Isotropic supports: a forward circular orbit, Y = -iX.
+  EXPECT_LT(std::abs(Yr + Phasor(0, 1) * Xr), 1e-9 * std::abs(Xr));
+  // The test discriminates: the wrong physics is far from the reference and from the run.
+  auto wrong = [&](const char* what, const HarmonicPhysics& ph) {
+    const auto [Xw, Yw] = UnbalanceResponse(*model, node, ph);
+    const double d = std::max(PhasorErr(Xw, Xr), PhasorErr(Yw, Yr));
+    std::printf("  %s: %.3g off\n", what, d);
+    EXPECT_GT(d, 0.2) << what;
+    EXPECT_GT(std::max(PhasorErr(X, Xw), PhasorErr(Y, Yw)), 0.2) << what;
+  };
+  wrong("no gyroscopic term", {.gyroscopic = 0});
+  wrong("gyroscopic term of the wrong sign", {.gyroscopic = -1});
+  wrong("no y unbalance force", {.unbalance_y = false});
+  // Gyroscopics change the amplitude itself, not only the phase.
+  const auto [X0, Y0] = UnbalanceResponse(*model, node, {.gyroscopic = 0});
+  EXPECT_GT(std::abs(Xr) / std::abs(X0), 1.3);
+}
+
+TEST(Simulator, SteadyUnbalanceOrbitOnCrossCoupledAnisotropicSupportsIsElliptical) {
+  // The same rotor on anisotropic supports with cross-coupled stiffness and damping (kxy != kyx,
+  // cxy != cyx, of the order of the direct terms; still stable, slowest decay 26.8 1/s): the
+  // orbit is an ellipse (backward circular component 0.24 of the forward one). Reference,
+  // tolerance and settling as above (measured error 1.8e-8). Leaving out the cross stiffness
+  // moves the response by 13 %, the cross damping 21 %, both 22 %, swapping kxy/kyx and cxy/cyx
+  // 31 %, the gyroscopic term 54 %, the y unbalance force 105 %.
+  const auto model = AssembleFromYaml(
+      kOverhungRotor,
+      {"supports.S1={at: 0.0, kxx: 1.2e7, kyy: 5e6, kxy: 8e6, kyx: -5e6, cxx: 2e4, cyy: 1.5e4, "
+       "cxy: 2e4, cyx: -1.5e4}",
+       "supports.S2={at: 0.4, kxx: 6e6, kyy: 1.5e7, kxy: -6e6, kyx: 4e6, cxx: 1.5e4, cyy: 2.5e4, "
+       "cxy: -1.5e4, cyx: 1e4}"});
+  const int node = model->Find("D")->node;
+  const double rate = SlowestDecayRate(*model);
+  EXPECT_GT(rate * 0.5, 12.0) << "transient not decayed by 0.5 s: slowest rate " << rate;
+  const auto [Xr, Yr] = UnbalanceResponse(*model, node);
+  const auto [X, Y] = SimulatedSteadyOrbit(*model, ::testing::TempDir() + "/td_gyro_aniso");
+  const Phasor I(0, 1);
+  const double forward = std::abs(Xr + I * Yr) / 2, backward = std::abs(Xr - I * Yr) / 2;
+  std::printf(
+      "orbit forward %.4g um, backward %.4g um; errors x: %s; y: %s; slowest decay "
+      "%.1f 1/s\n",
+      forward * 1e6, backward * 1e6, AmplitudePhaseErr(X, Xr).c_str(),
+      AmplitudePhaseErr(Y, Yr).c_str(), rate);
+  EXPECT_LT(PhasorErr(X, Xr), 1e-6) << AmplitudePhaseErr(X, Xr);
+  EXPECT_LT(PhasorErr(Y, Yr), 1e-6) << AmplitudePhaseErr(Y, Yr);
+  EXPECT_GT(backward, 0.1 * forward);  // elliptical, not circular
+  auto wrong = [&](const char* what, const HarmonicPhysics& ph) {
+    const auto [Xw, Yw] = UnbalanceResponse(*model, node, ph);
+    const double d = std::max(PhasorErr(Xw, Xr), PhasorErr(Yw, Yr));
+    std::printf("  %s: %.3g off\n", what, d);
+    EXPECT_GT(d, 0.1) << what;
+    EXPECT_GT(std::max(PhasorErr(X, Xw), PhasorErr(Y, Yw)), 0.1) << what;
+  };
+  wrong("no cross stiffness", {.cross_stiffness = false});
+  wrong("no cross damping", {.cross_damping = false});
+  wrong("no cross terms", {.cross_stiffness = false, .cross_damping = false});
+  wrong("cross terms transposed", {.transposed_supports = true});
+  wrong("no gyroscopic term", {.gyroscopic = 0});
+  wrong("no y unbalance force", {.unbalance_y = false});
+}
+
+// Static equilibrium before the drop (DropDynamics constructor): the radial AMBs hold their
+// nodes centred and carry what the supports do not. The short rotor on AMB1, AMB2 (z = 0.1,
+// 0.4 m) and two stiff supports, one at the disk with cross-coupled stiffness, under gravity -y;
+// probes P1, P2 (backup bearings with a 1 m clearance, never in contact) at the support nodes.
+// Nothing fails.
+const std::string kAmbsAndSupports = testing::ShortRotorYaml() + R"(supports:
+  S1: {at: 0.25, kxx: 1e9, kyy: 1e9, kxy: 3e8, kyx: -2e8}
+  S2: {at: 0.45, kxx: 5e8, kyy: 5e8}
+magnetic_bearings:
+  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
+  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
+backup_bearings:
+  P1: {at: 0.25, clearance: 1.0, journal_radius: 0.05, contact: {stiffness: 1e6}, friction: 0}
+  P2: {at: 0.45, clearance: 1.0, journal_radius: 0.05, contact: {stiffness: 1e6}, friction: 0}
+loads:
+  gravity: [0, -9.81, 0]
+drop: {time: 0.004, fail: []}
+simulation: {duration: 0.005, sample_rate: 10000, rtol: 1e-9, atol: 1e-14}
+metrics: {window: all}
+)";
+
+TEST(Simulator, TwoRadialAmbsWithSupportsStartInStaticEquilibrium) {
+  // Reported: two radial AMBs plus one or two supports raised the false "expected a rotor
+  // statically supported" error. The KKT matrix [Kr R^T; R 0] of the equilibrium mixes modal
+  // stiffness (up to 4.6e10 1/s^2 here) with the dimensionless AMB rows R; a support stiffens the
+  // rigid-body coordinates, and the constraint pivots (~ R^2 / k) fall to 1.2e-17 of the largest,
+  // below the FullPivLU threshold 1e-12 (without the supports they are at 5e-12, just above).
+  // Fix: solve the statics in the null space of R; skipped until it is in.
+  GTEST_SKIP() << "static-equilibrium fix not in yet (drop_dynamics.cc); unskip once it is";
+  // Reference: the full FE statics with the AMB x, y DOFs pinned, K_ff u_f = F_f, gravity
+  // F = M r_y g (the reduction is `full`, so the simulator solves the same statics).
+  const auto model = AssembleFromYaml(kAmbsAndSupports, {"rotor.reduction=full"});
+  Eigen::MatrixXd Ks, Cs;
+  ExternalLinearMatrices(*model, /*include_amb=*/false, &Ks, &Cs);
+  const Eigen::MatrixXd K = model->K + Ks;
+  Eigen::VectorXd ry = Eigen::VectorXd::Zero(model->n_dof);
+  for (int k = 0; k < model->n_nodes; ++k) ry(Model::Dof(k, 1)) = 1;
+  const Eigen::VectorXd F = model->M * ry * -9.81;
+  std::vector<int> free, pinned;
+  for (const char* amb : {"AMB1", "AMB2"})
+    for (int d = 0; d < 2; ++d) pinned.push_back(Model::Dof(model->Find(amb)->node, d));
+  for (int i = 0; i < model->n_dof; ++i)
+    if (std::find(pinned.begin(), pinned.end(), i) == pinned.end()) free.push_back(i);
+  const Eigen::MatrixXd Kff = K(free, free);
+  const Eigen::VectorXd uf = Kff.fullPivLu().solve(Eigen::VectorXd(F(free)));
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(model->n_dof);
+  u(free) = uf;
+  const std::string dir = ::testing::TempDir() + "/td_static_ambs_supports";
+  const SimulationSummary s = RunDrop(*model, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  // S1 at the disk carries a fair share of the weight (103 N of 497 N; its x deflection comes
+  // from the cross stiffness).
+  const Eigen::Vector2d u1(u(Model::Dof(model->Find("S1")->node, 0)),
+                           u(Model::Dof(model->Find("S1")->node, 1)));
+  EXPECT_GT(2e8 * u1(0) - 1e9 * u1(1), 0.1 * model->rotor.mass * 9.81);
+  // The AMB nodes stay centred and the support nodes at the statics of the full FE model (0.1 um
+  // at S1, equal at t = 0 to 1e-8) for the whole run, to 1e-12 m (1e-5 of the largest
+  // deflection; the drift measured is 7e-14 m): the bias forces are the AMB reactions.
+  for (const char* c : {"AMB1.x", "AMB1.y", "AMB2.x", "AMB2.y"})
+    for (double v : csv.Column(c)) ASSERT_LT(std::abs(v), 1e-12) << c;
+  for (const char* p : {"P1", "P2"}) {
+    const int node = model->Find(p)->node;
+    for (int d = 0; d < 2; ++d) {
+      const double ref = u(Model::Dof(node, d));
+      const std::vector<double> col = csv.Column(std::string(p) + (d == 0 ? ".x" : ".y"));
+      EXPECT_TRUE(testing::IsNear(col.front(), ref, 1e-8)) << p << (d == 0 ? ".x" : ".y");
+      for (double v : col) ASSERT_NEAR(v, ref, 1e-12) << p << (d == 0 ? ".x" : ".y");
+    }
+  }
+  // One AMB with one support is statically determinate too (this one passed before the fix).
+  EXPECT_NO_THROW(RunDrop(kAmbsAndSupports,
+                          {"magnetic_bearings={AMB1: {type: radial, at: 0.1, stiffness: 2e6}}",
+                           "supports={S1: {at: 0.5, kxx: 1e6, kyy: 1e6}}"}));
+}
+
+TEST(Simulator, UnsupportedRotorUnderGravityIsAnInputError) {
+  // The genuine cases stay errors: one radial AMB alone (free to tilt about it), one support
+  // alone, two AMBs at one node.
+  for (const std::vector<std::string>& sets : std::vector<std::vector<std::string>>{
+           {"supports={}", "magnetic_bearings={AMB1: {type: radial, at: 0.1, stiffness: 2e6}}"},
+           {"supports={S1: {at: 0.0, kxx: 1e6, kyy: 1e6}}", "magnetic_bearings={}"},
+           {"supports={}",
+            "magnetic_bearings={AMB1: {type: radial, at: 0.1, stiffness: 2e6}, "
+            "AMB2: {type: radial, at: 0.1, stiffness: 2e6}}"}})
+    TD_EXPECT_THROW_WITH(RunDrop(kAmbsAndSupports, sets), InputError,
+                         "a rotor statically supported before the drop");
 }
 
 }  // namespace
