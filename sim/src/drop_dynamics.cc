@@ -3,6 +3,7 @@
 #include "touchdown/sim/abb_contact.h"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -115,7 +116,12 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
                    red_.translation_force.col(1) * spec.loads.gravity[1];
 
   // Static equilibrium before the drop: the radial AMBs hold their nodes centred (Lagrange
-  // multipliers = bias forces), supports deflect.
+  // multipliers = bias forces), supports deflect: Kr q + R^T lambda = g, R q = 0 (R: the AMB
+  // rows). Solved in the null space N of R, q = N y with (N^T Kr N) y = N^T g, then
+  // R^T lambda = g - Kr q, so that each rank test sees one unit: the KKT matrix [Kr R^T; R 0]
+  // mixes modal stiffness (up to omega_max^2 ~ 1e10 1/s^2) with the dimensionless AMB rows, and
+  // once a support stiffens the rigid-body coordinates its constraint pivots (~ R^2 / k) fall
+  // ~1e-17 below the largest: a relative threshold then took a supported rotor for unsupported.
   Eigen::MatrixXd Kr = red_.omega2.asDiagonal();
   for (const Support& s : supports_) {
     Eigen::Matrix2d ks;
@@ -123,29 +129,35 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
     Kr += s.rows.transpose() * ks * s.rows;
   }
   const int nc = 2 * static_cast<int>(radial_ambs_.size());
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n_ + nc, n_ + nc);
-  A.topLeftCorner(n_, n_) = Kr;
-  for (size_t a = 0; a < radial_ambs_.size(); ++a) {
-    A.block(n_ + 2 * a, 0, 2, n_) = radial_ambs_[a].rows;
-    A.block(0, n_ + 2 * a, n_, 2) = radial_ambs_[a].rows.transpose();
-  }
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_ + nc);
-  rhs.head(n_) = gravity_modal_;
+  Eigen::MatrixXd R(nc, n_);
+  for (size_t a = 0; a < radial_ambs_.size(); ++a) R.middleRows(2 * a, 2) = radial_ambs_[a].rows;
   q0_ = Eigen::VectorXd::Zero(n_);
-  if (rhs.norm() > 0) {
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+  if (gravity_modal_.norm() > 0) {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(n_, nc);
+    Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n_, n_);
+    bool supported = true;
+    if (nc > 0) {
+      qr.setThreshold(1e-12);
+      qr.compute(R.transpose());
+      supported = qr.rank() == nc;  // two AMBs at one node constrain it only once
+      N = (qr.householderQ() * Eigen::MatrixXd::Identity(n_, n_)).rightCols(n_ - nc);
+    }
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(N.transpose() * Kr * N);
     lu.setThreshold(1e-12);
-    if (lu.rank() < A.rows())
+    if (!supported || lu.rank() < n_ - nc)
       throw InputError(SourceLocation{spec.source_file}, "magnetic_bearings / supports",
                        "a rotor statically supported before the drop (two or more radial AMBs or "
                        "supports)",
                        std::to_string(radial_ambs_.size()) + " radial AMBs and " +
                            std::to_string(supports_.size()) + " supports",
                        "add a second radial magnetic bearing or a support, or set gravity to 0");
-    const Eigen::VectorXd sol = lu.solve(rhs);
-    q0_ = sol.head(n_);
-    for (size_t a = 0; a < radial_ambs_.size(); ++a)
-      radial_ambs_[a].bias = -sol.segment(n_ + 2 * a, 2);
+    q0_ = N * lu.solve(N.transpose() * gravity_modal_);
+    if (nc > 0) {
+      // Exact (the residual lies in the range of R^T); QR gives the least-squares solution.
+      const Eigen::VectorXd lambda = qr.solve(Eigen::VectorXd(gravity_modal_ - Kr * q0_));
+      for (size_t a = 0; a < radial_ambs_.size(); ++a)
+        radial_ambs_[a].bias = -lambda.segment(2 * a, 2);
+    }
   }
   // Axial: the axial AMBs share the axial force and axial gravity.
   const double axial_load = AxialForce(0.0) + model.rotor.mass * spec.loads.gravity[2];

@@ -552,8 +552,7 @@ TEST(Simulator, TwoRadialAmbsWithSupportsStartInStaticEquilibrium) {
   // stiffness (up to 4.6e10 1/s^2 here) with the dimensionless AMB rows R; a support stiffens the
   // rigid-body coordinates, and the constraint pivots (~ R^2 / k) fall to 1.2e-17 of the largest,
   // below the FullPivLU threshold 1e-12 (without the supports they are at 5e-12, just above).
-  // Fix: solve the statics in the null space of R; skipped until it is in.
-  GTEST_SKIP() << "static-equilibrium fix not in yet (drop_dynamics.cc); unskip once it is";
+  // Fixed by solving the statics in the null space of R (DropDynamics constructor).
   // Reference: the full FE statics with the AMB x, y DOFs pinned, K_ff u_f = F_f, gravity
   // F = M r_y g (the reduction is `full`, so the simulator solves the same statics).
   const auto model = AssembleFromYaml(kAmbsAndSupports, {"rotor.reduction=full"});
