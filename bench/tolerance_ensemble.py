@@ -68,16 +68,23 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--members", type=int, default=8)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--schemes", default="", help="comma-separated subset of the schemes "
+                    "(the reference is always run)")
     ap.add_argument("--orbit-until", type=float, default=0.07,
                     help="s, end of the orbit and early-peak comparison (first impact: 0.059 s)")
     a = ap.parse_args()
+    if a.schemes:
+        keep = set(a.schemes.split(",")) | {REFERENCE}
+        for name in list(SCHEMES):
+            if name not in keep:
+                del SCHEMES[name]
     jobs = [(s, m) for s in SCHEMES for m in range(a.members)]
     with ThreadPoolExecutor(a.jobs) as ex:
         dirs = dict(zip(jobs, ex.map(lambda j: run(a.exe, a.problem, a.out, j[0], j[1], a.members), jobs)))
     summ = {j: json.load(open(os.path.join(d, "summary.json"))) for j, d in dirs.items()}
     print(f"{'scheme':14} {'steps':>8} {'wall s':>6} | early vs {REFERENCE}: "
           f"{'orbit':>8} {'win1':>8} {'peak BB1 early':>8} | ensemble mean +- s.e.: "
-          f"{'vval_max':>14} {'vval BB1':>14} {'vval BB2':>14}")
+          f"{'vval_max':>14} {'vval BB1':>14} {'vval BB2':>14} | paired vval_max - reference")
     for s in SCHEMES:
         steps = [summ[(s, m)]["steps"] for m in range(a.members)]
         wall = [summ[(s, m)]["wall_time"] for m in range(a.members)]
@@ -96,13 +103,17 @@ def main():
             p_ref, p_cur = max(r[3] for r in o_ref), max(r[3] for r in o_cur)
             e_peak = max(e_peak, abs(p_cur - p_ref) / p_ref)
 
+        def paired(key):
+            d = [key(summ[(s, m)]) - key(summ[(REFERENCE, m)]) for m in range(a.members)]
+            return f"{statistics.mean(d):7.1f}+-{statistics.stdev(d) / math.sqrt(len(d)):5.1f}"
+
         def ms(key):
             v = [key(summ[(s, m)]) for m in range(a.members)]
             return f"{statistics.mean(v):7.1f}+-{statistics.stdev(v) / math.sqrt(len(v)):5.1f}"
         print(f"{s:14} {statistics.mean(steps):8.0f} {statistics.mean(wall):6.2f} | "
               f"{' ' * 18}{e_orbit:8.1e} {e_win:8.1e} {e_peak:8.1e} | {' ' * 22}"
               f"{ms(lambda d: d['vval_max'])} {ms(lambda d: d['vval']['BB1'])} "
-              f"{ms(lambda d: d['vval']['BB2'])}")
+              f"{ms(lambda d: d['vval']['BB2'])} | {paired(lambda d: d['vval_max'])}")
 
 
 if __name__ == "__main__":
