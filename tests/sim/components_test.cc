@@ -632,6 +632,26 @@ metrics: {window: all}
 
 constexpr double kRaceJHigh = 1e-3;
 
+/// A HighSpeedRollingDrop run written to TempDir()/name: model, summary, time series, and the
+/// time, spin and race-speed columns.
+struct RollingRun {
+  RollingRun(const std::string& name, const std::string& yaml,
+             const std::vector<std::string>& sets = {})
+      : dir(::testing::TempDir() + "/" + name),
+        model(AssembleFromYaml(yaml, sets)),
+        s(RunDrop(*model, dir)),
+        csv(dir + "/timeseries.csv"),
+        t(csv.Column("time")),
+        spin(csv.Column("rotor.speed")),
+        w1(csv.Column("BB1.inner_race_speed")),
+        w2(csv.Column("BB2.inner_race_speed")) {}
+  std::string dir;
+  std::shared_ptr<const Model> model;
+  SimulationSummary s;
+  TimeseriesReader csv;
+  std::vector<double> t, spin, w1, w2;
+};
+
 /// |balance_error| over the dissipated energy (friction + contact damping + other damping).
 double BalanceRatio(const SimulationSummary& s) {
   return std::abs(s.energy_balance_error) /
@@ -654,15 +674,12 @@ TEST(ComponentsRollingBb, HighSpeedWhirlingDropSharesSpinMomentumWithRacesAndRol
   //     journal surface speed (omega_r R_r = Omega R_j) would be 1.3e-2 off;
   // (c) the energy balance, to 1e-6 of the dissipated energy (accounts integrated with the
   //     state at rtol 1e-8).
-  const std::string dir = ::testing::TempDir() + "/td_comp_rolling_whirl";
-  const auto model = AssembleFromYaml(HighSpeedRollingDrop(0.4, 1e-3, 0));
-  const SimulationSummary s = RunDrop(*model, dir);
+  const RollingRun run("td_comp_rolling_whirl", HighSpeedRollingDrop(0.4, 1e-3, 0));
+  const SimulationSummary& s = run.s;
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
-  const TimeseriesReader csv(dir + "/timeseries.csv");
-  const double ip = model->rotor.Ip, omega0 = 3000 * kPi / 30;
-  const std::vector<double> t = csv.Column("time"), spin = csv.Column("rotor.speed"),
-                            w1 = csv.Column("BB1.inner_race_speed"),
-                            w2 = csv.Column("BB2.inner_race_speed");
+  const TimeseriesReader& csv = run.csv;
+  const double ip = run.model->rotor.Ip, omega0 = 3000 * kPi / 30;
+  const std::vector<double>&t = run.t, &spin = run.spin, &w1 = run.w1, &w2 = run.w2;
   const double exchanged = ip * (omega0 - spin.back()) / kRj;
   double momentum_err = 0;
   for (size_t k = 0; k < t.size(); ++k)
@@ -716,16 +733,12 @@ TEST(ComponentsRollingBb, HighSpeedDropWithRaceDragClosesMomentumAndEnergyBalanc
   // tanh ramp near 0; achieved 2e-6 of the exchanged momentum): tolerance 1e-5. The drag work
   // enters the 'other damping' account: the balance must close to 1e-6 of the dissipated energy.
   const double drag = 0.5;
-  const std::string dir = ::testing::TempDir() + "/td_comp_rolling_drag_fast";
-  const auto model =
-      AssembleFromYaml(HighSpeedRollingDrop(0.2, 1e-4, drag), {"simulation.duration=0.1"});
-  const SimulationSummary s = RunDrop(*model, dir);
+  const RollingRun run("td_comp_rolling_drag_fast", HighSpeedRollingDrop(0.2, 1e-4, drag),
+                       {"simulation.duration=0.1"});
+  const SimulationSummary& s = run.s;
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
-  const TimeseriesReader csv(dir + "/timeseries.csv");
-  const double ip = model->rotor.Ip, omega0 = 3000 * kPi / 30;
-  const std::vector<double> t = csv.Column("time"), spin = csv.Column("rotor.speed"),
-                            w1 = csv.Column("BB1.inner_race_speed"),
-                            w2 = csv.Column("BB2.inner_race_speed");
+  const double ip = run.model->rotor.Ip, omega0 = 3000 * kPi / 30;
+  const std::vector<double>&t = run.t, &spin = run.spin, &w1 = run.w1, &w2 = run.w2;
   auto drag_torque = [&](size_t k) { return drag * (std::tanh(w1[k]) + std::tanh(w2[k])); };
   double impulse = 0, err = 0;
   for (size_t k = 0; k < t.size(); ++k) {
