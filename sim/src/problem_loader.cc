@@ -250,7 +250,8 @@ ReductionSpec ReadReduction(const YamlMap& rotor) {
     return reduction;
   }
   if (!value->IsMap()) value->Fail(forms);
-  const YamlMap m = StrictMap(*value, {"modes", "max_frequency", "static_correction"});
+  const YamlMap m =
+      StrictMap(*value, {"modes", "max_frequency", "static_correction", "split_planes"});
   if (m.Has("modes") && m.Has("max_frequency")) {
     throw InputError(m.KeyWhere("max_frequency"), m.KeyPath("max_frequency"),
                      "either modes or max_frequency, not both", "both");
@@ -263,6 +264,7 @@ ReductionSpec ReadReduction(const YamlMap& rotor) {
     reduction.modes = static_cast<int>(m.Integer("modes", reduction.modes, 1, kMaxModes));
   }
   reduction.static_correction = m.Bool("static_correction", reduction.static_correction);
+  reduction.split_planes = m.Bool("split_planes", reduction.split_planes);
   return reduction;
 }
 

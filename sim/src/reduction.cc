@@ -182,7 +182,7 @@ void BuildReduction(Model* m) {
   std::vector<bool> rigid_col(basis.cols(), false);
   for (int i = 0; i < rigid; ++i) rigid_col[i] = true;
   r.static_blocks = {{rigid + keep, r.static_shapes}};
-  if (auto planes = BendingPlanes(*m)) {
+  if (auto planes = rs.split_planes ? BendingPlanes(*m) : std::nullopt) {
     const auto& [a_rows, b_rows] = *planes;
     const int groups[3][2] = {{0, rigid}, {rigid, keep}, {rigid + keep, r.static_shapes}};
     std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> split;

@@ -27,7 +27,7 @@ rotor:
     D1: {at: 0.5, mass: 30.0, Ip: 0.3, Id: 0.2}
     D2: {at: 1.5, od: 0.4, id: 0.2, width: 0.1, material: {rho: 8000}}
   damping: {rayleigh: {alpha: 1.5, beta: 2e-5}}
-  reduction: {max_frequency: 5000, static_correction: false}
+  reduction: {max_frequency: 5000, static_correction: false, split_planes: false}
   shear_factor: 0.9
 supports:
   S1: {at: 0.0, kxx: 1e6, kxy: -1e3, kyx: 2e3, kyy: 2e6, cxx: 10, cxy: 1, cyx: 2, cyy: 20}
@@ -143,6 +143,7 @@ TEST(ProblemLoaderGood, FullProblemFillsEveryField) {
   EXPECT_EQ(r.reduction.kind, ReductionSpec::Kind::kMaxFrequency);
   EXPECT_EQ(r.reduction.max_frequency, 5000);
   EXPECT_FALSE(r.reduction.static_correction);
+  EXPECT_FALSE(r.reduction.split_planes);
   EXPECT_EQ(r.shear_factor, 0.9);
 
   ASSERT_EQ(p.supports.size(), 1u);
@@ -267,6 +268,7 @@ TEST(ProblemLoaderGood, MinimalProblemTakesDefaultsOfProblemSpec) {
   EXPECT_EQ(p.rotor.reduction.kind, ReductionSpec::Kind::kModes);
   EXPECT_EQ(p.rotor.reduction.modes, d.rotor.reduction.modes);
   EXPECT_TRUE(p.rotor.reduction.static_correction);
+  EXPECT_TRUE(p.rotor.reduction.split_planes);
   EXPECT_EQ(p.rotor.shear_factor, 0.0);
   EXPECT_TRUE(p.supports.empty() && p.magnetic_bearings.empty() && p.backup_bearings.empty() &&
               p.axial_backup_bearings.empty() && p.loads.unbalance.empty());

@@ -11,6 +11,7 @@
 
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/simulator.h"
 #include "util/spec_builders.h"
 #include "util/test_util.h"
 
@@ -172,6 +173,29 @@ TEST(Reduction, StaticCorrectionGivesTheFullPortCompliance) {
   const Eigen::MatrixXd modes_only =
       compliance(*no_sc, no_sc->reduced.basis, no_sc->reduced.omega2);
   EXPECT_GT((modes_only - full).cwiseAbs().maxCoeff(), 1e-3 * scale);
+}
+
+TEST(Reduction, SplitIsTheSameModelAsTheUnsplitBasis) {
+  // split_planes: false keeps one block. The two bases span the same space, so a drop agrees
+  // over the first impacts (before the chaotic phase) to the integrator's tolerance: rtol 1e-10
+  // on the short-rotor drop with unbalance at 3000 rpm, 20 ms after the drop; the peak forces,
+  // contact times and Vval to 1e-7 (a reviewer measured 2.9e-8 on the turbo drop to 0.07 s).
+  const std::vector<std::string> base = {"speed_rpm=3000", "simulation.duration=0.03",
+                                         "simulation.rtol=1e-10", "simulation.atol=1e-14",
+                                         "loads.unbalance={U: {at: 0.25, amount: 1e-4}}"};
+  auto run = [&](const char* split) {
+    auto sets = base;
+    sets.push_back(std::string("rotor.reduction={modes: 6, split_planes: ") + split + "}");
+    const auto m = AssembleFromYaml(testing::ShortRotorDrop(), sets);
+    EXPECT_EQ(m->reduced.plane_a > 0, std::string(split) == "true");
+    return testing::RunDrop(*m);
+  };
+  const SimulationSummary a = run("true"), b = run("false");
+  for (const char* bb : {"BB1", "BB2"}) {
+    EXPECT_TRUE(testing::IsNear(a.peak_force.at(bb), b.peak_force.at(bb), 1e-7)) << bb;
+    EXPECT_NEAR(*a.first_contact_time.at(bb), *b.first_contact_time.at(bb), 1e-12) << bb;
+    EXPECT_TRUE(testing::IsNear(a.vval.at(bb), b.vval.at(bb), 1e-7)) << bb;
+  }
 }
 
 TEST(Reduction, ModeCutOffThroughAPairKeepsTheUnsplitBasis) {

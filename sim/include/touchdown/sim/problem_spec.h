@@ -52,6 +52,9 @@ struct ReductionSpec {
   int modes = 20;                 ///< number of free-free flexible modes kept (kModes)
   double max_frequency = 0;       ///< Hz: keep free-free modes up to this frequency (kMaxFrequency)
   bool static_correction = true;  ///< add residual-flexibility shapes at force ports
+  /// Split the basis into the two bending planes where the rotor allows it (same model, fewer
+  /// operations; docs/physics.md section 4); false keeps one block, for verification.
+  bool split_planes = true;
 };
 
 struct RotorSpec {
