@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -98,6 +99,8 @@ TEST(Reduction, SplitBasisSpansTheKeptModesAndHasTheirFrequencies) {
   a = plane_freqs(0, r.plane_a);
   b = plane_freqs(r.plane_a, r.n - r.plane_a);
   for (size_t i = 0; i < expected.size(); ++i) {
+    std::printf("mode pair %zu: plane A %.2e, plane B %.2e\n", i,
+                testing::RelErr(a[i], expected[i]), testing::RelErr(b[i], expected[i]));
     EXPECT_TRUE(testing::IsNear(a[i], expected[i], 1e-9)) << i;
     EXPECT_TRUE(testing::IsNear(b[i], expected[i], 1e-9)) << i;
   }
@@ -168,6 +171,8 @@ TEST(Reduction, StaticCorrectionGivesTheFullPortCompliance) {
   const Eigen::MatrixXd full = compliance(*m, ff.shapes, w2_full);
   const Eigen::MatrixXd red = compliance(*m, m->reduced.basis, m->reduced.omega2);
   const double scale = full.cwiseAbs().maxCoeff();
+  std::printf("port compliance: reduced vs full %.2e of max\n",
+              (red - full).cwiseAbs().maxCoeff() / scale);
   EXPECT_LT((red - full).cwiseAbs().maxCoeff(), 1e-8 * scale);
   const auto no_sc = ShortRotor({"rotor.reduction={modes: 6, static_correction: false}"});
   const Eigen::MatrixXd modes_only =
@@ -177,11 +182,13 @@ TEST(Reduction, StaticCorrectionGivesTheFullPortCompliance) {
 
 TEST(Reduction, SplitIsTheSameModelAsTheUnsplitBasis) {
   // split_planes: false keeps one block. The two bases span the same space, so a drop agrees
-  // over the first impacts (before the chaotic phase) to the integrator's tolerance: rtol 1e-10
-  // on the short-rotor drop with unbalance at 3000 rpm, 20 ms after the drop; the peak forces,
-  // contact times and Vval to 1e-7 (a reviewer measured 2.9e-8 on the turbo drop to 0.07 s).
+  // over the first impacts (before the chaotic phase) to the integrator's tolerance; the two
+  // bases weight the error control differently, so the step sequences differ and the agreement
+  // follows rtol (measured: 9.6e-8 at rtol 1e-10, 3.9e-10 at 1e-12 on the peak force). Short-
+  // rotor drop with unbalance at 3000 rpm, 20 ms after the drop, rtol 1e-12: peak forces and
+  // Vval to 1e-8, contact times to the sample.
   const std::vector<std::string> base = {"speed_rpm=3000", "simulation.duration=0.03",
-                                         "simulation.rtol=1e-10", "simulation.atol=1e-14",
+                                         "simulation.rtol=1e-12", "simulation.atol=1e-16",
                                          "loads.unbalance={U: {at: 0.25, amount: 1e-4}}"};
   auto run = [&](const char* split) {
     auto sets = base;
@@ -192,9 +199,12 @@ TEST(Reduction, SplitIsTheSameModelAsTheUnsplitBasis) {
   };
   const SimulationSummary a = run("true"), b = run("false");
   for (const char* bb : {"BB1", "BB2"}) {
-    EXPECT_TRUE(testing::IsNear(a.peak_force.at(bb), b.peak_force.at(bb), 1e-7)) << bb;
+    std::printf("%s split vs unsplit: peak %.2e, vval %.2e\n", bb,
+                testing::RelErr(a.peak_force.at(bb), b.peak_force.at(bb)),
+                testing::RelErr(a.vval.at(bb), b.vval.at(bb)));
+    EXPECT_TRUE(testing::IsNear(a.peak_force.at(bb), b.peak_force.at(bb), 1e-8)) << bb;
     EXPECT_NEAR(*a.first_contact_time.at(bb), *b.first_contact_time.at(bb), 1e-12) << bb;
-    EXPECT_TRUE(testing::IsNear(a.vval.at(bb), b.vval.at(bb), 1e-7)) << bb;
+    EXPECT_TRUE(testing::IsNear(a.vval.at(bb), b.vval.at(bb), 1e-8)) << bb;
   }
 }
 
