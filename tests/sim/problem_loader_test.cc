@@ -549,8 +549,9 @@ TEST(ProblemLoaderErrors, UnknownEnumValues) {
         Case{"backup_bearings.BB1.type", "slidng",
              "expected one of sliding, rolling, found 'slidng'"},
         Case{"rotor.reduction", "none", "expected one of full, found 'none'"},
-        Case{"simulation.rate_tolerance", "modl",
-             "expected one of modal, uniform, found 'modl'"}}) {
+        Case{"simulation.rate_tolerance", "modl", "expected one of modal, uniform, found 'modl'"},
+        Case{"rotor.reduction", "{modes: 6, split_planes: maybe}",
+             "rotor.reduction.split_planes: expected true or false, found 'maybe'"}}) {
     TD_EXPECT_THROW_WITH(LoadBaseWith(c.path, c.value), InputError, c.path, c.expected);
   }
   const std::string yaml =
