@@ -67,8 +67,16 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
     if (b.type == BackupBearingSpec::Type::kRolling) bb.race_state = next++;
     bbs_.push_back(bb);
   }
-  for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings)
-    abbs_.push_back({&b, red_.NodeRows(model.Find(b.name)->node), model.Find(b.name)->node});
+  for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings) {
+    Abb abb{&b, red_.NodeRows(model.Find(b.name)->node), model.Find(b.name)->node};
+    for (const Bb& bb : bbs_)
+      if (bb.node == abb.node && bb.housing_state >= 0) {
+        abb.housing_state = bb.housing_state;
+        abb.housing_mass = bb.spec->housing.mass;
+        break;
+      }
+    abbs_.push_back(abb);
+  }
   for (const UnbalanceSpec& u : spec.loads.unbalance) {
     const int node = model.Find(u.name)->node;
     unbalances_.push_back({rows2(node), u.amount, u.phase_deg * kPi / 180, node});
@@ -381,11 +389,17 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     k.tilt = u.tail<2>();
     k.tilt_rate = ud.tail<2>();
     k.lateral_rate = ud.head<2>();
+    const int ih = abbs_[b].housing_state;
+    if (ih >= 0) k.lateral_rate -= Eigen::Vector2d(x[ih + 2], x[ih + 3]);  // slip on the face
     k.spin = omega;
     const AbbLoads l = EvaluateAbb(s, k, pad_force_.data());
     fz += l.axial_force;
     torque += l.spin_torque;
     for (int d = 0; d < 4; ++d) fp_[port[d]] += l.lateral(d);
+    if (ih >= 0) {  // reaction of the lateral friction on the shared housing (BB loop set acc)
+      dxdt[ih + 2] -= l.lateral(0) / abbs_[b].housing_mass;
+      dxdt[ih + 3] -= l.lateral(1) / abbs_[b].housing_mass;
+    }
     p_friction += l.friction_power;
     p_contact += l.damping_power;
     if (out) {

@@ -85,6 +85,11 @@ class DropDynamics {
     Eigen::Matrix<double, 4, Eigen::Dynamic> rows;  // 4 x n (x, y, thx, thy)
     int node = -1;
     std::array<int, 4> port{};
+    // Combined axial-radial BB: the housing state of a radial BB at the same node, -1 if none.
+    // The face then moves with that housing: friction acts on the slip relative to it, and its
+    // reaction on the housing.
+    int housing_state = -1;
+    double housing_mass = 0;  // kg
   };
   struct Unbalance {
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n

@@ -782,5 +782,46 @@ TEST(ComponentsRollingBb, FrictionlessHighSpeedDropLeavesRacesAtRestAndSpinUncha
   EXPECT_LT(BalanceRatio(s), 1e-4);
 }
 
+// 7. Combined axial-radial BB with a housing: BB1 with a housing and a 3-pad ABB at the same
+// node share it (the ABB face moves with the housing). The rotor drops at 3000 rpm (drive off)
+// under gravity, unbalance and an axial force onto the ABB, so the housing is knocked about by
+// the radial impacts while the pads rub. The ABB friction acts on the slip relative to the
+// housing and its reaction on the housing; only that pairing makes the friction power
+// -F_mu . (u' - h') the whole work of the pair, so the energy balance closes (to 1e-6 of the
+// dissipated energy at rtol 1e-8, as the other balance tests) only if both are right.
+TEST(ComponentsCombinedBb, AbbOnTheRadialBbHousingClosesTheEnergyBalance) {
+  const std::string yaml =
+      ShortRotorYaml("  damping: {modal_ratio: 0.01}\n") + R"(magnetic_bearings:
+  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
+  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
+  AAMB: {type: axial, at: 0.4, stiffness: 1e6, damping: 2e3}
+backup_bearings:
+  BB1: {type: sliding, at: 0.05, clearance: 0.25e-3, journal_radius: 0.05,
+        contact: {law: linear, stiffness: 1e8, damping: 1e3}, friction: 0.1,
+        housing: {mass: 2, stiffness: 2e7, damping: 1e3}}
+  BB2: {type: sliding, at: 0.45, clearance: 0.25e-3, journal_radius: 0.05,
+        contact: {law: linear, stiffness: 1e8, damping: 1e3}, friction: 0.1}
+axial_backup_bearings:
+  ABB: {at: 0.05, side: +z, radius: 0.06, airgap: 0.2e-3, stiffness: 1e8, damping: 1e4,
+        friction: 0.3, pads: 3}
+loads:
+  gravity: [0, -9.81, 0]
+  axial_force: 2000
+  unbalance: {U: {at: 0.25, amount: 1e-4}}
+speed_rpm: 3000
+drop: {time: 0.005, decay: 0, drive: off}
+simulation: {duration: 0.06, sample_rate: 20000, rtol: 1e-8, atol: 1e-12}
+metrics: {window: all}
+)";
+  const auto model = AssembleFromYaml(yaml);
+  const SimulationSummary s = RunDrop(*model);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  ASSERT_TRUE(s.first_contact_time.at("ABB").has_value());
+  ASSERT_TRUE(s.first_contact_time.at("BB1").has_value());
+  std::printf("combined BB: ABB peak %.4g N, BB1 peak %.4g N, friction %.4g J, balance %.2e\n",
+              s.peak_force.at("ABB"), s.peak_force.at("BB1"), s.energy_friction, BalanceRatio(s));
+  EXPECT_LT(BalanceRatio(s), 1e-6);
+}
+
 }  // namespace
 }  // namespace touchdown::sim
