@@ -69,12 +69,17 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   }
   for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings) {
     Abb abb{&b, red_.NodeRows(model.Find(b.name)->node), model.Find(b.name)->node};
-    for (const Bb& bb : bbs_)
-      if (bb.node == abb.node && bb.housing_state >= 0) {
-        abb.housing_state = bb.housing_state;
-        abb.housing_mass = bb.spec->housing.mass;
-        break;
-      }
+    for (const Bb& bb : bbs_) {
+      if (bb.node != abb.node || bb.housing_state < 0) continue;
+      if (abb.housing_state >= 0)
+        throw InputError(SourceLocation{spec.source_file}, "axial_backup_bearings." + b.name,
+                         "at most one radial backup bearing with a housing at the ABB's node "
+                         "(the combined bearing's housing)",
+                         "two or more at node " + std::to_string(abb.node),
+                         "give the housing to one of them only");
+      abb.housing_state = bb.housing_state;
+      abb.housing_mass = bb.spec->housing.mass;
+    }
     abbs_.push_back(abb);
   }
   for (const UnbalanceSpec& u : spec.loads.unbalance) {
@@ -141,23 +146,31 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   for (size_t a = 0; a < radial_ambs_.size(); ++a) R.middleRows(2 * a, 2) = radial_ambs_[a].rows;
   q0_ = Eigen::VectorXd::Zero(n_);
   if (gravity_modal_.norm() > 0) {
+    const std::string found = std::to_string(radial_ambs_.size()) + " radial AMBs and " +
+                              std::to_string(supports_.size()) + " supports";
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(n_, nc);
     Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n_, n_);
-    bool supported = true;
     if (nc > 0) {
       qr.setThreshold(1e-12);
       qr.compute(R.transpose());
-      supported = qr.rank() == nc;  // two AMBs at one node constrain it only once
+      // Independent centring constraints: two AMBs at one node, or more AMB directions than
+      // reduced coordinates, cannot all be held.
+      if (qr.rank() < nc)
+        throw InputError(SourceLocation{spec.source_file}, "magnetic_bearings",
+                         "radial AMBs that constrain independent directions (at distinct nodes, "
+                         "no more AMB directions than the " +
+                             std::to_string(n_) + " reduced coordinates)",
+                         found + ": the AMB constraints are dependent",
+                         "move AMBs that share a node, or keep more modes in rotor.reduction");
       N = (qr.householderQ() * Eigen::MatrixXd::Identity(n_, n_)).rightCols(n_ - nc);
     }
     Eigen::FullPivLU<Eigen::MatrixXd> lu(N.transpose() * Kr * N);
     lu.setThreshold(1e-12);
-    if (!supported || lu.rank() < n_ - nc)
+    if (lu.rank() < n_ - nc)
       throw InputError(SourceLocation{spec.source_file}, "magnetic_bearings / supports",
                        "a rotor statically supported before the drop (two or more radial AMBs or "
                        "supports)",
-                       std::to_string(radial_ambs_.size()) + " radial AMBs and " +
-                           std::to_string(supports_.size()) + " supports",
+                       found,
                        "add a second radial magnetic bearing or a support, or set gravity to 0");
     q0_ = N * lu.solve(N.transpose() * gravity_modal_);
     if (nc > 0) {

@@ -821,6 +821,13 @@ metrics: {window: all}
   std::printf("combined BB: ABB peak %.4g N, BB1 peak %.4g N, friction %.4g J, balance %.2e\n",
               s.peak_force.at("ABB"), s.peak_force.at("BB1"), s.energy_friction, BalanceRatio(s));
   EXPECT_LT(BalanceRatio(s), 1e-6);
+  // Two housed radial BBs at the ABB's node: which housing carries the face is ambiguous.
+  const std::string two = std::string(yaml).replace(
+      yaml.find("  BB2:"), 0,
+      "  BB3: {type: sliding, at: 0.05, clearance: 0.3e-3, journal_radius: 0.05,\n"
+      "        contact: {stiffness: 1e8}, friction: 0.1, housing: {mass: 1, stiffness: 1e7}}\n");
+  TD_EXPECT_THROW_WITH(RunDrop(*AssembleFromYaml(two)), InputError, "axial_backup_bearings.ABB",
+                       "at most one radial backup bearing with a housing");
 }
 
 }  // namespace

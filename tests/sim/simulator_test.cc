@@ -609,8 +609,56 @@ TEST(Simulator, UnsupportedRotorUnderGravityIsAnInputError) {
            {"supports={}",
             "magnetic_bearings={AMB1: {type: radial, at: 0.1, stiffness: 2e6}, "
             "AMB2: {type: radial, at: 0.1, stiffness: 2e6}}"}})
-    TD_EXPECT_THROW_WITH(RunDrop(kAmbsAndSupports, sets), InputError,
-                         "a rotor statically supported before the drop");
+    TD_EXPECT_THROW_WITH(RunDrop(kAmbsAndSupports, sets), InputError, "radial AMBs");
+  // Two AMBs at one node are dependent constraints, as are more AMB directions than reduced
+  // coordinates (3 AMBs = 6 directions on 4 rigid + 1 flexible coordinates): input errors, not
+  // a crash.
+  TD_EXPECT_THROW_WITH(
+      RunDrop(kAmbsAndSupports, {"magnetic_bearings={AMB1: {type: radial, at: 0.1, stiffness: "
+                                 "2e6}, AMB2: {type: radial, at: 0.1, stiffness: 2e6}}"}),
+      InputError, "the AMB constraints are dependent");
+  TD_EXPECT_THROW_WITH(
+      RunDrop(kAmbsAndSupports,
+              {"supports={}", "rotor.reduction={modes: 1, static_correction: false}",
+               "magnetic_bearings={AMB1: {type: radial, at: 0.1, stiffness: 2e6}, AMB2: {type: "
+               "radial, at: 0.25, stiffness: 2e6}, AMB3: {type: radial, at: 0.4, stiffness: "
+               "2e6}}"}),
+      InputError, "the AMB constraints are dependent", "keep more modes");
+}
+
+TEST(Simulator, ThreeRadialAmbsHoldTheRotorInTheFullStatics) {
+  // Three AMBs make the statics indeterminate; the null-space solve still finds the bias forces
+  // (the old KKT rank test refused this): with them the AMB nodes stay centred over the run and
+  // the free end (probe P2 at 0.45 m) sits at the full FE statics with the three AMB nodes
+  // pinned in y (`full` reduction, no supports; tolerances as in the two-AMB test above).
+  const auto model = AssembleFromYaml(
+      kAmbsAndSupports,
+      {"supports={}", "rotor.reduction=full",
+       "magnetic_bearings={AMB1: {type: radial, at: 0.1, stiffness: 2e6}, AMB2: {type: radial, "
+       "at: 0.25, stiffness: 2e6}, AMB3: {type: radial, at: 0.4, stiffness: 2e6}}"});
+  Eigen::VectorXd ry = Eigen::VectorXd::Zero(model->n_dof);
+  for (int k = 0; k < model->n_nodes; ++k) ry(Model::Dof(k, 1)) = 1;
+  const Eigen::VectorXd F = model->M * ry * -9.81;
+  std::vector<int> pinned, free;
+  for (const char* amb : {"AMB1", "AMB2", "AMB3"})
+    pinned.push_back(Model::Dof(model->Find(amb)->node, 1));
+  for (int k = 0; k < model->n_nodes; ++k)
+    for (int d : {1, 2, 3})  // y and both rotations (x carries no load)
+      if (std::find(pinned.begin(), pinned.end(), Model::Dof(k, d)) == pinned.end())
+        free.push_back(Model::Dof(k, d));
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(model->n_dof);
+  u(free) = model->K(free, free).fullPivLu().solve(Eigen::VectorXd(F(free)));
+  const double ref = u(Model::Dof(model->Find("P2")->node, 1));
+  ASSERT_LT(ref, -1e-9);  // the overhang sags
+  const std::string dir = ::testing::TempDir() + "/td_three_ambs";
+  const SimulationSummary s = RunDrop(*model, dir);
+  ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
+  const TimeseriesReader csv(dir + "/timeseries.csv");
+  for (const char* c : {"AMB1.y", "AMB2.y", "AMB3.y"})
+    for (double v : csv.Column(c)) ASSERT_LT(std::abs(v), 1e-12) << c;
+  const std::vector<double> p2 = csv.Column("P2.y");
+  EXPECT_TRUE(testing::IsNear(p2.front(), ref, 1e-8));
+  for (double v : p2) ASSERT_NEAR(v, ref, 1e-12);
 }
 
 }  // namespace
