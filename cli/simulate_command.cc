@@ -31,11 +31,17 @@ int RunSimulate(const SimulateCliOptions& o) {
   ProgressLine progress("simulate", o.common.quiet);
   so.progress = [&progress](double t, double t_end) { progress.Update(t, t_end, "s simulated"); };
   so.interrupt = &g_interrupt;
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  // A signal the caller ignores stays ignored (e.g. SIGINT in a background job of a script).
+  using Handler = void (*)(int);
+  auto install = [](int sig) {
+    const Handler previous = std::signal(sig, OnSignal);
+    if (previous == SIG_IGN) std::signal(sig, SIG_IGN);
+    return previous;
+  };
+  const Handler old_int = install(SIGINT), old_term = install(SIGTERM);
   const sim::SimulationSummary s = sim::Simulate(*model, so);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
   progress.Done();
   std::fputs(s.BriefReport().c_str(), stdout);
   std::printf("  wrote %s/timeseries.csv, %s/summary.json and %s/model.json\n",
