@@ -84,7 +84,7 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   }
   for (const UnbalanceSpec& u : spec.loads.unbalance) {
     const int node = model.Find(u.name)->node;
-    unbalances_.push_back({rows2(node), u.amount, u.phase_deg * kPi / 180, node});
+    unbalances_.push_back({u.amount, u.phase_deg * kPi / 180, node});
   }
   BuildPorts();
   i_energy_ = next;
@@ -562,7 +562,6 @@ void DropDynamics::Channels(const double* x, double t, bool failed, double* valu
   std::vector<double> scratch(size_);
   DropOutputs out;
   Rhs(x, scratch.data(), t, failed, &out);
-  const Eigen::Map<const Eigen::VectorXd> q(x + i_q_, n_);
   int k = 0;
   for (size_t b = 0; b < bbs_.size(); ++b) {
     values[k++] = out.bb[b].rel_x;
@@ -570,10 +569,9 @@ void DropDynamics::Channels(const double* x, double t, bool failed, double* valu
     values[k++] = out.bb[b].force;
     if (bbs_[b].race_state >= 0) values[k++] = x[bbs_[b].race_state];
   }
-  for (const Amb& a : radial_ambs_) {
-    const Eigen::Vector2d u = a.rows * q;
-    values[k++] = u(0);
-    values[k++] = u(1);
+  for (const Amb& a : radial_ambs_) {  // port motions of x, left in u_ by the Rhs call above
+    values[k++] = u_[a.port[0]];
+    values[k++] = u_[a.port[1]];
   }
   for (size_t a = 0; a < axial_ambs_.size(); ++a) values[k++] = x[i_z_];
   for (size_t b = 0; b < abbs_.size(); ++b) {

@@ -92,7 +92,6 @@ class DropDynamics {
     double housing_mass = 0;  // kg
   };
   struct Unbalance {
-    Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
     double amount = 0, phase = 0;
     int node = -1;
     std::array<int, 4> port{};

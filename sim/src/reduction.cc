@@ -17,10 +17,9 @@ namespace {
 /// far above round-off (~1e-13), far below any physical cross-coupling.
 constexpr double kDampingCrossTolerance = 1e-9;
 
-/// M-orthonormalises the columns of U (dropping numerically dependent ones) and diagonalises K
-/// in their span (Rayleigh-Ritz). Returns the new columns, ascending in Ritz frequency.
-Eigen::MatrixXd RitzOrthogonalise(const Eigen::MatrixXd& U, const Eigen::MatrixXd& M,
-                                  const Eigen::MatrixXd& K) {
+/// M-orthonormal columns spanning those of U, dropping numerically dependent directions
+/// (eigenvalues of U^T M U below 1e-10 of the largest).
+Eigen::MatrixXd MOrthonormalise(const Eigen::MatrixXd& U, const Eigen::MatrixXd& M) {
   const Eigen::MatrixXd Mu = U.transpose() * M * U;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> em(Mu);
   const Eigen::VectorXd& d = em.eigenvalues();
@@ -31,7 +30,14 @@ Eigen::MatrixXd RitzOrthogonalise(const Eigen::MatrixXd& U, const Eigen::MatrixX
   Eigen::MatrixXd T(U.cols(), keep.size());
   for (size_t k = 0; k < keep.size(); ++k)
     T.col(k) = em.eigenvectors().col(keep[k]) / std::sqrt(d(keep[k]));
-  const Eigen::MatrixXd W = U * T;  // M-orthonormal
+  return U * T;
+}
+
+/// M-orthonormalises the columns of U (MOrthonormalise) and diagonalises K in their span
+/// (Rayleigh-Ritz). Returns the new columns, ascending in Ritz frequency.
+Eigen::MatrixXd RitzOrthogonalise(const Eigen::MatrixXd& U, const Eigen::MatrixXd& M,
+                                  const Eigen::MatrixXd& K) {
+  const Eigen::MatrixXd W = MOrthonormalise(U, M);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ek(W.transpose() * K * W);
   return W * ek.eigenvectors();
 }
@@ -83,7 +89,7 @@ std::optional<std::pair<std::vector<int>, std::vector<int>>> BendingPlanes(const
 std::optional<Eigen::MatrixXd> RigidPlanePair(const Eigen::MatrixXd& g,
                                               const std::vector<int>& rows,
                                               const Eigen::MatrixXd& M) {
-  const Eigen::MatrixXd W = RitzOrthogonalise(g, M, Eigen::MatrixXd::Zero(M.rows(), M.cols()));
+  const Eigen::MatrixXd W = MOrthonormalise(g, M);
   if (W.cols() != 2) return std::nullopt;
   auto project_out = [&](const Eigen::VectorXd& v, const Eigen::MatrixXd& B) {
     return Eigen::VectorXd(v - B * (B.transpose() * (M * v)));
