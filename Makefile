@@ -12,6 +12,8 @@ PKGS     := cmake ninja-build ccache g++ pkg-config libeigen3-dev libyaml-cpp-de
 NODE_PKGS := nodejs npm
 SUDO     := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CMAKE_FLAGS ?=
+# ccache hashes paths relative to the checkout, so several checkouts share one cache.
+export CCACHE_BASEDIR := $(CURDIR)
 
 .PHONY: all deps configure build test demo bench clean debug
 
