@@ -92,6 +92,16 @@ nlohmann::json ModelJson(const sim::Model& m) {
   return j;
 }
 
+void WriteTextFile(const std::string& dir, const std::string& name, const std::string& text) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::string path = (std::filesystem::path(dir) / name).string();
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
 void WriteJsonFile(const std::string& dir, const std::string& name, const nlohmann::json& j) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -31,6 +31,10 @@ nlohmann::json ModelJson(const sim::Model& m);
 /// Writes `j` (indented) to dir/name, creating dir; throws std::runtime_error naming the path.
 void WriteJsonFile(const std::string& dir, const std::string& name, const nlohmann::json& j);
 
+/// Writes `text` to dir/name, creating dir; checks every write and the close, throws
+/// std::runtime_error naming the path.
+void WriteTextFile(const std::string& dir, const std::string& name, const std::string& text);
+
 /// Runs `body`, mapping InputError to exit status 2 and other exceptions to 1 (message on stderr).
 template <typename F>
 void RunCommand(F&& body) {

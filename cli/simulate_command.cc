@@ -9,6 +9,7 @@
 #include "common.h"
 #include "progress.h"
 #include "touchdown/sim/simulator.h"
+#include "touchdown/sim/timeseries_writer.h"
 
 namespace touchdown::cli {
 namespace {
@@ -26,7 +27,6 @@ struct SimulateCliOptions {
 int RunSimulate(const SimulateCliOptions& o) {
   const auto model = LoadModel(o.common);
   sim::SimulateOptions so;
-  so.output_dir = o.output_dir;
   WriteJsonFile(o.output_dir, "model.json", ModelJson(*model));  // for `touchdown report`
   ProgressLine progress("simulate", o.common.quiet);
   so.progress = [&progress](double t, double t_end) { progress.Update(t, t_end, "s simulated"); };
@@ -39,10 +39,12 @@ int RunSimulate(const SimulateCliOptions& o) {
     return previous;
   };
   const Handler old_int = install(SIGINT), old_term = install(SIGTERM);
-  const sim::SimulationSummary s = sim::Simulate(*model, so);
+  sim::CsvSampleSink csv(o.output_dir);  // DIR/timeseries.csv
+  const sim::SimulationSummary s = sim::Simulate(*model, so, &csv);
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
   progress.Done();
+  WriteTextFile(o.output_dir, "summary.json", s.ToJson() + "\n");
   std::fputs(s.BriefReport().c_str(), stdout);
   std::printf("  wrote %s/timeseries.csv, %s/summary.json and %s/model.json\n",
               o.output_dir.c_str(), o.output_dir.c_str(), o.output_dir.c_str());

@@ -1,4 +1,4 @@
-// SimulationSummary: JSON (SPEC section 3), brief report, metric lookup by name.
+// SimulationSummary: JSON (docs/outputs.md), brief report, metric lookup by name.
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -41,6 +41,7 @@ nlohmann::json SummaryJson(const SimulationSummary& s) {
   j["steps"] = s.steps;
   j["end_time"] = s.end_time;
   j["samples"] = s.samples;
+  j["output_samples"] = s.output_samples;
   j["energy"] = {
       {"friction", s.energy_friction},           {"contact_damping", s.energy_contact_damping},
       {"other_damping", s.energy_other_damping}, {"input_work", s.energy_input},

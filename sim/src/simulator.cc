@@ -5,13 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include "drop_dynamics.h"
 #include "touchdown/sim/metrics.h"
-#include "touchdown/sim/timeseries_writer.h"
 
 namespace touchdown::sim {
 namespace {
@@ -92,29 +89,104 @@ const char* ToString(SimulationStatus s) {
 }
 
 bool SimulateOptions::IsValid(std::string* why) const {
-  if (progress_interval <= 0) return *why = "progress_interval must be > 0", false;
+  if (!(progress_interval > 0) || !std::isfinite(progress_interval))
+    return *why = "SimulateOptions.progress_interval must be a finite number > 0, found " +
+                  Sig(progress_interval),
+           false;
   return true;
 }
 
-SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
+std::vector<std::string> ChannelNames(const Model& model) {
+  return DropDynamics(model).ChannelNames();
+}
+
+namespace {
+
+/// The sample times of a run: the metric grid k / fs, merged with the sink's times (its own
+/// list, or the same grid). Next() is the earliest pending time; Pop() consumes it and says
+/// which stream(s) it belongs to.
+class SampleClock {
+ public:
+  SampleClock(double fs, bool has_sink, std::vector<double> sink_times)
+      : fs_(fs), has_sink_(has_sink), sink_times_(std::move(sink_times)) {}
+  double Next() const {
+    double t = MetricTime();
+    if (has_sink_ && !sink_times_.empty() && j_ < sink_times_.size())
+      t = std::min(t, sink_times_[j_]);
+    return t;
+  }
+  /// Consumes Next(): sets whether it is a metric sample and whether the sink gets it.
+  double Pop(bool* metric, bool* output) {
+    const double t = Next();
+    *metric = MetricTime() == t;
+    if (sink_times_.empty()) {
+      *output = has_sink_ && *metric;
+    } else {
+      *output = j_ < sink_times_.size() && sink_times_[j_] == t;
+      if (*output) ++j_;
+    }
+    if (*metric) ++k_;
+    return t;
+  }
+
+ private:
+  double MetricTime() const { return static_cast<double>(k_) / fs_; }
+  double fs_;
+  bool has_sink_;
+  std::vector<double> sink_times_;
+  long k_ = 0;
+  size_t j_ = 0;
+};
+
+}  // namespace
+
+SimulationSummary Simulate(const Model& model, const SimulateOptions& options, SampleSink* sink) {
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
-  std::string why;
-  TD_CHECK(options.IsValid(&why), why);
   const ProblemSpec& spec = model.spec;
   const SimulationSpec& sim = spec.simulation;
   SimulationSummary summary;
   summary.drop_time = spec.drop.time;
+  auto fail_early = [&](const std::string& why) {
+    summary.status = SimulationStatus::kFailed;
+    summary.message = why;
+    summary.wall_time = wall();
+    return summary;
+  };
+  std::string why;
+  if (!options.IsValid(&why)) return fail_early("invalid SimulateOptions: " + why);
+  std::vector<double> sink_times;
+  if (sink) {
+    sink_times = sink->SampleTimes();
+    for (size_t i = 0; i < sink_times.size(); ++i)
+      if (!std::isfinite(sink_times[i]) || sink_times[i] < 0 ||
+          (i > 0 && !(sink_times[i] > sink_times[i - 1])))
+        return fail_early(
+            "the sample sink's times must be finite, >= 0 and strictly "
+            "ascending; time " +
+            std::to_string(i) + " is " + Sig(sink_times[i]));
+  }
 
   const DropDynamics dyn(model);
   const std::vector<std::string> channels = dyn.ChannelNames();
-  std::unique_ptr<TimeseriesWriter> writer;
-  if (!options.output_dir.empty()) std::filesystem::create_directories(options.output_dir);
-  if (!options.output_dir.empty() && options.write_timeseries) {
-    writer = std::make_unique<TimeseriesWriter>(options.output_dir);
-    writer->SetColumns(channels);
+  std::string sink_error;  // a sink's exception ends the run as failed
+  auto call_sink = [&](auto&& f) {
+    if (!sink || !sink_error.empty()) return;
+    try {
+      f();
+    } catch (const std::exception& e) {
+      sink_error = std::string("sample sink: ") + e.what();
+    }
+  };
+  call_sink([&] { sink->Begin(channels); });
+  if (!sink_error.empty()) {
+    try {
+      sink->End();
+    } catch (const std::exception&) {
+    }
+    return fail_early(sink_error);
   }
 
   // Metrics.
@@ -150,7 +222,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
   const double max_step = sim.max_step > 0 ? sim.max_step : 1.0 / fs;
   std::vector<double> values(channels.size());
   State xs(x.size());
-  long sample = 0;
+  SampleClock clock(fs, sink != nullptr, std::move(sink_times));
   double omega_drop = -1;
   double next_progress = options.progress_interval;
   bool failed_phase = false, stopped = false;
@@ -158,9 +230,14 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
   std::string invalid;  // set by process_sample when the contact model leaves its validity
   double t = 0;
 
-  auto process_sample = [&](double ts, const State& xv) {
+  // One sample at time ts of state xv: to the sink (output) and/or the metrics (metric).
+  auto process_sample = [&](double ts, const State& xv, bool metric, bool output) {
     dyn.Channels(xv.data(), ts, failed_phase, values.data());
-    if (writer) writer->WriteRow(ts, values);
+    if (output) {
+      call_sink([&] { sink->Sample(ts, values.data(), values.size()); });
+      ++summary.output_samples;
+    }
+    if (!metric) return;
     ++summary.samples;
     if (ts + 1e-12 < t_drop) return;
     const double speed = values[ispeed];
@@ -198,10 +275,17 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
     }
   };
 
-  for (int segment = 0; segment < 2 && failure.empty() && !stopped; ++segment) {
+  // The samples at t = 0 (before any step; also when the first segment has zero length).
+  while (!stopped && clock.Next() <= 0) {
+    bool metric = false, output = false;
+    const double ts = clock.Pop(&metric, &output);
+    process_sample(ts, x, metric, output);
+  }
+  for (int segment = 0; segment < 2 && failure.empty() && sink_error.empty() && !stopped;
+       ++segment) {
     failed_phase = segment == 1;
     const double seg_end = failed_phase ? t_end : t_drop;
-    if (seg_end <= t && !(segment == 0 && t == 0 && seg_end == 0)) continue;
+    if (!(seg_end > t)) continue;  // a zero-length segment: nothing to integrate
     auto system = [&](const State& xv, State& dxdt, double tv) {
       dyn.Rhs(xv.data(), dxdt.data(), tv, failed_phase);
     };
@@ -213,12 +297,8 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
         Controlled(WeightedErrorChecker(atol, sim.rtol),
                    odeint::default_step_adjuster<double, double>(max_step), Dopri()));
     stepper.initialize(x, t, std::min(1e-6, max_step));
-    // Samples at k / fs; the one at the segment start belongs to the earlier physics.
-    auto sample_time = [&](long k) { return static_cast<double>(k) / fs; };
-    if (segment == 0 && sample == 0) {
-      process_sample(0.0, x);
-      sample = 1;
-    }
+    // Samples at the segment start belong to the earlier physics (already processed).
+    long segment_steps = 0;
     while (stepper.current_time() < seg_end && !stopped) {
       try {
         stepper.do_step(system);
@@ -228,6 +308,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
         break;
       }
       ++summary.steps;
+      ++segment_steps;
       const State& xc = stepper.current_state();
       if (!std::all_of(xc.begin(), xc.end(), [](double v) { return std::isfinite(v); })) {
         failure = "state became non-finite at t = " + std::to_string(stepper.current_time()) + " s";
@@ -249,14 +330,18 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
         break;
       }
       const double reach = std::min(stepper.current_time(), seg_end);
-      while (!stopped && sample_time(sample) <= reach + 1e-12 * reach) {
-        const double ts = std::min(sample_time(sample), seg_end);
-        stepper.calc_state(ts, xs);
-        process_sample(sample_time(sample), xs);
-        ++sample;
+      while (!stopped && clock.Next() <= reach + 1e-12 * reach) {
+        bool metric = false, output = false;
+        const double tk = clock.Pop(&metric, &output);
+        stepper.calc_state(std::min(tk, seg_end), xs);
+        process_sample(tk, xs, metric, output);
       }
       if (!invalid.empty()) {
         failure = invalid;
+        break;
+      }
+      if (!sink_error.empty()) {
+        failure = sink_error;
         break;
       }
       if ((summary.steps & 255) == 0 && options.progress && wall() >= next_progress) {
@@ -264,6 +349,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
         next_progress = wall() + options.progress_interval;
       }
     }
+    if (segment_steps == 0) continue;  // no step taken: x and t are those of the start
     if (!failure.empty()) {
       t = stepper.current_time();
       x = stepper.current_state();  // speed_final and energies at the failure, not the drop
@@ -277,6 +363,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
       stepper.calc_state(t, x);
     }
   }
+  if (failure.empty() && !sink_error.empty()) failure = sink_error;
 
   // Summary.
   summary.end_time = t;
@@ -313,12 +400,17 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options) {
   summary.energy_input = acc(3);
   summary.energy_change = dyn.MechanicalEnergy(x.data()) - e0;
   summary.energy_balance_error = summary.energy_change - (acc(3) - acc(0) - acc(1) - acc(2));
-  if (writer) writer->Close();
-  summary.wall_time = wall();
-  if (!options.output_dir.empty() && options.write_summary) {
-    std::ofstream out(std::filesystem::path(options.output_dir) / "summary.json");
-    out << summary.ToJson() << "\n";
+  if (sink) {
+    try {
+      sink->End();
+    } catch (const std::exception& e) {
+      if (summary.status != SimulationStatus::kFailed) {
+        summary.status = SimulationStatus::kFailed;
+        summary.message = std::string("sample sink: ") + e.what();
+      }
+    }
   }
+  summary.wall_time = wall();
   return summary;
 }
 

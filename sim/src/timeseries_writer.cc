@@ -55,7 +55,7 @@ std::vector<Field> SplitFields(std::string_view line) {
 // ---------------------------------------------------------------------------------------------
 // TimeseriesWriter
 
-TimeseriesWriter::TimeseriesWriter(const std::string& dir) {
+TimeseriesWriter::TimeseriesWriter(const std::string& dir, const std::string& file_name) {
   namespace fs = std::filesystem;
   if (!dir.empty()) {
     std::error_code ec;
@@ -64,7 +64,7 @@ TimeseriesWriter::TimeseriesWriter(const std::string& dir) {
       throw std::runtime_error("cannot create output directory '" + dir + "': " + ec.message());
     }
   }
-  path_ = dir.empty() ? std::string("timeseries.csv") : (fs::path(dir) / "timeseries.csv").string();
+  path_ = dir.empty() ? file_name : (fs::path(dir) / file_name).string();
   errno = 0;
   file_ = std::fopen(path_.c_str(), "wb");
   if (file_ == nullptr) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -132,13 +133,14 @@ TEST(Simulator, InterruptEndsTheRunWithWhatItHas) {
   const auto model = AssembleFromYaml(kShortRotor);
   std::atomic<bool> stop{false};
   SimulateOptions o;
-  o.output_dir = dir;
   o.interrupt = &stop;
   o.progress_interval = 1e-9;  // called every 256 steps
   o.progress = [&](double t, double) {
     if (t > 0.02) stop = true;
   };
-  const SimulationSummary s = Simulate(*model, o);
+  CsvSampleSink csv(dir);
+  const SimulationSummary s = Simulate(*model, o, &csv);
+  std::ofstream(dir + "/summary.json") << s.ToJson();
   ASSERT_EQ(s.status, SimulationStatus::kFailed);
   EXPECT_NE(s.message.find("interrupted"), std::string::npos) << s.message;
   EXPECT_GT(s.end_time, 0.02);

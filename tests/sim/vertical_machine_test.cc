@@ -30,9 +30,8 @@ RestState RunAtRest(const std::string& name, const std::vector<std::string>& ext
   for (const std::string& e : extra) o.push_back(ParseOverride(e));
   auto model =
       AssembleModel(LoadProblem(testing::SourcePath("problems/vertical_flywheel.yaml"), o));
-  SimulateOptions opts;
-  opts.output_dir = dir;
-  const SimulationSummary s = Simulate(*model, opts);
+  CsvSampleSink sink(dir);
+  const SimulationSummary s = Simulate(*model, {}, &sink);
   EXPECT_TRUE(s.IsSuccess()) << s.message;
   TimeseriesReader csv(dir + "/timeseries.csv");
   std::vector<double> last = csv.rows().back();

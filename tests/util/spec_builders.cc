@@ -1,10 +1,13 @@
 #include "util/spec_builders.h"
 
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/simulator.h"
+#include "touchdown/sim/timeseries_writer.h"
 
 namespace touchdown::testing {
 
@@ -106,9 +109,11 @@ std::shared_ptr<const sim::Model> AssembleFromYaml(const std::string& yaml,
 }
 
 sim::SimulationSummary RunDrop(const sim::Model& model, const std::string& output_dir) {
-  sim::SimulateOptions opts;
-  opts.output_dir = output_dir;
-  return sim::Simulate(model, opts);
+  if (output_dir.empty()) return sim::Simulate(model);
+  sim::CsvSampleSink csv(output_dir);
+  const sim::SimulationSummary s = sim::Simulate(model, {}, &csv);
+  std::ofstream(std::filesystem::path(output_dir) / "summary.json") << s.ToJson() << "\n";
+  return s;
 }
 
 sim::SimulationSummary RunDrop(const std::string& yaml, const std::vector<std::string>& sets,

@@ -1,9 +1,11 @@
 #pragma once
 /// Rotor-drop simulation (after Ceres' Solver::Options / Solver::Summary): Simulate() runs one
 /// rotor delevitation event on a shared, immutable Model and returns a SimulationSummary; a run
-/// that fails (step-size collapse, NaN, step budget) returns status kFailed with the time and the
-/// reason, it does not throw. Samples are streamed to DIR/timeseries.csv, metrics are computed
-/// online (no history is kept in memory).
+/// that fails (invalid options, step-size collapse, NaN, step budget, a sink error) returns
+/// status kFailed with the time and the reason, it does not throw. Simulate does no file I/O:
+/// samples go to an optional SampleSink (sample_sink.h; CsvSampleSink writes timeseries.csv),
+/// the metrics are computed online (no history is kept in memory), and the caller writes
+/// summary.json from SimulationSummary::ToJson().
 #include <atomic>
 #include <functional>
 #include <map>
@@ -12,13 +14,11 @@
 #include <vector>
 
 #include "touchdown/sim/model.h"
+#include "touchdown/sim/sample_sink.h"
 
 namespace touchdown::sim {
 
 struct SimulateOptions {
-  std::string output_dir;        ///< "" = write no files (optimizer evaluations)
-  bool write_timeseries = true;  ///< DIR/timeseries.csv (when output_dir is set)
-  bool write_summary = true;     ///< DIR/summary.json (when output_dir is set)
   /// Called about every `progress_interval` s of wall time with (simulated t, end time).
   std::function<void(double, double)> progress;
   double progress_interval = 0.5;       ///< s of wall time between progress calls
@@ -27,6 +27,8 @@ struct SimulateOptions {
   /// with status kFailed and "interrupted" in the message; the samples so far are written and
   /// the summary covers them. Read once per accepted step.
   const std::atomic<bool>* interrupt = nullptr;
+  /// False with the reason in `why` for an invalid option (Simulate then returns a failed
+  /// summary with that reason).
   bool IsValid(std::string* why) const;
 };
 
@@ -58,7 +60,8 @@ struct SimulationSummary {
   double wall_time = 0;             ///< s
   long steps = 0;                   ///< accepted integrator steps
   double end_time = 0;              ///< simulated time reached, s
-  int samples = 0;                  ///< rows written / processed
+  long samples = 0;                 ///< samples at simulation.sample_rate given to the metrics
+  long output_samples = 0;          ///< samples given to the sink (0 without one)
   /// Energy accounts at the end (J): friction, contact damping, other damping, input work, and
   /// the change of mechanical energy; balance_error = dE - (input - dissipated).
   double energy_friction = 0, energy_contact_damping = 0, energy_other_damping = 0;
@@ -66,13 +69,18 @@ struct SimulationSummary {
 
   bool IsSuccess() const { return status != SimulationStatus::kFailed; }
   std::string BriefReport() const;  ///< one paragraph for humans
-  std::string ToJson() const;       ///< summary.json (SPEC section 3)
+  std::string ToJson() const;       ///< summary.json (docs/outputs.md)
   /// A number by dotted name, as in study files: "vval_max", "vval.BB1", "peak_force.ABB",
   /// "whirl.BB1.frequency_hz", "stop_time", ... Throws InputError for unknown names.
   double Metric(const std::string& name) const;
 };
 
-/// Runs the drop. `model` must outlive the call; it is not modified.
-SimulationSummary Simulate(const Model& model, const SimulateOptions& options = {});
+/// Runs the drop on `model` (not modified; safe to share). Output samples, if `sink` is given, go
+/// to it (Begin, Sample..., End); without a sink nothing is kept but the summary.
+SimulationSummary Simulate(const Model& model, const SimulateOptions& options = {},
+                           SampleSink* sink = nullptr);
+
+/// The channel names a run of `model` gives its sink, in order (without `time`).
+std::vector<std::string> ChannelNames(const Model& model);
 
 }  // namespace touchdown::sim

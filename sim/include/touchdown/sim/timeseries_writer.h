@@ -1,11 +1,11 @@
 #pragma once
-/// Streaming writer of DIR/timeseries.csv (SPEC sec. 3) and a small CSV reader for tests and
-/// parameter identification.
+/// Streaming writer of DIR/timeseries.csv, the CSV sample sink of Simulate(), and a small CSV
+/// reader for tests and parameter identification.
 ///
 /// Format: a header line `time,<channel>,...`, then one line per sample; values are written with
 /// std::to_chars' shortest round-trip representation, so reading them back with std::from_chars
 /// (TimeseriesReader) gives the bitwise-identical doubles. Non-finite values are written as
-/// `nan`, `inf`, `-inf`. Units are those of each channel (SPEC sec. 3: time s, positions m,
+/// `nan`, `inf`, `-inf`. Units are those of each channel (docs/outputs.md: time s, positions m,
 /// forces N, speeds rad/s).
 #include <cstddef>
 #include <cstdint>
@@ -13,15 +13,18 @@
 #include <string>
 #include <vector>
 
+#include "touchdown/sim/sample_sink.h"
+
 namespace touchdown::sim {
 
 /// Writes timeseries.csv one row at a time through a large in-memory buffer (flushed to the file
 /// every ~1 MiB, on Flush() and on Close()); nothing but the buffer is kept in memory.
 class TimeseriesWriter {
  public:
-  /// Creates `dir` (and its parents) if needed and opens (truncates) dir/timeseries.csv.
+  /// Creates `dir` (and its parents) if needed and opens (truncates) dir/file_name.
   /// Throws std::runtime_error naming the path and the system error on failure.
-  explicit TimeseriesWriter(const std::string& dir);
+  explicit TimeseriesWriter(const std::string& dir,
+                            const std::string& file_name = "timeseries.csv");
   ~TimeseriesWriter();  ///< Close(); a failure there is reported on stderr (no throw)
   TimeseriesWriter(const TimeseriesWriter&) = delete;
   TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
@@ -45,7 +48,7 @@ class TimeseriesWriter {
   /// or close error (e.g. disk full).
   void Close();
 
-  const std::string& path() const { return path_; }  ///< dir/timeseries.csv
+  const std::string& path() const { return path_; }  ///< dir/file_name
   const std::vector<std::string>& columns() const { return columns_; }
   int64_t rows_written() const { return rows_; }
   bool is_open() const { return file_ != nullptr; }
@@ -60,6 +63,23 @@ class TimeseriesWriter {
   std::vector<std::string> columns_;
   bool header_written_ = false;
   int64_t rows_ = 0;
+};
+
+/// The CSV file as a SampleSink: Begin writes the header, Sample a row, End closes the file.
+/// The file is opened (created, truncated) by the constructor, which throws std::runtime_error
+/// naming the path when it cannot; a write error during the run (e.g. disk full) ends the run
+/// with status failed and the error in the summary's message.
+class CsvSampleSink : public SampleSink {
+ public:
+  explicit CsvSampleSink(const std::string& dir, const std::string& file_name = "timeseries.csv")
+      : writer_(dir, file_name) {}
+  void Begin(const std::vector<std::string>& channels) override { writer_.SetColumns(channels); }
+  void Sample(double t, const double* values, size_t n) override { writer_.WriteRow(t, values, n); }
+  void End() override { writer_.Close(); }
+  const TimeseriesWriter& writer() const { return writer_; }
+
+ private:
+  TimeseriesWriter writer_;
 };
 
 /// Reads a whole CSV file with a header line into column names and numeric rows (for tests and
