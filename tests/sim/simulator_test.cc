@@ -138,8 +138,8 @@ TEST(Simulator, InterruptEndsTheRunWithWhatItHas) {
   o.progress = [&](double t, double) {
     if (t > 0.02) stop = true;
   };
-  CsvSampleSink csv(dir);
-  const SimulationSummary s = Simulate(*model, o, &csv);
+  CsvSampleSink sink(dir);
+  const SimulationSummary s = Simulate(*model, o, &sink);
   std::ofstream(dir + "/summary.json") << s.ToJson();
   ASSERT_EQ(s.status, SimulationStatus::kFailed);
   EXPECT_NE(s.message.find("interrupted"), std::string::npos) << s.message;
