@@ -89,7 +89,6 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   BuildPorts();
   i_energy_ = next;
   size_ = next + 4;
-  f_.resize(n_);
   // Block structure of the reduced damping: modal/Rayleigh damping is diagonal on the kept
   // free-free modes and couples them to nothing (the static shapes are made of the other modes);
   // checked here, dense otherwise.
@@ -119,10 +118,7 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   } else {
     G_ab_ = red_.G;
   }
-  size_t max_pads = 0;
-  for (const Abb& b : abbs_) max_pads = std::max(max_pads, static_cast<size_t>(b.spec->pads));
-  pad_force_.assign(max_pads, 0.0);
-  work_.resize(n_);
+  for (const Abb& b : abbs_) max_pads_ = std::max(max_pads_, static_cast<size_t>(b.spec->pads));
 
   // Gravity as modal force: basis^T M (r_x g_x + r_y g_y), precomputed per model.
   gravity_modal_ = red_.translation_force.col(0) * spec.loads.gravity[0] +
@@ -231,9 +227,19 @@ void DropDynamics::BuildPorts() {
   for (Bb& b : bbs_) b.port = ports(b.node, 2);
   for (Abb& b : abbs_) b.port = ports(b.node, 4);
   for (Unbalance& u : unbalances_) u.port = ports(u.node, 2);
-  u_.resize(np);
-  ud_.resize(np);
-  fp_.resize(np);
+  np_ = np;
+}
+
+DropWorkspace DropDynamics::NewWorkspace() const {
+  DropWorkspace ws;
+  ws.f.setZero(n_);
+  ws.work.setZero(n_);
+  ws.u.setZero(np_);
+  ws.ud.setZero(np_);
+  ws.fp.setZero(np_);
+  ws.pad_force.assign(max_pads_, 0.0);
+  ws.scratch.assign(size_, 0.0);
+  return ws;
 }
 
 std::vector<double> DropDynamics::InitialState() const {
@@ -261,7 +267,7 @@ double DropDynamics::AxialForce(double t) const {
   return a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0]);
 }
 
-void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
+void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, DropWorkspace& ws,
                        DropOutputs* out) const {
   const ProblemSpec& spec = model_.spec;
   const Eigen::Map<const Eigen::VectorXd> q(x + i_q_, n_), qd(x + i_qd_, n_);
@@ -270,22 +276,23 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   const double z = x[i_z_], zd = x[i_zd_];
   for (int i = i_zd_ + 1; i < size_; ++i) dxdt[i] = 0.0;
 
-  Eigen::VectorXd& f = f_;  // modal force
+  Eigen::VectorXd& f = ws.f;  // modal force
+  Eigen::VectorXd &pu = ws.u, &pud = ws.ud, &pf = ws.fp, &work = ws.work;
   f = gravity_modal_;
-  // All port motions at once; components add their forces to fp_ (the same rows).
-  const int nb = n_ - n_a_, npb = static_cast<int>(u_.size()) - np_a_;
-  u_.head(np_a_).noalias() = P_a_ * q.head(n_a_);
-  ud_.head(np_a_).noalias() = P_a_ * qd.head(n_a_);
+  // All port motions at once; components add their forces to pf (the same rows).
+  const int nb = n_ - n_a_, npb = static_cast<int>(pu.size()) - np_a_;
+  pu.head(np_a_).noalias() = P_a_ * q.head(n_a_);
+  pud.head(np_a_).noalias() = P_a_ * qd.head(n_a_);
   if (npb > 0) {
-    u_.tail(npb).noalias() = P_b_ * q.tail(nb);
-    ud_.tail(npb).noalias() = P_b_ * qd.tail(nb);
+    pu.tail(npb).noalias() = P_b_ * q.tail(nb);
+    pud.tail(npb).noalias() = P_b_ * qd.tail(nb);
   }
-  fp_.setZero();
-  auto u2 = [&](const std::array<int, 4>& p) { return Eigen::Vector2d(u_[p[0]], u_[p[1]]); };
-  auto ud2 = [&](const std::array<int, 4>& p) { return Eigen::Vector2d(ud_[p[0]], ud_[p[1]]); };
+  pf.setZero();
+  auto u2 = [&](const std::array<int, 4>& p) { return Eigen::Vector2d(pu[p[0]], pu[p[1]]); };
+  auto ud2 = [&](const std::array<int, 4>& p) { return Eigen::Vector2d(pud[p[0]], pud[p[1]]); };
   auto add2 = [&](const std::array<int, 4>& p, const Eigen::Vector2d& v) {
-    fp_[p[0]] += v(0);
-    fp_[p[1]] += v(1);
+    pf[p[0]] += v(0);
+    pf[p[1]] += v(1);
   };
   double p_in = qd.dot(gravity_modal_), p_friction = 0, p_contact = 0, p_other = 0;
   double torque = 0;                                                      // on the spin, N m
@@ -394,8 +401,8 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
   for (size_t b = 0; b < abbs_.size(); ++b) {
     const AxialBackupBearingSpec& s = *abbs_[b].spec;
     const std::array<int, 4>& port = abbs_[b].port;
-    const Eigen::Vector4d u(u_[port[0]], u_[port[1]], u_[port[2]], u_[port[3]]);
-    const Eigen::Vector4d ud(ud_[port[0]], ud_[port[1]], ud_[port[2]], ud_[port[3]]);
+    const Eigen::Vector4d u(pu[port[0]], pu[port[1]], pu[port[2]], pu[port[3]]);
+    const Eigen::Vector4d ud(pud[port[0]], pud[port[1]], pud[port[2]], pud[port[3]]);
     AbbKinematics k;
     k.z = z;
     k.z_rate = zd;
@@ -405,10 +412,10 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     const int ih = abbs_[b].housing_state;
     if (ih >= 0) k.lateral_rate -= Eigen::Vector2d(x[ih + 2], x[ih + 3]);  // slip on the face
     k.spin = omega;
-    const AbbLoads l = EvaluateAbb(s, k, pad_force_.data());
+    const AbbLoads l = EvaluateAbb(s, k, ws.pad_force.data());
     fz += l.axial_force;
     torque += l.spin_torque;
-    for (int d = 0; d < 4; ++d) fp_[port[d]] += l.lateral(d);
+    for (int d = 0; d < 4; ++d) pf[port[d]] += l.lateral(d);
     if (ih >= 0) {  // reaction of the lateral friction on the shared housing (BB loop set acc)
       dxdt[ih + 2] -= l.lateral(0) / abbs_[b].housing_mass;
       dxdt[ih + 3] -= l.lateral(1) / abbs_[b].housing_mass;
@@ -419,7 +426,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
       out->abb_force[b] = l.normal_force;
       out->abb_z[b] = s.side == AxialBackupBearingSpec::Side::kMinus ? -z : z;
       out->abb_tilt[b] = l.tilt;
-      out->abb_pad_force[b].assign(pad_force_.begin(), pad_force_.begin() + s.pads);
+      out->abb_pad_force[b].assign(ws.pad_force.begin(), ws.pad_force.begin() + s.pads);
     }
   }
 
@@ -431,28 +438,28 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed,
     add2(ub.port, fu);
     p_in += fu.dot(ud2(ub.port));
   }
-  f.head(n_a_).noalias() += P_a_.transpose() * fp_.head(np_a_);
-  if (npb > 0) f.tail(nb).noalias() += P_b_.transpose() * fp_.tail(npb);
+  f.head(n_a_).noalias() += P_a_.transpose() * pf.head(np_a_);
+  if (npb > 0) f.tail(nb).noalias() += P_b_.transpose() * pf.tail(npb);
 
   // Lateral equations (mass-normalised basis).
   dq = qd;
   if (c_dense_) {
-    work_.noalias() = red_.C * qd;
+    work.noalias() = red_.C * qd;
   } else {
     // Material damping is diagonal on the modes and dense only among the static shapes.
-    work_ = c_diag_.cwiseProduct(qd);
+    work = c_diag_.cwiseProduct(qd);
     for (const auto& [first, block] : c_blocks_)
-      work_.segment(first, block.rows()).noalias() += block * qd.segment(first, block.rows());
+      work.segment(first, block.rows()).noalias() += block * qd.segment(first, block.rows());
   }
-  p_other += qd.dot(work_);
-  dqd = f - red_.omega2.cwiseProduct(q) - work_;
+  p_other += qd.dot(work);
+  dqd = f - red_.omega2.cwiseProduct(q) - work;
   if (nb > 0 && red_.plane_a > 0) {
-    work_.head(n_a_).noalias() = G_ab_ * qd.tail(nb);
-    work_.tail(nb).noalias() = G_ba_ * qd.head(n_a_);
+    work.head(n_a_).noalias() = G_ab_ * qd.tail(nb);
+    work.tail(nb).noalias() = G_ba_ * qd.head(n_a_);
   } else {
-    work_.noalias() = G_ab_ * qd;
+    work.noalias() = G_ab_ * qd;
   }
-  dqd -= omega * work_;
+  dqd -= omega * work;
 
   // Spin and axial.
   dxdt[i_phi_] = omega;
@@ -558,10 +565,10 @@ std::vector<std::string> DropDynamics::ChannelNames() const {
   return c;
 }
 
-void DropDynamics::Channels(const double* x, double t, bool failed, double* values) const {
-  std::vector<double> scratch(size_);
-  DropOutputs out;
-  Rhs(x, scratch.data(), t, failed, &out);
+void DropDynamics::Channels(const double* x, double t, bool failed, DropWorkspace& ws,
+                            double* values) const {
+  DropOutputs& out = ws.out;
+  Rhs(x, ws.scratch.data(), t, failed, ws, &out);
   int k = 0;
   for (size_t b = 0; b < bbs_.size(); ++b) {
     values[k++] = out.bb[b].rel_x;
@@ -569,9 +576,9 @@ void DropDynamics::Channels(const double* x, double t, bool failed, double* valu
     values[k++] = out.bb[b].force;
     if (bbs_[b].race_state >= 0) values[k++] = x[bbs_[b].race_state];
   }
-  for (const Amb& a : radial_ambs_) {  // port motions of x, left in u_ by the Rhs call above
-    values[k++] = u_[a.port[0]];
-    values[k++] = u_[a.port[1]];
+  for (const Amb& a : radial_ambs_) {  // port motions of x, left in ws.u by the Rhs call above
+    values[k++] = ws.u[a.port[0]];
+    values[k++] = ws.u[a.port[1]];
   }
   for (size_t a = 0; a < axial_ambs_.size(); ++a) values[k++] = x[i_z_];
   for (size_t b = 0; b < abbs_.size(); ++b) {

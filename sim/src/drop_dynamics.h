@@ -36,19 +36,36 @@ struct DropOutputs {
   std::vector<std::vector<double>> abb_pad_force;  ///< per ABB, per pad, N
 };
 
+/// Per-run scratch of the right-hand side (the mjData / pinocchio::Data of a run): one per run
+/// or thread, made by DropDynamics::NewWorkspace; the DropDynamics itself is immutable.
+struct DropWorkspace {
+  Eigen::VectorXd f, work;        // modal force, product scratch (n)
+  Eigen::VectorXd u, ud, fp;      // port displacements, rates, forces (np)
+  std::vector<double> pad_force;  // per-pad force of one ABB, N
+  std::vector<double> scratch;    // dx/dt of a Channels call (state size)
+  DropOutputs out;                // contact results of a Channels call
+};
+
+/// The compiled right-hand side of one Model (built by AssembleModel and owned by the Model,
+/// which must not move: it keeps a reference to it). Immutable and safe to share between
+/// threads; every evaluation takes the caller's DropWorkspace.
 class DropDynamics {
  public:
+  /// Throws InputError for problems only the dynamics can see (rotor not statically supported
+  /// before the drop, dependent AMB constraints, two housings at one combined bearing).
   explicit DropDynamics(const Model& model);
+  DropWorkspace NewWorkspace() const;
 
   int size() const { return size_; }
   /// Initial state: static equilibrium with the magnetic bearings carrying the loads.
   std::vector<double> InitialState() const;
   /// dx/dt at time t; `failed` selects post-drop physics (AMBs failing, drive per drop.drive).
-  void Rhs(const double* x, double* dxdt, double t, bool failed, DropOutputs* out = nullptr) const;
+  void Rhs(const double* x, double* dxdt, double t, bool failed, DropWorkspace& ws,
+           DropOutputs* out = nullptr) const;
 
   /// Output channel names (SPEC section 3) and their values for a state.
   std::vector<std::string> ChannelNames() const;
-  void Channels(const double* x, double t, bool failed, double* values) const;
+  void Channels(const double* x, double t, bool failed, DropWorkspace& ws, double* values) const;
 
   /// Total mechanical energy (kinetic + elastic + contact + housing springs), J, and the
   /// energy-account states (friction, contact damping, other damping, input work).
@@ -119,15 +136,13 @@ class DropDynamics {
   Eigen::VectorXd gravity_modal_;  // basis^T M (g_x r_x + g_y r_y), N (n)
   Eigen::VectorXd q0_;             // static equilibrium, reduced coordinates
   double axial_bias_ = 0;          // total axial AMB bias force, N
-  // Per-run workspace (a DropDynamics belongs to one run; the Model is shared).
-  mutable Eigen::VectorXd f_, work_;
   // Stacked port rows: for every node where a component acts, its x, y (and thx, thy where an
   // ABB acts) rows of the basis, so that all port motions are two products and all port forces
   // one. With the basis split into bending planes (ReducedModel::plane_a), the rows of plane A
   // come first and touch only the plane-A coordinates: P_a_ (np_a x n_a), P_b_ (np_b x n_b).
   Eigen::MatrixXd P_a_, P_b_;
   int n_a_ = 0, np_a_ = 0;
-  mutable Eigen::VectorXd u_, ud_, fp_;  // port displacements, rates, forces (np)
+  int np_ = 0;  // stacked port rows
   // Gyroscopic matrix: the off-diagonal blocks G_ab_ (n_a x n_b), G_ba_ when split, else G_ab_ =
   // G (n x n).
   Eigen::MatrixXd G_ab_, G_ba_;
@@ -136,7 +151,7 @@ class DropDynamics {
   bool c_dense_ = true;
   Eigen::VectorXd c_diag_;
   std::vector<std::pair<int, Eigen::MatrixXd>> c_blocks_;  // (first coordinate, block)
-  mutable std::vector<double> pad_force_;                  // per-pad force of one ABB, N
+  size_t max_pads_ = 0;                                    // pads of the largest ABB
   double omega0_ = 0;                                      // spin speed before the drop, rad/s
 };
 

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "drop_dynamics.h"
 #include "touchdown/sim/timoshenko_element.h"
 
 namespace touchdown::sim {
@@ -21,15 +22,27 @@ std::string FormatLength(double z) {
   return s.str();
 }
 
-void BuildMesh(const RotorSpec& rotor, Model* m) {
-  m->node_z.push_back(0.0);
+std::vector<double> MeshNodes(const RotorSpec& rotor) {
+  std::vector<double> z{0.0};
   for (const ShaftSectionSpec& sec : rotor.shaft) {
-    const double z0 = m->node_z.back();
-    for (int e = 1; e <= sec.elements; ++e) m->node_z.push_back(z0 + sec.length * e / sec.elements);
+    const double z0 = z.back();
+    for (int e = 1; e <= sec.elements; ++e) z.push_back(z0 + sec.length * e / sec.elements);
   }
+  return z;
+}
+
+void BuildMesh(const RotorSpec& rotor, Rotor* m) {
+  m->node_z = MeshNodes(rotor);
   m->n_nodes = static_cast<int>(m->node_z.size());
   m->n_elements = m->n_nodes - 1;
   m->n_dof = 4 * m->n_nodes;
+}
+
+int NodeOf(const std::vector<double>& node_z, double z) {
+  auto it = std::lower_bound(node_z.begin(), node_z.end(), z - kNodeTolerance);
+  if (it != node_z.end() && std::abs(*it - z) <= kNodeTolerance)
+    return static_cast<int>(it - node_z.begin());
+  return -1;
 }
 
 /// A rigid inertia piece for the mass properties: own diametral inertia, mass, axial position.
@@ -37,7 +50,7 @@ struct InertiaPart {
   double id_own, mass, z;
 };
 
-void AssembleShaft(const RotorSpec& rotor, Model* m, std::vector<InertiaPart>* parts, double* ip) {
+void AssembleShaft(const RotorSpec& rotor, Rotor* m, std::vector<InertiaPart>* parts, double* ip) {
   m->M.setZero(m->n_dof, m->n_dof);
   m->K.setZero(m->n_dof, m->n_dof);
   m->G.setZero(m->n_dof, m->n_dof);
@@ -70,12 +83,32 @@ void AssembleShaft(const RotorSpec& rotor, Model* m, std::vector<InertiaPart>* p
 
 }  // namespace
 
-int Model::NodeAt(double z) const {
-  auto it = std::lower_bound(node_z.begin(), node_z.end(), z - kNodeTolerance);
-  if (it != node_z.end() && std::abs(*it - z) <= kNodeTolerance)
-    return static_cast<int>(it - node_z.begin());
-  return -1;
+int Rotor::NodeAt(double z) const { return NodeOf(node_z, z); }
+
+namespace {
+const std::shared_ptr<const Rotor>& NonNull(const std::shared_ptr<const Rotor>& r) {
+  TD_CHECK(r != nullptr, "Model without a rotor structure");
+  return r;
 }
+}  // namespace
+
+Model::Model(std::shared_ptr<const Rotor> rotor_structure)
+    : structure(NonNull(rotor_structure)),
+      node_z(structure->node_z),
+      n_nodes(structure->n_nodes),
+      n_dof(structure->n_dof),
+      n_elements(structure->n_elements),
+      rotor(structure->mass),
+      M(structure->M),
+      K(structure->K),
+      G(structure->G),
+      C(structure->C),
+      free_free(structure->free_free),
+      reduced(structure->reduced),
+      reduced_modes(structure->reduced.flexible),
+      reduced_dofs(structure->reduced.n) {}
+
+Model::~Model() = default;
 
 const Attachment* Model::Find(const std::string& name) const {
   for (const Attachment& a : attachments)
@@ -85,19 +118,19 @@ const Attachment* Model::Find(const std::string& name) const {
 
 namespace {
 
-int RequireNode(const Model& m, const std::string& key_path, double at,
+int RequireNode(const std::vector<double>& node_z, const std::string& key_path, double at,
                 const SourceLocation& where) {
-  const int node = m.NodeAt(at);
+  const int node = NodeOf(node_z, at);
   if (node >= 0) return node;
-  auto it = std::lower_bound(m.node_z.begin(), m.node_z.end(), at);
+  auto it = std::lower_bound(node_z.begin(), node_z.end(), at);
   std::string nearest;
-  if (it != m.node_z.begin())
-    nearest += "node " + std::to_string(it - m.node_z.begin() - 1) +
+  if (it != node_z.begin())
+    nearest += "node " + std::to_string(it - node_z.begin() - 1) +
                " at z = " + FormatLength(*(it - 1)) + " m";
-  if (it != m.node_z.end()) {
+  if (it != node_z.end()) {
     if (!nearest.empty()) nearest += " and ";
     nearest +=
-        "node " + std::to_string(it - m.node_z.begin()) + " at z = " + FormatLength(*it) + " m";
+        "node " + std::to_string(it - node_z.begin()) + " at z = " + FormatLength(*it) + " m";
   }
   throw InputError(where, key_path + ".at", "an axial position on a rotor node",
                    FormatLength(at) + " m",
@@ -105,11 +138,67 @@ int RequireNode(const Model& m, const std::string& key_path, double at,
                        "; move the component or split a shaft section so that a node falls there");
 }
 
+/// Calls f(key path, at, where) for every component whose node is a port of the reduction
+/// (lateral forces or moments act there): supports, radial AMBs, BBs, ABBs, unbalances.
+template <typename F>
+void ForEachPort(const ProblemSpec& spec, F&& f) {
+  for (const SupportSpec& s : spec.supports) f("supports." + s.name, s.at, s.where);
+  for (const MagneticBearingSpec& a : spec.magnetic_bearings)
+    if (a.type == MagneticBearingSpec::Type::kRadial)
+      f("magnetic_bearings." + a.name, a.at, a.where);
+  for (const BackupBearingSpec& b : spec.backup_bearings)
+    f("backup_bearings." + b.name, b.at, b.where);
+  for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings)
+    f("axial_backup_bearings." + b.name, b.at, b.where);
+  for (const UnbalanceSpec& u : spec.loads.unbalance) f("loads.unbalance." + u.name, u.at, u.where);
+}
+
+/// Sorted, unique port nodes of `spec` on the mesh `node_z`; -1 for a port off the nodes.
+std::vector<int> PortNodes(const std::vector<double>& node_z, const ProblemSpec& spec) {
+  std::vector<int> nodes;
+  ForEachPort(spec, [&](const std::string&, double at, const SourceLocation&) {
+    nodes.push_back(NodeOf(node_z, at));
+  });
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
+}
+
+bool SameMaterial(const MaterialSpec& a, const MaterialSpec& b) {
+  return a.E == b.E && a.G == b.G && a.rho == b.rho;
+}
+
+/// Every value of the rotor section that enters the structure (names and source locations
+/// do not).
+bool SameRotorSpec(const RotorSpec& a, const RotorSpec& b) {
+  if (!SameMaterial(a.material, b.material) || a.shear_factor != b.shear_factor) return false;
+  if (a.shaft.size() != b.shaft.size() || a.disks.size() != b.disks.size()) return false;
+  for (size_t i = 0; i < a.shaft.size(); ++i) {
+    const ShaftSectionSpec &x = a.shaft[i], &y = b.shaft[i];
+    if (x.length != y.length || x.od != y.od || x.id != y.id || x.elements != y.elements ||
+        !SameMaterial(x.material, y.material))
+      return false;
+  }
+  for (size_t i = 0; i < a.disks.size(); ++i) {
+    const DiskSpec &x = a.disks[i], &y = b.disks[i];
+    if (x.at != y.at || x.mass != y.mass || x.Ip != y.Ip || x.Id != y.Id) return false;
+  }
+  const DampingSpec &da = a.damping, &db = b.damping;
+  if (da.kind != db.kind || da.modal_ratio != db.modal_ratio || da.alpha != db.alpha ||
+      da.beta != db.beta)
+    return false;
+  const ReductionSpec &ra = a.reduction, &rb = b.reduction;
+  return ra.kind == rb.kind && ra.modes == rb.modes && ra.max_frequency == rb.max_frequency &&
+         ra.static_correction == rb.static_correction && ra.split_planes == rb.split_planes;
+}
+
+bool AllFinite(const Eigen::MatrixXd& a) { return a.allFinite(); }
+
 }  // namespace
 
-std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec) {
-  auto m = std::make_shared<Model>();
-  m->spec = spec;
+std::shared_ptr<const Rotor> AssembleRotor(const ProblemSpec& spec) {
+  auto m = std::make_shared<Rotor>();
+  m->spec = spec.rotor;
   if (spec.rotor.shaft.empty())
     throw InputError(SourceLocation{spec.source_file}, "rotor.shaft", "at least one shaft section",
                      "none");
@@ -121,8 +210,7 @@ std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec) {
 
   // Disks.
   for (const DiskSpec& d : spec.rotor.disks) {
-    const int node = RequireNode(*m, "rotor.disks." + d.name, d.at, d.where);
-    m->attachments.push_back({d.name, "disk", d.at, node});
+    const int node = RequireNode(m->node_z, "rotor.disks." + d.name, d.at, d.where);
     const int i = Model::Dof(node, 0);
     m->M(i, i) += d.mass;
     m->M(i + 1, i + 1) += d.mass;
@@ -140,34 +228,38 @@ std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec) {
     mass += p.mass;
     mz += p.mass * p.z;
   }
-  m->rotor.mass = mass;
-  m->rotor.Ip = ip;
-  m->rotor.cg = mz / mass;
-  m->rotor.length = m->node_z.back();
+  m->mass.mass = mass;
+  m->mass.Ip = ip;
+  m->mass.cg = mz / mass;
+  m->mass.length = m->node_z.back();
   for (const InertiaPart& p : parts)
-    m->rotor.Id_cg += p.id_own + p.mass * (p.z - m->rotor.cg) * (p.z - m->rotor.cg);
+    m->mass.Id_cg += p.id_own + p.mass * (p.z - m->mass.cg) * (p.z - m->mass.cg);
 
-  // Component attachments (node placement validated here).
-  for (const SupportSpec& s : spec.supports)
-    m->attachments.push_back(
-        {s.name, "support", s.at, RequireNode(*m, "supports." + s.name, s.at, s.where)});
-  for (const MagneticBearingSpec& a : spec.magnetic_bearings)
-    m->attachments.push_back(
-        {a.name, a.type == MagneticBearingSpec::Type::kRadial ? "amb_radial" : "amb_axial", a.at,
-         RequireNode(*m, "magnetic_bearings." + a.name, a.at, a.where)});
-  for (const BackupBearingSpec& b : spec.backup_bearings)
-    m->attachments.push_back(
-        {b.name, "bb", b.at, RequireNode(*m, "backup_bearings." + b.name, b.at, b.where)});
-  for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings)
-    m->attachments.push_back(
-        {b.name, "abb", b.at, RequireNode(*m, "axial_backup_bearings." + b.name, b.at, b.where)});
-  for (const UnbalanceSpec& u : spec.loads.unbalance)
-    m->attachments.push_back(
-        {u.name, "unbalance", u.at, RequireNode(*m, "loads.unbalance." + u.name, u.at, u.where)});
+  // Port nodes (node placement of the components validated here).
+  ForEachPort(spec, [&](const std::string& key, double at, const SourceLocation& where) {
+    m->port_nodes.push_back(RequireNode(m->node_z, key, at, where));
+  });
+  std::sort(m->port_nodes.begin(), m->port_nodes.end());
+  m->port_nodes.erase(std::unique(m->port_nodes.begin(), m->port_nodes.end()), m->port_nodes.end());
+
+  // Values that overflow or underflow the element matrices (E = 1e300, a shear factor of
+  // 1e-300, a diameter of 1e300) are input errors, not internal failures of the eigensolver.
+  const SourceLocation where{spec.source_file};
+  const std::string hint =
+      "check the units of rotor.material, rotor.shaft and rotor.disks (SI: Pa, m, kg)";
+  if (!AllFinite(m->M) || !AllFinite(m->K) || !AllFinite(m->G) || !std::isfinite(mass) ||
+      !(mass > 0))
+    throw InputError(where, "rotor", "finite rotor mass and stiffness matrices",
+                     "non-finite entries (mass " + FormatLength(mass) + " kg)", hint);
 
   // Free-free modes (M is positive definite; K is singular with 4 rigid-body modes).
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(m->K, m->M);
-  TD_CHECK(eig.info() == Eigen::Success, "free-free eigenproblem failed");
+  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite() ||
+      !eig.eigenvectors().allFinite())
+    throw InputError(where, "rotor", "a rotor whose free-free eigenproblem can be solved",
+                     "the eigensolver failed on these values (a mass matrix that is not positive "
+                     "definite, or stiffness and mass of wildly different magnitudes)",
+                     hint);
   m->free_free.omega = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
   m->free_free.shapes = eig.eigenvectors();
   m->free_free.rigid = 4;
@@ -191,6 +283,51 @@ std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec) {
     }
   }
   BuildReduction(m.get());
+  return m;
+}
+
+bool RotorFits(const Rotor& rotor, const ProblemSpec& spec) {
+  return SameRotorSpec(rotor.spec, spec.rotor) && PortNodes(rotor.node_z, spec) == rotor.port_nodes;
+}
+
+bool SameRotorStructure(const ProblemSpec& a, const ProblemSpec& b) {
+  if (!SameRotorSpec(a.rotor, b.rotor)) return false;
+  const std::vector<double> z = MeshNodes(a.rotor);
+  return PortNodes(z, a) == PortNodes(z, b);
+}
+
+std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec) {
+  return AssembleModel(spec, nullptr);
+}
+
+std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec,
+                                           std::shared_ptr<const Rotor> rotor) {
+  if (!rotor || !RotorFits(*rotor, spec)) rotor = AssembleRotor(spec);
+  auto m = std::make_shared<Model>(std::move(rotor));
+  m->spec = spec;
+  const std::vector<double>& z = m->node_z;
+  for (const DiskSpec& d : spec.rotor.disks)
+    m->attachments.push_back(
+        {d.name, "disk", d.at, RequireNode(z, "rotor.disks." + d.name, d.at, d.where)});
+  for (const SupportSpec& s : spec.supports)
+    m->attachments.push_back(
+        {s.name, "support", s.at, RequireNode(z, "supports." + s.name, s.at, s.where)});
+  for (const MagneticBearingSpec& a : spec.magnetic_bearings)
+    m->attachments.push_back(
+        {a.name, a.type == MagneticBearingSpec::Type::kRadial ? "amb_radial" : "amb_axial", a.at,
+         RequireNode(z, "magnetic_bearings." + a.name, a.at, a.where)});
+  for (const BackupBearingSpec& b : spec.backup_bearings)
+    m->attachments.push_back(
+        {b.name, "bb", b.at, RequireNode(z, "backup_bearings." + b.name, b.at, b.where)});
+  for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings)
+    m->attachments.push_back(
+        {b.name, "abb", b.at, RequireNode(z, "axial_backup_bearings." + b.name, b.at, b.where)});
+  for (const UnbalanceSpec& u : spec.loads.unbalance)
+    m->attachments.push_back(
+        {u.name, "unbalance", u.at, RequireNode(z, "loads.unbalance." + u.name, u.at, u.where)});
+  // The compiled right-hand side: its checks (static support before the drop, independent AMB
+  // constraints, one housing per combined bearing) are input errors of the assembly.
+  m->dynamics = std::make_shared<const DropDynamics>(*m);
   return m;
 }
 

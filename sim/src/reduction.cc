@@ -62,7 +62,7 @@ double CrossNorm(const Eigen::MatrixXd& A, const std::vector<int>& a, const std:
 
 /// The two bending planes of an axisymmetric rotor, if M, K, C and G decouple them as planes
 /// A = {x, theta_a} and B = {y, theta_b} (G couples A with B only). Empty if not.
-std::optional<std::pair<std::vector<int>, std::vector<int>>> BendingPlanes(const Model& m) {
+std::optional<std::pair<std::vector<int>, std::vector<int>>> BendingPlanes(const Rotor& m) {
   for (bool pair_thy : {true, false}) {
     auto a = PlaneDofs(m.n_nodes, true, pair_thy), b = PlaneDofs(m.n_nodes, false, pair_thy);
     // M and K of an axisymmetric rotor decouple the planes exactly (their cross terms are 0);
@@ -115,7 +115,7 @@ std::optional<Eigen::MatrixXd> RigidPlanePair(const Eigen::MatrixXd& g,
 /// degenerate pair cut by the mode cut-off).
 std::optional<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> SplitGroup(
     const Eigen::MatrixXd& group, const std::vector<int>& a_rows, const std::vector<int>& b_rows,
-    const Model& m, bool rigid) {
+    const Rotor& m, bool rigid) {
   if (group.cols() == 0) return std::make_pair(group, group);
   Eigen::MatrixXd ga = group, gb = group;
   for (int i : b_rows) ga.row(i).setZero();
@@ -134,8 +134,8 @@ std::optional<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> SplitGroup(
 
 }  // namespace
 
-void BuildReduction(Model* m) {
-  const ReductionSpec& rs = m->spec.rotor.reduction;
+void BuildReduction(Rotor* m) {
+  const ReductionSpec& rs = m->spec.reduction;
   const FreeFreeModes& ff = m->free_free;
   const int n_dof = m->n_dof, rigid = ff.rigid, n_flex_all = n_dof - rigid;
   ReducedModel& r = m->reduced;
@@ -160,10 +160,8 @@ void BuildReduction(Model* m) {
   r.flexible = keep;
 
   // Ports: nodes where lateral forces or moments act.
-  std::set<int> ports;
-  for (const Attachment& a : m->attachments)
-    if (a.kind != "disk" && a.kind != "amb_axial") ports.insert(a.node);
-  r.port_nodes.assign(ports.begin(), ports.end());
+  const std::vector<int>& ports = m->port_nodes;  // sorted, unique
+  r.port_nodes = ports;
 
   Eigen::MatrixXd basis = ff.shapes.leftCols(rigid + keep);
   const int residual = n_flex_all - keep;
@@ -236,8 +234,6 @@ void BuildReduction(Model* m) {
     r.C.bottomLeftCorner(r.n - r.plane_a, r.plane_a).setZero();
   }
   r.max_frequency_hz = std::sqrt(r.omega2.maxCoeff()) / (2 * std::numbers::pi);
-  m->reduced_modes = r.flexible;
-  m->reduced_dofs = r.n;
 }
 
 }  // namespace touchdown::sim

@@ -96,9 +96,7 @@ bool SimulateOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::vector<std::string> ChannelNames(const Model& model) {
-  return DropDynamics(model).ChannelNames();
-}
+std::vector<std::string> ChannelNames(const Model& model) { return model.dynamics->ChannelNames(); }
 
 namespace {
 
@@ -169,7 +167,8 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options, S
             std::to_string(i) + " is " + Sig(sink_times[i]));
   }
 
-  const DropDynamics dyn(model);
+  const DropDynamics& dyn = *model.dynamics;
+  DropWorkspace ws = dyn.NewWorkspace();  // this run's scratch; the model is shared
   const std::vector<std::string> channels = dyn.ChannelNames();
   std::string sink_error;  // a sink's exception ends the run as failed
   auto call_sink = [&](auto&& f) {
@@ -232,7 +231,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options, S
 
   // One sample at time ts of state xv: to the sink (output) and/or the metrics (metric).
   auto process_sample = [&](double ts, const State& xv, bool metric, bool output) {
-    dyn.Channels(xv.data(), ts, failed_phase, values.data());
+    dyn.Channels(xv.data(), ts, failed_phase, ws, values.data());
     if (output) {
       call_sink([&] { sink->Sample(ts, values.data(), values.size()); });
       ++summary.output_samples;
@@ -287,7 +286,7 @@ SimulationSummary Simulate(const Model& model, const SimulateOptions& options, S
     const double seg_end = failed_phase ? t_end : t_drop;
     if (!(seg_end > t)) continue;  // a zero-length segment: nothing to integrate
     auto system = [&](const State& xv, State& dxdt, double tv) {
-      dyn.Rhs(xv.data(), dxdt.data(), tv, failed_phase);
+      dyn.Rhs(xv.data(), dxdt.data(), tv, failed_phase, ws);
     };
     using Dopri = odeint::runge_kutta_dopri5<State>;
     using Controlled =

@@ -4,6 +4,8 @@
 #include <numbers>
 
 #include "touchdown/sim/modal_analysis.h"
+#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/simulator.h"
 #include "util/spec_builders.h"
 #include "util/test_util.h"
 
@@ -95,6 +97,65 @@ TEST(Model, RayleighDampingRatioFollowsAlphaBeta) {
     const double wn = 2 * kPi * mode.natural_frequency_hz;
     EXPECT_TRUE(testing::IsNear(mode.damping_ratio, 2.0 / (2 * wn) + 1e-5 * wn / 2, 1e-8));
   }
+}
+
+// Rotor structure apart from parameters: a spec that changes only cheap keys reuses the rotor,
+// and the model built on it is bitwise the one a full rebuild gives.
+ProblemSpec ShortDrop(const std::vector<std::string>& extra) {
+  std::vector<Override> o = {ParseOverride("speed_rpm=3000"),
+                             ParseOverride("simulation.duration=0.02")};
+  for (const std::string& s : extra) o.push_back(ParseOverride(s));
+  return LoadProblemFromString(testing::ShortRotorDrop(), "<inline>", o);
+}
+
+TEST(Model, CheapKeysReuseTheRotorAndGiveTheFullRebuildBitwise) {
+  const ProblemSpec a = ShortDrop({});
+  const std::shared_ptr<const Rotor> rotor = AssembleRotor(a);
+  // Cheap: contact stiffness, friction, drop time, tolerances, an AMB's stiffness, a BB moved
+  // onto a node that already is a port (AMB1's).
+  const ProblemSpec b = ShortDrop({"backup_bearings.BB1.contact.stiffness=2e8",
+                                   "backup_bearings.BB2.friction=0.2", "drop.time=0.008",
+                                   "simulation.rtol=1e-7", "magnetic_bearings.AMB1.stiffness=3e6"});
+  EXPECT_TRUE(RotorFits(*rotor, b));
+  EXPECT_TRUE(SameRotorStructure(a, b));
+  const auto reused = AssembleModel(b, rotor);
+  EXPECT_EQ(reused->structure, rotor);  // the same object: no FE, eigenproblem or reduction
+  const auto rebuilt = AssembleModel(b);
+  EXPECT_NE(rebuilt->structure, rotor);
+  EXPECT_EQ(rebuilt->reduced.basis, reused->reduced.basis);
+  SampleRecorder r1, r2;
+  const SimulationSummary s1 = Simulate(*reused, {}, &r1), s2 = Simulate(*rebuilt, {}, &r2);
+  ASSERT_TRUE(s1.IsSuccess()) << s1.message;
+  EXPECT_EQ(s1.steps, s2.steps);
+  EXPECT_EQ(s1.vval_max, s2.vval_max);
+  EXPECT_EQ(s1.peak_force, s2.peak_force);
+  EXPECT_EQ(s1.energy_friction, s2.energy_friction);
+  EXPECT_EQ(r1.values(), r2.values());  // every sample of every channel, bitwise
+  // The cheap change did change the run (the comparison above is not vacuous).
+  EXPECT_NE(s1.peak_force.at("BB1"), Simulate(*AssembleModel(a, rotor)).peak_force.at("BB1"));
+}
+
+TEST(Model, RotorKeysAndNewPortNodesRebuild) {
+  const ProblemSpec a = ShortDrop({});
+  const std::shared_ptr<const Rotor> rotor = AssembleRotor(a);
+  for (const char* change :
+       {"rotor.shaft[0].od=0.11", "rotor.damping={modal_ratio: 0.02}", "rotor.reduction={modes: 4}",
+        "rotor.disks.D.mass=25", "backup_bearings.BB1.at=0.1", "rotor.material.E=200e9"}) {
+    SCOPED_TRACE(change);
+    ProblemSpec b;
+    try {
+      b = ShortDrop({change});
+    } catch (const InputError& e) {
+      ADD_FAILURE() << e.what();
+      continue;
+    }
+    EXPECT_FALSE(RotorFits(*rotor, b));
+    EXPECT_FALSE(SameRotorStructure(a, b));
+    EXPECT_NE(AssembleModel(b, rotor)->structure, rotor);
+  }
+  // Moving BB1 onto AMB1's node (z = 0.1, already a port) removes the port at 0.05: rebuild;
+  // an axial load or a gravity change does not.
+  EXPECT_TRUE(RotorFits(*rotor, ShortDrop({"loads.gravity=[0, -5, 0]", "loads.axial_force=10"})));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "touchdown/sim/model.h"
@@ -661,6 +662,33 @@ TEST(Simulator, ThreeRadialAmbsHoldTheRotorInTheFullStatics) {
   const std::vector<double> p2 = csv.Column("P2.y");
   EXPECT_TRUE(testing::IsNear(p2.front(), ref, 1e-8));
   for (double v : p2) ASSERT_NEAR(v, ref, 1e-12);
+}
+
+// One shared model, several threads: every run keeps its own workspace, so concurrent runs are
+// bitwise the serial run (and a rerun is bitwise the first run). A spinning drop with
+// unbalance-free impacts and friction exercises every contact path of the short rotor.
+TEST(Simulator, ConcurrentRunsOnOneModelAreBitwiseTheSerialRun) {
+  const auto model = AssembleFromYaml(kShortRotor, {"speed_rpm=3000", "simulation.duration=0.02"});
+  SampleRecorder serial;
+  const SimulationSummary ref = Simulate(*model, {}, &serial);
+  ASSERT_TRUE(ref.IsSuccess()) << ref.message;
+  ASSERT_GT(ref.peak_force.at("BB1"), 0);
+  constexpr int kThreads = 4;
+  std::vector<SampleRecorder> recs(kThreads);
+  std::vector<SimulationSummary> out(kThreads);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kThreads; ++i)
+    threads.emplace_back([&, i] { out[i] = Simulate(*model, {}, &recs[i]); });
+  for (std::thread& t : threads) t.join();
+  for (int i = 0; i < kThreads; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(out[i].steps, ref.steps);
+    EXPECT_EQ(out[i].vval_max, ref.vval_max);
+    EXPECT_EQ(out[i].peak_force, ref.peak_force);
+    EXPECT_EQ(out[i].energy_balance_error, ref.energy_balance_error);
+    EXPECT_EQ(recs[i].time(), serial.time());
+    EXPECT_EQ(recs[i].values(), serial.values());
+  }
 }
 
 }  // namespace

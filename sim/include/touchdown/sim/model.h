@@ -1,7 +1,10 @@
 #pragma once
 /// The assembled, immutable model (after MuJoCo's mjModel / Pinocchio's Model): built once from a
 /// ProblemSpec by AssembleModel, validated there, then shared read-only by every simulation,
-/// modal analysis and optimizer evaluation. Per-run state lives elsewhere (simulator.h).
+/// modal analysis and optimizer evaluation. Per-run state lives in the run (Simulate).
+/// Two layers: the Rotor (FE matrices, modes, reduced basis; expensive) and the Model on it
+/// (components, loads, drop, simulation settings; cheap), so that a parameter study reuses one
+/// Rotor for many Models (AssembleModel(spec, rotor), RotorFits).
 ///
 /// Lateral DOFs: 4 per node, index 4*node + {0: x, 1: y, 2: thx, 3: thy} (m, m, rad, rad).
 /// Axial motion is a single rigid DOF (rotor mass on the axial AMB / ABB); spin is a rigid DOF.
@@ -69,41 +72,109 @@ struct ReducedModel {
   double max_frequency_hz = 0;  ///< highest frequency in the basis, Hz
 };
 
-struct Model {
-  ProblemSpec spec;            ///< the validated problem (copy)
-  std::vector<double> node_z;  ///< node axial positions, m (n_nodes)
+/// The assembled rotor structure (immutable, shared): FE mesh and matrices, mass properties,
+/// free-free modes and the reduced basis. It depends only on the `rotor` section and on the
+/// port nodes (the nodes of supports, radial magnetic bearings, radial and axial backup
+/// bearings and unbalances, where the reduction adds static-correction shapes); everything
+/// else in a problem is a cheap parameter of the Model built on it (see AssembleModel).
+struct Rotor {
+  RotorSpec spec;               ///< the rotor section it was built from (copy)
+  std::vector<int> port_nodes;  ///< port nodes it was built for (sorted, unique)
+  std::vector<double> node_z;   ///< node axial positions, m (n_nodes)
   int n_nodes = 0;
   int n_dof = 0;  ///< 4 * n_nodes
   int n_elements = 0;
-  RotorMassProperties rotor;
-
-  Eigen::MatrixXd M;  ///< rotor mass matrix, shaft + disks (n_dof x n_dof)
-  Eigen::MatrixXd K;  ///< rotor stiffness, free-free (n_dof x n_dof)
-  Eigen::MatrixXd G;  ///< rotor gyroscopic matrix, multiply by Omega (n_dof x n_dof, skew)
-  Eigen::MatrixXd C;  ///< rotor material damping (modal or Rayleigh) (n_dof x n_dof)
-
-  FreeFreeModes free_free;  ///< used for modal damping and reduction
-
-  std::vector<Attachment> attachments;  ///< every named component, in problem order
-  ReducedModel reduced;                 ///< basis for the time simulation
-  int reduced_modes = 0;                ///< flexible free-free modes kept in `reduced`
-  int reduced_dofs = 0;                 ///< reduced coordinates (rigid + flexible + static)
-
+  RotorMassProperties mass;  ///< shaft + disks
+  Eigen::MatrixXd M;         ///< mass matrix, shaft + disks (n_dof x n_dof)
+  Eigen::MatrixXd K;         ///< stiffness, free-free (n_dof x n_dof)
+  Eigen::MatrixXd G;         ///< gyroscopic matrix, multiply by Omega (n_dof x n_dof, skew)
+  Eigen::MatrixXd C;         ///< material damping (modal or Rayleigh) (n_dof x n_dof)
+  FreeFreeModes free_free;   ///< used for modal damping and reduction
+  ReducedModel reduced;      ///< basis for the time simulation
   /// Index of the node at axial position z (within 1e-6 m); -1 if none.
   int NodeAt(double z) const;
+};
+
+class DropDynamics;  // private: the compiled right-hand side (sim/src/drop_dynamics.h)
+
+/// A problem compiled on a Rotor: the spec, the attachments and the compiled right-hand side.
+/// Built by AssembleModel, immutable, shared read-only by any number of concurrent Simulate
+/// calls (each run keeps its own workspace). Not copyable: hold it by shared_ptr.
+/// The rotor fields below are aliases into `*structure` (no copy of the matrices).
+struct Model {
+  explicit Model(std::shared_ptr<const Rotor> rotor_structure);
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+  ~Model();
+
+  std::shared_ptr<const Rotor> structure;  ///< shared rotor structure (never null)
+  ProblemSpec spec;                        ///< the validated problem (copy)
+  const std::vector<double>& node_z;       ///< node axial positions, m (n_nodes)
+  const int n_nodes = 0;
+  const int n_dof = 0;  ///< 4 * n_nodes
+  const int n_elements = 0;
+  const RotorMassProperties& rotor;
+
+  const Eigen::MatrixXd& M;  ///< rotor mass matrix, shaft + disks (n_dof x n_dof)
+  const Eigen::MatrixXd& K;  ///< rotor stiffness, free-free (n_dof x n_dof)
+  const Eigen::MatrixXd& G;  ///< rotor gyroscopic matrix, multiply by Omega (n_dof x n_dof)
+  const Eigen::MatrixXd& C;  ///< rotor material damping (modal or Rayleigh) (n_dof x n_dof)
+
+  const FreeFreeModes& free_free;  ///< used for modal damping and reduction
+
+  std::vector<Attachment> attachments;  ///< every named component, in problem order
+  const ReducedModel& reduced;          ///< basis for the time simulation
+  const int reduced_modes = 0;          ///< flexible free-free modes kept in `reduced`
+  const int reduced_dofs = 0;           ///< reduced coordinates (rigid + flexible + static)
+
+  /// The compiled right-hand side of the drop (private type; set by AssembleModel).
+  std::shared_ptr<const DropDynamics> dynamics;
+
+  /// Index of the node at axial position z (within 1e-6 m); -1 if none.
+  int NodeAt(double z) const { return structure->NodeAt(z); }
   /// Attachment by component name; nullptr if absent.
   const Attachment* Find(const std::string& name) const;
   /// Lateral DOF index of (node, k), k = 0..3 (x, y, thx, thy).
   static int Dof(int node, int k) { return 4 * node + k; }
 };
 
+/// Builds the rotor structure of `spec`: mesh, FE matrices, free-free modes, reduction for the
+/// spec's port nodes (the expensive part: a dense n_dof eigenproblem). Throws InputError for a
+/// rotor that cannot be built (no shaft, a component `at` off the nodes, non-finite matrices or
+/// a failed eigenproblem on the given values).
+std::shared_ptr<const Rotor> AssembleRotor(const ProblemSpec& spec);
+
+/// True when `rotor` is the structure `spec` would build: the same `rotor` section (every key:
+/// material, shaft, disks, damping, reduction, shear_factor) and the same set of port nodes.
+///
+/// Cheap keys (a new value reuses the rotor): everything outside `rotor`, i.e. supports,
+/// magnetic_bearings, backup_bearings, axial_backup_bearings, loads (gravity, axial force,
+/// unbalance amount and phase), speed_rpm, drop, simulation, metrics, and component names;
+/// also an `at` that moves a component to a node that already is a port, or an axial AMB's
+/// `at`. Rebuilding keys: every `rotor.*` key, and an `at` (or a new or removed component)
+/// that changes the set of port nodes.
+bool RotorFits(const Rotor& rotor, const ProblemSpec& spec);
+
+/// True when `a` and `b` build the same rotor structure (RotorFits of one's rotor for the
+/// other); compares specs only, builds no matrices.
+bool SameRotorStructure(const ProblemSpec& a, const ProblemSpec& b);
+
 /// Builds and validates the model. Throws InputError for problems detectable only now (an `at`
-/// that is not on a node: the message names the nearest nodes; unsupported rotor; ...).
+/// that is not on a node: the message names the nearest nodes; unsupported rotor; dependent AMB
+/// constraints; ...): every check that depends only on the spec happens here, so Simulate never
+/// throws an input error.
 std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec);
 
-/// Builds model->reduced from model->spec.rotor.reduction and the component nodes (called by
-/// AssembleModel; exposed for convergence studies).
-void BuildReduction(Model* model);
+/// AssembleModel on a given rotor structure: reuses `rotor` when RotorFits(*rotor, spec) (the
+/// cost is then that of the components and the static equilibrium, no eigenproblem), and builds
+/// a new one otherwise (or when `rotor` is null). The result is bitwise the same as
+/// AssembleModel(spec).
+std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec,
+                                           std::shared_ptr<const Rotor> rotor);
+
+/// Builds rotor->reduced from rotor->spec.reduction for rotor->port_nodes (called by
+/// AssembleRotor).
+void BuildReduction(Rotor* rotor);
 
 /// Linear external stiffness and damping on the lateral DOFs (n_dof x n_dof each): the linear
 /// `supports` and, if `include_amb`, the radial magnetic bearings' equivalent stiffness/damping

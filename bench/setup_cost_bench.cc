@@ -1,0 +1,74 @@
+// Per-evaluation set-up cost of an optimizer or identification step on
+// problems/turbo_2400kg.yaml: one parameter changes (BB1's contact stiffness), the rotor is
+// unchanged.
+//   BM_SetupFullRebuild/scale_pct:P  LoadProblem with the change as an override + AssembleModel
+//                                    (FE, dense eigenproblem, reduction: the path before the
+//                                    rotor/parameter split)
+//   BM_SetupReuseRotor/scale_pct:P   copy of the spec, the change, AssembleModel(spec, rotor) on
+//                                    a rotor assembled once (components and statics only)
+// P scales every rotor.shaft[i].elements (100 = 118 nodes, 425 = 497 nodes).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "touchdown/sim/model.h"
+#include "touchdown/sim/problem_loader.h"
+
+namespace {
+
+namespace sim = touchdown::sim;
+
+const std::string kTurbo = std::string(TOUCHDOWN_SOURCE_DIR) + "/problems/turbo_2400kg.yaml";
+
+std::vector<sim::Override> Mesh(int scale_pct) {
+  const sim::ProblemSpec spec = sim::LoadProblem(kTurbo);
+  std::vector<sim::Override> o;
+  for (size_t i = 0; i < spec.rotor.shaft.size(); ++i) {
+    const long e = std::max(1L, std::lround(spec.rotor.shaft[i].elements * scale_pct / 100.0));
+    o.push_back(
+        sim::ParseOverride("rotor.shaft[" + std::to_string(i) + "].elements=" + std::to_string(e)));
+  }
+  return o;
+}
+
+void BM_SetupFullRebuild(benchmark::State& state) {
+  std::vector<sim::Override> o = Mesh(static_cast<int>(state.range(0)));
+  o.push_back({});
+  int i = 0;
+  for (auto _ : state) {
+    o.back() = sim::ParseOverride("backup_bearings.BB1.contact.stiffness=" +
+                                  std::to_string(1e9 * (1 + 1e-3 * (++i % 100))));
+    auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
+    benchmark::DoNotOptimize(model);
+  }
+}
+BENCHMARK(BM_SetupFullRebuild)
+    ->ArgName("scale_pct")
+    ->Arg(100)
+    ->Arg(425)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+void BM_SetupReuseRotor(benchmark::State& state) {
+  const sim::ProblemSpec base = sim::LoadProblem(kTurbo, Mesh(static_cast<int>(state.range(0))));
+  const std::shared_ptr<const sim::Rotor> rotor = sim::AssembleRotor(base);
+  int i = 0;
+  for (auto _ : state) {
+    sim::ProblemSpec spec = base;
+    spec.backup_bearings[0].contact.stiffness = 1e9 * (1 + 1e-3 * (++i % 100));
+    auto model = sim::AssembleModel(spec, rotor);
+    if (model->structure != rotor) state.SkipWithError("rotor was rebuilt");
+    benchmark::DoNotOptimize(model);
+  }
+}
+BENCHMARK(BM_SetupReuseRotor)
+    ->ArgName("scale_pct")
+    ->Arg(100)
+    ->Arg(425)
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
