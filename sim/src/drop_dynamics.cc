@@ -88,7 +88,8 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   }
   BuildPorts();
   i_energy_ = next;
-  size_ = next + 4;
+  // The four energy accounts, then the friction energy of each BB and ABB (J).
+  size_ = next + 4 + static_cast<int>(bbs_.size() + abbs_.size());
   // Block structure of the reduced damping: modal/Rayleigh damping is diagonal on the kept
   // free-free modes and couples them to nothing (the static shapes are made of the other modes);
   // checked here, dense otherwise.
@@ -369,6 +370,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
       torque -= s.journal_radius * mu * fn;
       race_torque = r_race * mu * fn;
       p_friction += mu * fn * slip;
+      dxdt[i_energy_ + 4 + b] = mu * fn * slip;
       p_contact += (fn - f_el) * delta_d;
     }
     add2(bb.port, f_rotor);
@@ -421,6 +423,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
       dxdt[ih + 3] -= l.lateral(1) / abbs_[b].housing_mass;
     }
     p_friction += l.friction_power;
+    dxdt[i_energy_ + 4 + bbs_.size() + b] = l.friction_power;
     p_contact += l.damping_power;
     if (out) {
       out->abb_force[b] = l.normal_force;
@@ -545,6 +548,10 @@ std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {
 
 Eigen::Vector4d DropDynamics::EnergyAccounts(const double* x) const {
   return Eigen::Map<const Eigen::Vector4d>(x + i_energy_);
+}
+
+std::vector<double> DropDynamics::FrictionEnergies(const double* x) const {
+  return std::vector<double>(x + i_energy_ + 4, x + size_);
 }
 
 std::vector<std::string> DropDynamics::ChannelNames() const {

@@ -10,6 +10,7 @@
 //   per rolling BB:          inner race speed (rad/s)
 //   per current-stiffness AMB axis: integral of displacement (m s), filtered displacement (m)
 //   energy accounts (J):     friction, contact damping, other damping, input work
+//   friction energy (J):     per radial BB, then per ABB
 #include <Eigen/Core>
 #include <array>
 #include <string>
@@ -71,6 +72,8 @@ class DropDynamics {
   /// energy-account states (friction, contact damping, other damping, input work).
   double MechanicalEnergy(const double* x) const;
   Eigen::Vector4d EnergyAccounts(const double* x) const;
+  /// Energy dissipated by friction at each radial BB, then each ABB, in problem order, J.
+  std::vector<double> FrictionEnergies(const double* x) const;
 
   double SpinSpeed(const double* x) const { return x[i_omega_]; }
   /// Absolute tolerance per state component for `atol` given in physical units (m at the force

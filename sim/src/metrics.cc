@@ -22,7 +22,7 @@ void CompensatedSum::Add(double v) {
 // ---------------------------------------------------------------------------------------------
 // VvalAccumulator
 
-VvalAccumulator::VvalAccumulator(double clearance_m, double sample_rate_hz, int window_samples)
+VvalAccumulator::VvalAccumulator(double clearance_m, double sample_rate_hz, int64_t window_samples)
     : clearance_(clearance_m), sample_rate_(sample_rate_hz), window_(window_samples) {
   TD_CHECK(clearance_m > 0.0 && std::isfinite(clearance_m),
            "Vval clearance must be finite and > 0, got " + std::to_string(clearance_m));
@@ -86,6 +86,7 @@ void WhirlEstimator::Add(double t, double x, double y, bool in_contact) {
     double dtheta = std::atan2(cross, dot);
     if (dtheta <= -std::numbers::pi) dtheta += 2.0 * std::numbers::pi;  // into (-pi, pi]
     angle_.Add(dtheta);
+    (dtheta > 0 ? forward_ : backward_).Add(std::abs(dtheta));
     contact_time_.Add(t - prev_t_);
   }
   prev_valid_ = valid;

@@ -325,6 +325,19 @@ std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec,
   for (const UnbalanceSpec& u : spec.loads.unbalance)
     m->attachments.push_back(
         {u.name, "unbalance", u.at, RequireNode(z, "loads.unbalance." + u.name, u.at, u.where)});
+  // A run the machine can finish: at most 1e9 samples per stream (a sample rate of 1e12 Hz, or
+  // 1e5 s at 100 kHz, would run for days).
+  const SimulationSpec& sim = spec.simulation;
+  for (const auto& [key, rate] : {std::pair<const char*, double>{"sample_rate", sim.sample_rate},
+                                  {"output_rate", sim.output_rate}}) {
+    const double samples = rate * sim.duration;
+    if (!(samples <= 1e9))
+      throw InputError(
+          SourceLocation{spec.source_file}, std::string("simulation.") + key,
+          "at most 1e9 samples over simulation.duration (" + FormatLength(sim.duration) + " s)",
+          FormatLength(rate) + " Hz (" + FormatLength(samples) + " samples)",
+          "lower the rate or the duration");
+  }
   // The compiled right-hand side: its checks (static support before the drop, independent AMB
   // constraints, one housing per combined bearing) are input errors of the assembly.
   m->dynamics = std::make_shared<const DropDynamics>(*m);

@@ -561,10 +561,19 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   SimulationSpec sim;
   auto m = OptionalStrictMap(root, "simulation",
                              {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step",
-                              "max_steps", "max_penetration", "max_abb_tilt", "rate_tolerance"});
+                              "max_steps", "max_penetration", "max_abb_tilt", "rate_tolerance",
+                              "output_rate", "max_duration", "max_wall_time"});
   if (!m) return sim;
-  sim.duration = m->Number("duration", sim.duration, Bounds::Positive());           // s
-  sim.sample_rate = m->Number("sample_rate", sim.sample_rate, Bounds::Positive());  // Hz
+  sim.max_duration = m->Number("max_duration", sim.max_duration, Bounds::Positive());  // s
+  if (auto d = m->Find("duration"); d && d->IsScalar() && d->node().Scalar() == "until_stop") {
+    sim.until_stop = true;
+    sim.duration = sim.max_duration;
+  } else {
+    sim.duration = m->Number("duration", sim.duration, Bounds::Positive());  // s
+  }
+  sim.sample_rate = m->Number("sample_rate", sim.sample_rate, Bounds::Positive());     // Hz
+  sim.output_rate = m->Number("output_rate", sim.output_rate, Bounds::NonNegative());  // Hz
+  sim.max_wall_time = m->Number("max_wall_time", sim.max_wall_time, Bounds::NonNegative());
   sim.rtol = m->Number("rtol", sim.rtol, Bounds::Positive());
   sim.atol = m->Number("atol", sim.atol, Bounds::Positive());
   sim.max_step = m->Number("max_step", sim.max_step, Bounds::NonNegative());  // s, 0 = 1/fs

@@ -298,5 +298,19 @@ TEST(MetricsPeak, ThresholdNeverExceededAndNaNIgnored) {
   EXPECT_EQ(zero.peak(), 0.0);
 }
 
+TEST(WhirlEstimator, ForwardAndBackwardAnglesSplitTheSweep) {
+  // Two forward turns, then half a backward turn, 100 samples per turn, all in contact.
+  WhirlEstimator w;
+  const double pi = std::numbers::pi;
+  int k = 0;
+  for (int i = 0; i <= 200; ++i, ++k)
+    w.Add(k * 1e-3, std::cos(2 * pi * i / 100), std::sin(2 * pi * i / 100), true);
+  for (int i = 1; i <= 50; ++i, ++k)
+    w.Add(k * 1e-3, std::cos(-2 * pi * i / 100), std::sin(-2 * pi * i / 100), true);
+  EXPECT_NEAR(w.forward_angle(), 4 * pi, 1e-9);
+  EXPECT_NEAR(w.backward_angle(), pi, 1e-9);
+  EXPECT_NEAR(w.whirl_angle(), 3 * pi, 1e-9);
+}
+
 }  // namespace
 }  // namespace touchdown::sim

@@ -7,6 +7,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -689,6 +690,158 @@ TEST(Simulator, ConcurrentRunsOnOneModelAreBitwiseTheSerialRun) {
     EXPECT_EQ(recs[i].time(), serial.time());
     EXPECT_EQ(recs[i].values(), serial.values());
   }
+}
+
+// ABB metrics and friction energy, by momentum and energy balance on the spin-down above: the
+// axial momentum gives int F_N dt = F_ax (t_stop - t_c) + m v_c, so the mean ABB force over
+// [t_drop, t_stop] is that over (t_stop - t_drop); friction power is mu F_N Omega R = the torque
+// times the speed, so the ABB's friction energy is the spin energy 0.5 Ip Omega0^2 (up to the
+// (1e-3)^2 left at the stop).
+TEST(Simulator, AbbMetricsAndFrictionEnergyByBalance) {
+  const auto model = AssembleFromYaml(kAxialRotor);
+  const SimulationSummary s = Simulate(*model);
+  ASSERT_EQ(s.status, SimulationStatus::kRotorStopped) << s.message;
+  const double m = model->rotor.mass, Ip = model->rotor.Ip;
+  const double F = 2000, Rag = 0.2e-3, W0 = 3000 * kPi / 30;
+  const double vc = std::sqrt(2 * F * Rag / m), tc = 0.01 + std::sqrt(2 * Rag * m / F);
+  const double t_stop = *s.stop_time;
+  const AbbResult& abb = s.abb.at("ABB");
+  // Sampling at 2 kHz over ~1 s: the rectangle rule of a smooth force, < 1e-3.
+  EXPECT_TRUE(
+      testing::IsNear(abb.mean_force, (F * (t_stop - tc) + m * vc) / (t_stop - 0.01), 2e-3));
+  // In contact from t_c on except the flights between the first bounces: rebound speeds
+  // e^i v_c (e of the clamped contact, ClampedRestitution below), each flight 2 v / (F / m), in
+  // all 2 v_c e / ((F / m)(1 - e)) if every bounce had the first impact's e; slower impacts
+  // lose relatively more to the load F (smaller e), so that is the longest possible flight time
+  // and no flight at all the shortest: the fraction lies between, +-1 sample.
+  const double e = ClampedRestitution(m, 1e8, 2e4, F, vc).first;
+  const double flight = 2 * vc * e / ((F / m) * (1 - e)), T = t_stop - 0.01, dt = 1.0 / 2000;
+  EXPECT_LE(abb.contact_fraction, (t_stop - tc + dt) / T);
+  EXPECT_GE(abb.contact_fraction, (t_stop - tc - flight - dt) / T);
+  EXPECT_GT(flight, 1e-3);  // the bracket is not trivially wide: flight ~ 9 ms of T ~ 1.5 s
+  EXPECT_EQ(abb.peak_force, s.peak_force.at("ABB"));
+  EXPECT_GE(abb.max_tilt, 0.0);
+  EXPECT_TRUE(testing::IsNear(s.friction_energy.at("ABB"), 0.5 * Ip * W0 * W0, 1e-3));
+  // Per-bearing friction energies add up to the total account.
+  double sum = 0;
+  for (const auto& [name, e] : s.friction_energy) sum += e;
+  EXPECT_TRUE(testing::IsNear(sum, s.energy_friction, 1e-12));
+  ASSERT_TRUE(s.peak_force_time.at("ABB").has_value());
+  EXPECT_GE(*s.peak_force_time.at("ABB"), tc - 1e-3);
+}
+
+// Linear contact at the deepest penetration (rate 0): F = k delta_max. The peak force and the
+// deepest penetration of an impact are samples of the same instant up to the damping force
+// c delta' (~70 N of ~1e4 N here) and one sample.
+TEST(Simulator, MaxPenetrationMatchesPeakForceOfLinearContact) {
+  const SimulationSummary s = RunDrop(kShortRotor, {"simulation.duration=0.02"});
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  for (const char* bb : {"BB1", "BB2"}) {
+    EXPECT_TRUE(testing::IsNear(1e8 * s.max_penetration.at(bb), s.peak_force.at(bb), 0.03)) << bb;
+    ASSERT_TRUE(s.peak_force_time.at(bb).has_value());
+    EXPECT_GT(*s.peak_force_time.at(bb), *s.first_contact_time.at(bb) - 1e-9);
+  }
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+}
+
+// Observation must not change the result: the steps do not depend on where samples fall, so
+// the output rate (the sink's) changes neither the trajectory nor any metric, and the metric
+// rate changes the trajectory not at all (only the metrics, which depend on f_s by definition).
+TEST(Simulator, OutputRateChangesNeitherTrajectoryNorMetrics) {
+  const std::vector<std::string> base = {"speed_rpm=3000", "simulation.duration=0.02"};
+  auto run = [&](const std::string& extra, SampleRecorder* rec) {
+    auto sets = base;
+    if (!extra.empty()) sets.push_back(extra);
+    return Simulate(*AssembleFromYaml(kShortRotor, sets), {}, rec);
+  };
+  SampleRecorder r200, r10, r33;
+  const SimulationSummary a = run("", &r200);
+  const SimulationSummary b = run("simulation.output_rate=10000", &r10);
+  const SimulationSummary c = run("simulation.output_rate=33333", &r33);
+  ASSERT_TRUE(a.IsSuccess()) << a.message;
+  for (const SimulationSummary* o : {&b, &c}) {
+    EXPECT_EQ(o->steps, a.steps);
+    for (const std::string& name : a.MetricNames()) {
+      if (name == "wall_time" || name == "output_samples") continue;
+      const double x = a.Metric(name), y = o->Metric(name);
+      EXPECT_TRUE(x == y || (std::isnan(x) && std::isnan(y))) << name;
+    }
+  }
+  EXPECT_EQ(r10.size(), 201u);  // 20 ms at 10 kHz
+  for (size_t i = 0; i < r10.size(); ++i) {
+    ASSERT_EQ(r10.time()[i], r200.time()[20 * i]);
+    for (size_t ch = 0; ch < r10.channels().size(); ++ch)
+      ASSERT_EQ(r10.value(i, ch), r200.value(20 * i, ch)) << i << " " << r10.channels()[ch];
+  }
+  // 33333 Hz falls between the metric samples: dense output of the same steps.
+  EXPECT_EQ(c.output_samples, static_cast<long>(r33.size()));
+  EXPECT_EQ(r33.time()[3], 3 / 33333.0);
+  // A different metric rate: the same steps (bitwise), different Vval samples.
+  SampleRecorder r50;
+  const SimulationSummary d = run("simulation.sample_rate=50000", &r50);
+  EXPECT_EQ(d.steps, a.steps);
+  for (size_t i = 0; i < r50.size(); i += 37)
+    for (size_t ch = 0; ch < r50.channels().size(); ++ch)
+      ASSERT_EQ(r50.value(i, ch), r200.value(4 * i, ch)) << i;
+}
+
+// duration: until_stop ends at the stop, within one output sample, and caps at max_duration.
+TEST(Simulator, UntilStopEndsWithinOneOutputSampleOfTheStop) {
+  SampleRecorder rec;
+  const auto model = AssembleFromYaml(
+      kAxialRotor, {"simulation.duration=until_stop", "simulation.output_rate=100"});
+  EXPECT_TRUE(model->spec.simulation.until_stop);
+  const SimulationSummary s = Simulate(*model, {}, &rec);
+  ASSERT_EQ(s.status, SimulationStatus::kRotorStopped) << s.message;
+  ASSERT_TRUE(s.stop_time.has_value());
+  EXPECT_EQ(s.end_time, *s.stop_time);
+  EXPECT_LE(rec.time().back(), *s.stop_time);
+  EXPECT_GT(rec.time().back(), *s.stop_time - 1.0 / 100);
+  const SimulationSummary capped =
+      RunDrop(kAxialRotor, {"simulation.duration=until_stop", "simulation.max_duration=0.2"});
+  EXPECT_EQ(capped.status, SimulationStatus::kCompleted);
+  EXPECT_EQ(capped.end_time, 0.2);
+  EXPECT_THAT(capped.message, ::testing::HasSubstr("max_duration"));
+  ASSERT_FALSE(capped.warnings.empty());
+}
+
+// Reliability (hostile values): a zero-length first segment, a unit slip that makes the problem
+// absurdly stiff, a metrics window longer than any int of samples, eigenproblems that overflow.
+TEST(Simulator, DropAtTimeZeroRuns) {
+  for (const char* t : {"drop.time=0", "drop.time=-0.0"}) {
+    const SimulationSummary s = RunDrop(kShortRotor, {t, "simulation.duration=0.005"});
+    EXPECT_EQ(s.status, SimulationStatus::kCompleted) << t << ": " << s.message;
+    EXPECT_EQ(s.samples, 1001);
+  }
+}
+
+TEST(Simulator, StepCollapseFailsFastWithADiagnosis) {
+  // Contact damping 1e12 N s/m on a 50 kg rotor: a time constant of 5e-11 s. Without the
+  // check this ran for hours at steps of ~1e-13 s.
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimulationSummary s = RunDrop(
+      kShortRotor, {"backup_bearings.BB1.contact.damping=1e12", "simulation.duration=0.05"});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(s.status, SimulationStatus::kFailed);
+  EXPECT_THAT(s.message, ::testing::HasSubstr("collapsed"));
+  EXPECT_LT(wall, 30.0);
+}
+
+TEST(Simulator, HugeMetricsWindowIsOneWholeRecordWindow) {
+  const SimulationSummary s =
+      RunDrop(kShortRotor, {"metrics.window=3e5", "simulation.duration=0.02"});
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  EXPECT_TRUE(s.vval_windows.at("BB1").empty());  // no complete window (was 1-sample windows)
+  EXPECT_EQ(s.vval_max, std::max(s.vval.at("BB1"), s.vval.at("BB2")));
+}
+
+TEST(Simulator, OverflowingRotorValuesAreInputErrors) {
+  TD_EXPECT_THROW_WITH(AssembleFromYaml(kShortRotor, {"rotor.material.E=1e300"}), InputError,
+                       "rotor");
+  TD_EXPECT_THROW_WITH(AssembleFromYaml(kShortRotor, {"rotor.shear_factor=1e-300"}), InputError,
+                       "rotor");
+  TD_EXPECT_THROW_WITH(AssembleFromYaml(kShortRotor, {"simulation.sample_rate=1e12"}), InputError,
+                       "simulation.sample_rate", "1e9 samples");
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ class VvalAccumulator {
  public:
   /// clearance_m > 0: radial BB clearance (airgap radius r_airgap) (m); sample_rate_hz > 0: f_s
   /// (Hz); window_samples >= 0: n, distance terms per window (0 = whole record only, no windows).
-  VvalAccumulator(double clearance_m, double sample_rate_hz, int window_samples);
+  VvalAccumulator(double clearance_m, double sample_rate_hz, int64_t window_samples);
 
   /// One sample: t (s), rotor centre x, y relative to the BB housing centre (m).
   void Add(double t, double x, double y);
@@ -68,17 +68,17 @@ class VvalAccumulator {
   int64_t terms() const { return samples_ > 0 ? samples_ - 1 : 0; }  ///< distance terms N
   double clearance() const { return clearance_; }                    ///< m
   double sample_rate() const { return sample_rate_; }                ///< Hz
-  int window_samples() const { return window_; }                     ///< n (0 = none)
+  int64_t window_samples() const { return window_; }                 ///< n (0 = none)
 
  private:
   double clearance_;
   double sample_rate_;
-  int window_;
+  int64_t window_;
   int64_t samples_ = 0;
   double prev_x_ = 0.0, prev_y_ = 0.0;
   CompensatedSum total_;         // sum of all d_i (m)
   CompensatedSum window_sum_;    // sum of d_i in the current window (m)
-  int window_terms_ = 0;         // terms in the current window
+  int64_t window_terms_ = 0;     // terms in the current window
   double window_t_start_ = 0.0;  // t of the current window's first sample
   std::vector<VvalWindow> windows_;
 };
@@ -103,6 +103,8 @@ class WhirlEstimator {
   double frequency_hz() const;      ///< signed whirl frequency (Hz), + forward / - backward
   double contact_time() const { return contact_time_.value(); }  ///< sum of Δt_i above (s)
   double whirl_angle() const { return angle_.value(); }          ///< sum of Δθ_i (rad)
+  double forward_angle() const { return forward_.value(); }      ///< sum of Δθ_i > 0 (rad)
+  double backward_angle() const { return backward_.value(); }  ///< sum of -Δθ_i, Δθ_i < 0 (rad)
   int64_t samples() const { return samples_; }
   int64_t contact_samples() const { return contact_samples_; }
 
@@ -111,8 +113,9 @@ class WhirlEstimator {
   int64_t contact_samples_ = 0;
   bool prev_valid_ = false;  // previous sample in contact and off-centre
   double prev_t_ = 0.0, prev_x_ = 0.0, prev_y_ = 0.0;
-  CompensatedSum angle_;         // rad
-  CompensatedSum contact_time_;  // s
+  CompensatedSum angle_;               // rad
+  CompensatedSum forward_, backward_;  // rad, >= 0
+  CompensatedSum contact_time_;        // s
 };
 
 /// Running maximum of a value and the time of its first value above a threshold (e.g. peak and

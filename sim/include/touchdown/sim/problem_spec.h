@@ -183,16 +183,21 @@ struct DropSpec {
 };
 
 struct SimulationSpec {
-  double duration = 1.0;       ///< s
-  double sample_rate = 10000;  ///< Hz
-  double rtol = 1e-7;          ///< relative tolerance of the integrator
-  double atol = 1e-10;         ///< absolute tolerance of the integrator, m at the force ports
+  double duration = 1.0;  ///< s (the cap max_duration with until_stop)
+  /// `duration: until_stop`: run until the rotor stops, at most max_duration.
+  bool until_stop = false;
+  double max_duration = 1000;   ///< s, the cap of `duration: until_stop`
+  double sample_rate = 10000;   ///< Hz, f_s of the metrics (Vval, eq. (8))
+  double output_rate = 0;       ///< Hz, rate of the sample sink (timeseries.csv); 0 = sample_rate
+  double max_wall_time = 3600;  ///< s of wall time, then the run fails (0 = no limit)
+  double rtol = 1e-7;           ///< relative tolerance of the integrator
+  double atol = 1e-10;          ///< absolute tolerance of the integrator, m at the force ports
   /// How the absolute tolerance of a reduced coordinate's rate is set: `kModal` (atol times
   /// max(omega_i, omega_1): the coordinate's own frequency, floored at the first flexible one,
   /// 1/s), `kUniform` (atol in m/s for every rate). See docs/problem-format.md.
   enum class RateTolerance { kModal, kUniform };
   RateTolerance rate_tolerance = RateTolerance::kModal;
-  double max_step = 0;         ///< s, 0 = 1/sample_rate
+  double max_step = 0;         ///< s, 0 = 1e-4 s (independent of the sample rates)
   double min_step = 1e-14;     ///< s, a step below this fails the run
   long max_steps = 200000000;  ///< safety bound on accepted steps
   /// Validity bound of the penalty contact: a radial BB penetration above this multiple of its

@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "touchdown/sim/model.h"
@@ -40,9 +41,24 @@ struct VvalWindowResult {
   double vval = 0;                ///< 1/s
 };
 
+/// Sense of the journal's motion around a radial BB while in contact (docs/outputs.md).
+enum class WhirlDirection { kNone, kForward, kBackward, kMixed };
+const char* ToString(WhirlDirection d);  ///< "none" | "forward" | "backward" | "mixed"
+
 struct WhirlResult {
   double contact_fraction = 0;  ///< fraction of samples after the drop in contact, 0..1
   double frequency_hz = 0;      ///< signed mean whirl frequency in contact, + forward
+  /// kNone: no two consecutive samples in contact; kForward / kBackward: at least 90 % of the
+  /// angle swept in contact is in that sense; kMixed: otherwise.
+  WhirlDirection direction = WhirlDirection::kNone;
+};
+
+/// Axial backup bearing metrics over the samples from the drop on.
+struct AbbResult {
+  double contact_fraction = 0;  ///< fraction of samples with a normal force > 0, 0..1
+  double mean_force = 0;        ///< mean normal force over all samples, N
+  double peak_force = 0;        ///< largest normal force, N
+  double max_tilt = 0;          ///< largest collar tilt phi, rad
 };
 
 struct SimulationSummary {
@@ -55,6 +71,13 @@ struct SimulationSummary {
   std::map<std::string, std::optional<double>> first_contact_time;  ///< BB/ABB -> s
   std::map<std::string, double> peak_force;                         ///< BB/ABB -> N
   std::map<std::string, WhirlResult> whirl;                         ///< BB -> whirl
+  std::map<std::string, std::optional<double>> peak_force_time;     ///< BB/ABB -> s of the peak
+  std::map<std::string, double> max_penetration;  ///< BB -> largest r - clearance (>= 0), m
+  std::map<std::string, double> friction_energy;  ///< BB/ABB -> energy dissipated by friction, J
+  std::map<std::string, AbbResult> abb;           ///< ABB -> metrics
+  /// Conditions a user should know about that did not fail the run (e.g. AMBs that cannot hold
+  /// the rotor before the drop, an unstable AMB loop), one sentence each.
+  std::vector<std::string> warnings;
   std::optional<double> stop_time;  ///< s, first time speed < 1e-3 of the drop speed
   double speed_final = 0;           ///< rad/s
   double wall_time = 0;             ///< s
@@ -70,9 +93,14 @@ struct SimulationSummary {
   bool IsSuccess() const { return status != SimulationStatus::kFailed; }
   std::string BriefReport() const;  ///< one paragraph for humans
   std::string ToJson() const;       ///< summary.json (docs/outputs.md)
-  /// A number by dotted name, as in study files: "vval_max", "vval.BB1", "peak_force.ABB",
-  /// "whirl.BB1.frequency_hz", "stop_time", ... Throws InputError for unknown names.
-  double Metric(const std::string& name) const;
+  /// A number by dotted name, as in study files and summary.json: "vval_max", "vval.BB1",
+  /// "peak_force.ABB", "whirl.BB1.frequency_hz", "abb.ABB.max_tilt", "energy.friction",
+  /// "stop_time", ... (MetricNames() lists them). NaN for a value that is null in the JSON
+  /// (stop_time of a run that did not stop). No allocation for names without a component;
+  /// a component name is one map lookup. Throws InputError for an unknown name.
+  double Metric(std::string_view name) const;
+  /// Every name Metric() accepts for this summary, in summary.json order.
+  std::vector<std::string> MetricNames() const;
 };
 
 /// Runs the drop on `model` (not modified; safe to share). Output samples, if `sink` is given, go
