@@ -28,6 +28,7 @@ add_library(touchdown_warnings INTERFACE)
 target_compile_options(touchdown_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
 
 add_subdirectory(sim)
+add_subdirectory(optimize)
 add_subdirectory(cli)
 
 if(TOUCHDOWN_BUILD_TESTS)
@@ -38,7 +39,7 @@ if(TOUCHDOWN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# ---- exported package: find_package(touchdown) gives touchdown::sim ...
+# ---- exported package: find_package(touchdown) gives touchdown::sim, touchdown::optimize ...
 install(EXPORT touchdownTargets NAMESPACE touchdown:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/touchdown)
 configure_package_config_file(cmake/touchdownConfig.cmake.in
   ${CMAKE_BINARY_DIR}/touchdownConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/touchdown)

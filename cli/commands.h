@@ -25,5 +25,8 @@ void RegisterInfo(CLI::App& app);
 void RegisterModes(CLI::App& app);
 void RegisterSimulate(CLI::App& app);
 void RegisterReport(CLI::App& app);
+void RegisterSweep(CLI::App& app);
+void RegisterSensitivity(CLI::App& app);
+void RegisterOptimize(CLI::App& app);
 
 }  // namespace touchdown::cli

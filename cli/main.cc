@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   cli::RegisterInfo(app);
   cli::RegisterModes(app);
   cli::RegisterSimulate(app);
+  cli::RegisterSweep(app);
+  cli::RegisterSensitivity(app);
+  cli::RegisterOptimize(app);
   cli::RegisterReport(app);
   try {
     app.parse(argc, argv);

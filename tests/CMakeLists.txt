@@ -27,6 +27,15 @@ if(CLI_TESTS)
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
+file(GLOB OPTIMIZE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/optimize/*_test.cc)
+add_executable(optimize_tests ${OPTIMIZE_TESTS} optimize/fixtures.cc)
+target_link_libraries(optimize_tests PRIVATE touchdown::optimize touchdown_test_util GTest::gtest_main
+                                             touchdown_warnings nlohmann_json::nlohmann_json)
+target_compile_definitions(optimize_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  TOUCHDOWN_BIN="$<TARGET_FILE:touchdown>")
+add_dependencies(optimize_tests touchdown)
+gtest_discover_tests(optimize_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # The exported CMake package works for an outside project (find_package(touchdown)).
 add_test(NAME package_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,120 @@
+// Shared plumbing of the study commands (study_command.h).
+#include "study_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+
+#include "touchdown/optimize/evaluator.h"
+#include "touchdown/sim/problem_loader.h"
+
+namespace touchdown::cli {
+namespace {
+
+std::atomic<bool> g_study_interrupt{false};
+extern "C" void OnStudySignal(int) { g_study_interrupt.store(true); }
+
+// "sweep  12 / 40 simulations  (3 from the cache, 0 failed)  0.52 /s  left 0:00:54  best ..."
+class StudyProgress {
+ public:
+  StudyProgress(std::string label, bool quiet, bool force)
+      : label_(std::move(label)),
+        tty_(isatty(STDERR_FILENO) != 0),
+        active_(!quiet && (tty_ || force)) {}
+  void Update(const optimize::EngineProgress& p) {
+    if (!active_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!tty_ && p.done < p.total && now - last_ < std::chrono::seconds(2)) return;
+    last_ = now;
+    const double rate = p.elapsed > 0 ? p.run / p.elapsed : 0;
+    const long left_sims = p.total > p.done ? p.total - p.done : 0;
+    const int left = rate > 0 ? static_cast<int>(left_sims / rate) : 0;
+    std::fprintf(stderr,
+                 "%s%s  %ld / %ld simulations  (%ld from the cache, %ld failed)  %.3g /s"
+                 "  left %d:%02d:%02d%s%s%s",
+                 tty_ ? "\r" : "", label_.c_str(), p.done, p.total, p.done - p.run, p.failed, rate,
+                 left / 3600, (left / 60) % 60, left % 60, p.best.empty() ? "" : "  best ",
+                 p.best.c_str(), tty_ ? "   " : "\n");
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void Done() {
+    if (active_ && tty_ && shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::string label_;
+  bool tty_, active_, shown_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+void AddStudyOptions(CLI::App* cmd, StudyCliOptions* o, const std::string& default_dir) {
+  o->output_dir = default_dir;
+  cmd->add_option("study", o->study, "study file (YAML, docs/optimize.md)")->required();
+  cmd->add_option("-o,--output", o->output_dir, "study directory")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("--resume", o->resume,
+                "continue the study in DIR without rerunning finished simulations");
+  cmd->add_option("--set", o->sets, "override one problem value: PATH=VALUE (repeatable)")
+      ->type_name("PATH=VALUE");
+  cmd->add_flag("--progress", o->progress, "show progress even when stderr is not a terminal");
+  cmd->add_flag("-q,--quiet", o->quiet, "no progress display");
+}
+
+int RunStudyCommand(
+    const StudyCliOptions& o, optimize::StudyKind kind, const std::string& label,
+    const std::function<int(const optimize::StudySpec&, std::shared_ptr<const optimize::Evaluator>,
+                            const optimize::EngineOptions&)>& run) {
+  const optimize::StudySpec study = optimize::LoadStudy(o.study, kind);
+  std::vector<optimize::Setting> base;
+  for (const std::string& s : o.sets) {
+    const sim::Override ov = sim::ParseOverride(s);
+    base.push_back({ov.path, ov.value});
+  }
+  const auto evaluator = optimize::MakeSimulatorEvaluator(study.problem, base);
+
+  StudyProgress progress(label, o.quiet, o.progress);
+  optimize::EngineOptions eo;
+  eo.output_dir = o.output_dir;
+  eo.threads = o.threads;
+  eo.resume = o.resume;
+  eo.interrupt = &g_study_interrupt;
+  eo.progress = [&progress](const optimize::EngineProgress& p) { progress.Update(p); };
+
+  using Handler = void (*)(int);
+  auto install = [](int sig) {
+    const Handler previous = std::signal(sig, OnStudySignal);
+    if (previous == SIG_IGN) std::signal(sig, SIG_IGN);  // an ignored signal stays ignored
+    return previous;
+  };
+  const Handler old_int = install(SIGINT), old_term = install(SIGTERM);
+  int rc = 0;
+  try {
+    rc = run(study, evaluator, eo);
+  } catch (...) {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    progress.Done();
+    throw;
+  }
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  progress.Done();
+  if (g_study_interrupt.load()) {
+    std::fprintf(stderr,
+                 "%s: interrupted; finished simulations are kept in %s, continue with "
+                 "--resume\n",
+                 label.c_str(), o.output_dir.c_str());
+    return 1;
+  }
+  return rc;
+}
+
+}  // namespace touchdown::cli

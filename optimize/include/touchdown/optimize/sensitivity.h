@@ -1,0 +1,45 @@
+#pragma once
+/// `touchdown sensitivity`: one-at-a-time central differences at a point (derivative and
+/// elasticity, step optionally grown above the ensemble noise) or Morris elementary effects
+/// (mu*, sigma) over the variables' bounds. Writes DIR/sensitivity.json, history.csv and
+/// evaluations.csv.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "touchdown/optimize/engine.h"
+
+namespace touchdown::optimize {
+
+/// One variable's sensitivity of one metric.
+struct SensitivityEntry {
+  // OAT
+  double derivative = 0;            ///< df/dx, metric unit per variable unit
+  double derivative_std_error = 0;  ///< from the members' paired differences
+  double elasticity = 0;            ///< (x / f) df/dx
+  double step = 0;                  ///< the step used, unit scale (fraction of the range)
+  // Morris
+  double mu = 0, mu_star = 0, sigma = 0;  ///< of the elementary effects per unit range
+};
+
+struct SensitivitySummary {
+  std::string termination = "completed";  ///< "completed" | "interrupted"
+  std::string method;                     ///< "oat" | "morris"
+  std::vector<double> point;              ///< OAT point (variables' start values)
+  /// metric -> variable path -> entry
+  std::map<std::string, std::map<std::string, SensitivityEntry>> metrics;
+  long simulations = 0, run = 0, failed = 0, points = 0;
+  double wall_time = 0;
+  std::string BriefReport() const;
+};
+
+SensitivitySummary RunSensitivity(const StudySpec& study,
+                                  std::shared_ptr<const Evaluator> evaluator,
+                                  const EngineOptions& options);
+
+/// The Morris trajectories on the unit cube: r trajectories of k + 1 points each, levels p,
+/// jump p / (2 (p - 1)) (Morris 1991), from std::mt19937_64(seed). Row-major: [t * (k+1) + i].
+std::vector<std::vector<double>> MorrisTrajectories(int k, int r, int p, std::uint64_t seed);
+
+}  // namespace touchdown::optimize

@@ -1,0 +1,151 @@
+#pragma once
+/// Study files (docs/optimize.md): the validated, plain-data image of a sweep / sensitivity /
+/// optimize YAML file. One simulation = design point x scenario x ensemble member.
+/// LoadStudy is strict like the problem loader: unknown keys, wrong types, bad bounds, unknown
+/// metric or algorithm names throw InputError with file:line:col, key path, expected, found and
+/// a "did you mean" hint.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "touchdown/sim/error.h"
+
+namespace touchdown::optimize {
+
+/// One override of the problem: dotted key path (as `--set`) and its value as YAML text.
+struct Setting {
+  std::string path;
+  std::string value;
+};
+
+/// A design variable: a numeric problem value between bounds.
+struct Variable {
+  std::string path;               ///< dotted key path in the problem
+  double lower = 0;               ///< lower bound, in the value's unit
+  double upper = 0;               ///< upper bound (> lower)
+  std::optional<double> initial;  ///< start / OAT point; absent: the middle (log middle for log)
+  bool log = false;               ///< scale: log (requires lower > 0)
+  sim::SourceLocation where;      ///< of the variable's key, for messages
+
+  /// x -> [0, 1] over the bounds (log-uniform for log variables).
+  double ToUnit(double x) const;
+  /// [0, 1] -> x (the inverse of ToUnit).
+  double FromUnit(double t) const;
+  /// initial, or FromUnit(0.5).
+  double Start() const;
+};
+
+/// Aggregation of a metric over the ensemble members or over the scenarios.
+enum class Aggregate { kMean, kMax, kP90, kP95 };
+const char* ToString(Aggregate a);  ///< "mean" | "max" | "p90" | "p95"
+
+/// A metric of summary.json (dotted: `peak_force.ABB`) aggregated first over the ensemble
+/// (per scenario), then over the scenarios.
+struct MetricAggregate {
+  std::string metric;
+  Aggregate over_ensemble = Aggregate::kMean;
+  Aggregate over_scenarios = Aggregate::kMax;  ///< kMax or kMean
+  sim::SourceLocation where;
+};
+
+/// Inequality constraint on an aggregated metric: min <= value <= max (either or both).
+struct Constraint {
+  MetricAggregate value;
+  std::optional<double> min, max;
+};
+
+/// A distribution of an ensemble draw (docs/optimize.md section "Ensembles").
+struct Distribution {
+  enum class Kind { kUniform, kNormal, kLognormal, kValues };
+  Kind kind = Kind::kUniform;
+  double a = 0, b = 0;  ///< uniform [a, b]; normal mean a, std b; lognormal median a, sigma b
+  std::optional<double> truncate_lower, truncate_upper;  ///< normal/lognormal truncation
+  std::vector<double> values;                            ///< kValues: member m takes values[m]
+
+  static Distribution Uniform(double lower, double upper);
+  static Distribution Normal(double mean, double std);
+  static Distribution Values(std::vector<double> values);
+};
+
+struct EnsembleVary {
+  std::string path;
+  Distribution distribution;
+  sim::SourceLocation where;
+};
+
+/// Nuisance draws shared by every design point (common random numbers).
+struct EnsembleSpec {
+  int members = 1;         ///< simulations per design point and scenario
+  std::uint64_t seed = 1;  ///< seed of the draws
+  std::vector<EnsembleVary> vary;
+};
+
+struct Scenario {
+  std::string name;
+  std::vector<Setting> settings;
+  sim::SourceLocation where;
+};
+
+/// One axis of a sweep grid.
+struct SweepAxis {
+  std::string path;
+  std::vector<double> values;  ///< the grid values, in order
+  sim::SourceLocation where;
+};
+
+struct SensitivitySpec {
+  enum class Method { kOat, kMorris };
+  Method method = Method::kOat;
+  double step = 0.01;      ///< OAT: step / (upper - lower) (log variables: of the log range)
+  bool auto_step = false;  ///< OAT: `step: auto`, grow the step until above the ensemble noise
+  int trajectories = 10;   ///< Morris r
+  int levels = 4;          ///< Morris p (even)
+  std::uint64_t seed = 1;  ///< Morris trajectories
+  std::vector<std::string> metrics;  ///< metrics to report (default: the objective's)
+};
+
+struct StudySpec {
+  std::string file;     ///< the study file as given ("<string>" for text)
+  std::string problem;  ///< path of the problem file (resolved against the study's directory)
+  sim::SourceLocation problem_where;
+  std::vector<Scenario> scenarios;  ///< at least one (a default scenario without settings)
+  EnsembleSpec ensemble;
+  std::vector<Variable> variables;
+  std::optional<MetricAggregate> objective;
+  std::vector<Constraint> constraints;
+  std::vector<std::string> metrics;  ///< sweep.csv columns (default: every scalar metric)
+
+  // optimize
+  std::string algorithm = "LN_BOBYQA";        ///< any NLopt algorithm name
+  std::string local_algorithm = "LN_BOBYQA";  ///< for AUGLAG / MLSL
+  int max_evaluations = 100;                  ///< design points (NLopt maxeval, all starts)
+  double max_time = 0;                        ///< s of wall time, 0 = no limit
+  int starts = 1;                             ///< multi-start (local algorithms)
+  std::uint64_t start_seed = 1;               ///< seed of the extra starting points
+  double xtol_rel = 1e-3;                     ///< NLopt relative x tolerance (unit scale)
+  double ftol_rel = 0;                        ///< NLopt relative f tolerance, 0 = off
+  double initial_step = 0.1;                  ///< initial step of local methods (unit scale)
+  double gradient_step = 0.01;                ///< finite-difference step for LD_/GD_ (unit)
+  std::optional<EnsembleSpec> validation;     ///< out-of-sample check (members, seed)
+
+  std::vector<SweepAxis> sweep;  ///< 1 or 2 axes (the `sweep` command)
+  std::optional<SensitivitySpec> sensitivity;
+
+  /// Every setting of scenario `s` (0-based).
+  const std::vector<Setting>& ScenarioSettings(int s) const { return scenarios[s].settings; }
+};
+
+/// Which command reads the study: decides which keys are required.
+enum class StudyKind { kSweep, kSensitivity, kOptimize };
+
+/// Parses and validates a study file. Problem paths, metric names and algorithm names are
+/// checked by the caller's evaluator (CheckStudy in evaluator.h) and by the optimizer.
+StudySpec LoadStudy(const std::string& path, StudyKind kind);
+StudySpec LoadStudyFromString(const std::string& yaml, const std::string& file_label,
+                              StudyKind kind, const std::string& base_dir = ".");
+
+/// Every NLopt algorithm name ("LN_BOBYQA", "GN_DIRECT_L", ...).
+std::vector<std::string> NloptAlgorithmNames();
+
+}  // namespace touchdown::optimize

@@ -1,0 +1,33 @@
+#pragma once
+/// `touchdown sweep`: a full 1-D or 2-D grid over problem values, every grid point on every
+/// scenario and ensemble member. Writes DIR/sweep.csv (one row per grid point: the axis values,
+/// then per metric the ensemble mean and standard error), history.csv and evaluations.csv.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "touchdown/optimize/engine.h"
+
+namespace touchdown::optimize {
+
+struct SweepRow {
+  std::vector<double> x;                ///< axis values, in study.sweep order
+  std::vector<double> mean, std_error;  ///< per sweep column metric (SweepSummary::columns)
+  double objective = 0, objective_std_error = 0;  ///< when the study has an objective
+  int failed = 0;                                 ///< failed simulations of this point
+};
+
+struct SweepSummary {
+  std::string termination = "completed";  ///< "completed" | "interrupted"
+  std::vector<std::string> columns;       ///< metric column names ("<metric>" or
+                                          ///< "<metric>[<scenario>]" with several scenarios)
+  std::vector<SweepRow> rows;             ///< grid points, first axis slowest
+  long simulations = 0, run = 0, failed = 0;
+  double wall_time = 0;  ///< s
+  std::string BriefReport() const;
+};
+
+SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                      const EngineOptions& options);
+
+}  // namespace touchdown::optimize

@@ -1,0 +1,360 @@
+// The simulator behind the Evaluator interface: the one adapter between the studies and the
+// sim library's problem/assembly/simulation API. Also the analytic evaluator of the tests, the
+// study checks against an evaluator, the content hash and the code version.
+#include "touchdown/optimize/evaluator.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <boost/uuid/detail/sha1.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "touchdown/sim/model.h"
+#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/simulator.h"
+#include "touchdown/sim/yaml_reader.h"
+
+#ifndef TOUCHDOWN_CODE_VERSION
+#define TOUCHDOWN_CODE_VERSION "touchdown (unknown version)"
+#endif
+
+namespace touchdown::optimize {
+namespace {
+
+using sim::InputError;
+
+// Every scalar number of summary.json by dotted name (arrays skipped, null = NaN). wall_time is
+// left out: it is not a property of the design and differs from run to run.
+void Flatten(const nlohmann::json& j, const std::string& prefix,
+             std::map<std::string, double>* out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (name == "wall_time") continue;
+    if (it->is_object()) {
+      Flatten(*it, name, out);
+    } else if (it->is_number()) {
+      (*out)[name] = it->get<double>();
+    } else if (it->is_null()) {
+      (*out)[name] = std::nan("");
+    }
+  }
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read problem file " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<sim::Override> ToOverrides(const std::vector<Setting>& a,
+                                       const std::vector<Setting>& b) {
+  std::vector<sim::Override> o;
+  for (const Setting& s : a) o.push_back({s.path, s.value});
+  for (const Setting& s : b) o.push_back({s.path, s.value});
+  return o;
+}
+
+std::string SettingsText(const std::vector<Setting>& settings) {
+  std::string t;
+  for (const Setting& s : settings) t += s.path + "=" + s.value + "\n";
+  return t;
+}
+
+// The node at a dotted path of a YAML tree (map keys, [i] or numeric sequence indices), or an
+// invalid node when absent.
+YAML::Node FindNode(const YAML::Node& root, const std::string& path) {
+  YAML::Node node = YAML::Clone(root);
+  std::string part;
+  std::istringstream in(path);
+  while (std::getline(in, part, '.')) {
+    std::string key = part;
+    std::vector<std::size_t> indices;
+    while (!key.empty() && key.back() == ']') {
+      const std::size_t open = key.rfind('[');
+      if (open == std::string::npos) break;
+      indices.insert(indices.begin(), std::stoul(key.substr(open + 1, key.size() - open - 2)));
+      key = key.substr(0, open);
+    }
+    if (node.IsMap() && node[key]) {
+      node = node[key];
+    } else if (node.IsSequence() && !key.empty() &&
+               key.find_first_not_of("0123456789") == std::string::npos &&
+               std::stoul(key) < node.size()) {
+      node = node[std::stoul(key)];
+    } else {
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    for (std::size_t i : indices) {
+      if (!node.IsSequence() || i >= node.size()) return YAML::Node(YAML::NodeType::Undefined);
+      node = node[i];
+    }
+  }
+  return node;
+}
+
+class SimulatorEvaluator final : public Evaluator {
+ public:
+  SimulatorEvaluator(std::string path, std::vector<Setting> base)
+      : path_(std::move(path)), base_(std::move(base)), text_(ReadFile(path_)) {
+    spec_ = sim::LoadProblemFromString(text_, path_, ToOverrides(base_, {}));
+    doc_tree_ = sim::ParseYaml(text_, path_);
+  }
+
+  std::vector<std::string> MetricNames() const override {
+    // The summary of this problem with every component's entry present.
+    sim::SimulationSummary s;
+    std::set<std::string> scored(spec_.metrics.bearings.begin(), spec_.metrics.bearings.end());
+    for (const auto& bb : spec_.backup_bearings) {
+      s.first_contact_time[bb.name] = 0.0;
+      s.peak_force[bb.name] = 0.0;
+      s.whirl[bb.name] = {};
+      if (scored.empty() || scored.count(bb.name)) s.vval[bb.name] = 0.0;
+    }
+    for (const auto& abb : spec_.axial_backup_bearings) {
+      s.first_contact_time[abb.name] = 0.0;
+      s.peak_force[abb.name] = 0.0;
+    }
+    s.stop_time = 0.0;
+    std::map<std::string, double> flat;
+    Flatten(nlohmann::json::parse(s.ToJson()), "", &flat);
+    std::vector<std::string> names;
+    for (const auto& [name, v] : flat) names.push_back(name);
+    return names;
+  }
+
+  std::string Key(const std::vector<Setting>& settings) const override {
+    return ContentHash(CodeVersion() + "\nsimulate\n" + path_ + "\n" + text_ + "\n--set\n" +
+                       SettingsText(base_) + SettingsText(settings));
+  }
+
+  SimulationResult Run(const std::vector<Setting>& settings,
+                       const std::atomic<bool>* interrupt) const override {
+    SimulationResult r;
+    try {
+      const sim::ProblemSpec spec =
+          sim::LoadProblemFromString(text_, path_, ToOverrides(base_, settings));
+      const auto model = sim::AssembleModel(spec);
+      sim::SimulateOptions options;
+      options.output_dir = "";
+      options.interrupt = interrupt;
+      const sim::SimulationSummary s = sim::Simulate(*model, options);
+      r.status = sim::ToString(s.status);
+      r.reason = s.message;
+      if (!s.IsSuccess() && interrupt && interrupt->load()) r.status = "interrupted";
+      Flatten(nlohmann::json::parse(s.ToJson()), "", &r.metrics);
+    } catch (const std::exception& e) {
+      r.status = "failed";
+      r.reason = e.what();
+    }
+    return r;
+  }
+
+  void CheckNumericPath(const std::string& path, const std::string& role,
+                        const sim::SourceLocation& where) const override {
+    const YAML::Node node = FindNode(doc_tree_, path);
+    if (node.IsDefined()) {
+      bool numeric = node.IsScalar();
+      if (numeric) {
+        try {
+          node.as<double>();
+        } catch (const std::exception&) {
+          numeric = false;
+        }
+      }
+      if (!numeric) {
+        const std::string found = node.IsMap()        ? "a map"
+                                  : node.IsSequence() ? "a sequence"
+                                                      : "'" + node.Scalar() + "'";
+        throw InputError(where, role + "." + path, "a numeric value of the problem (" + path_ + ")",
+                         found, "a study varies numbers only; set other values in scenarios:");
+      }
+      return;
+    }
+    // Absent from the file: a defaulted key is fine, a typo is not. The strict problem loader
+    // judges it (with its "did you mean").
+    try {
+      sim::LoadProblemFromString(text_, path_, ToOverrides(base_, {{path, "1"}}));
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      bool path_error = false;
+      for (const char* what :
+           {"unknown key", "no key", "did you mean", "a map at", "a sequence at", "an index of"})
+        path_error = path_error || msg.find(what) != std::string::npos;
+      if (path_error)
+        throw InputError(where, role + "." + path, "a key path of the problem (" + path_ + ")",
+                         "'" + path + "'", "problem loader: " + msg);
+      // Another complaint (e.g. the value 1 out of range) means the path exists.
+    }
+  }
+
+  std::string ProblemYaml(const std::vector<Setting>& settings) const override {
+    sim::YamlDocument doc = sim::YamlDocument::FromString(text_, path_);
+    for (const sim::Override& o : ToOverrides(base_, settings)) doc.ApplyOverride(o);
+    YAML::Emitter out;
+    out << doc.tree();
+    std::string head = "# " + path_ + " with\n";
+    for (const Setting& s : base_) head += "#   " + s.path + " = " + s.value + "\n";
+    for (const Setting& s : settings) head += "#   " + s.path + " = " + s.value + "\n";
+    return head + out.c_str() + "\n";
+  }
+
+  // Scenario settings must load (checked by CheckStudy through this).
+  void CheckLoad(const std::vector<Setting>& settings, const std::string& role,
+                 const sim::SourceLocation& where) const {
+    try {
+      sim::LoadProblemFromString(text_, path_, ToOverrides(base_, settings));
+    } catch (const InputError& e) {
+      throw InputError(where, role, "settings the problem accepts", "an error",
+                       std::string("problem loader: ") + e.what());
+    }
+  }
+
+ private:
+  std::string path_;
+  std::vector<Setting> base_;
+  std::string text_;
+  sim::ProblemSpec spec_;
+  YAML::Node doc_tree_;
+};
+
+class FunctionEvaluator final : public Evaluator {
+ public:
+  using Fn = std::function<std::map<std::string, double>(const std::map<std::string, double>&)>;
+  FunctionEvaluator(std::map<std::string, double> defaults, std::vector<std::string> names, Fn f)
+      : defaults_(std::move(defaults)), names_(std::move(names)), f_(std::move(f)) {}
+
+  std::vector<std::string> MetricNames() const override { return names_; }
+  std::string Key(const std::vector<Setting>& settings) const override {
+    return ContentHash(CodeVersion() + "\nfunction\n" + SettingsText(settings));
+  }
+  SimulationResult Run(const std::vector<Setting>& settings,
+                       const std::atomic<bool>*) const override {
+    SimulationResult r;
+    try {
+      std::map<std::string, double> x = defaults_;
+      for (const Setting& s : settings) {
+        if (!x.count(s.path)) throw std::runtime_error("unknown path " + s.path);
+        x[s.path] = std::stod(s.value);
+      }
+      r.metrics = f_(x);
+      r.status = "completed";
+      r.reason = "evaluated";
+    } catch (const std::exception& e) {
+      r.status = "failed";
+      r.reason = e.what();
+      r.metrics.clear();
+    }
+    return r;
+  }
+  void CheckNumericPath(const std::string& path, const std::string& role,
+                        const sim::SourceLocation& where) const override {
+    if (defaults_.count(path)) return;
+    std::vector<std::string> known;
+    for (const auto& [k, v] : defaults_) known.push_back(k);
+    throw InputError(where, role + "." + path, "a numeric value of the problem", "'" + path + "'",
+                     sim::DidYouMeanHint(path, known));
+  }
+  std::string ProblemYaml(const std::vector<Setting>& settings) const override {
+    std::string y;
+    for (const Setting& s : settings) y += s.path + ": " + s.value + "\n";
+    return y;
+  }
+
+ private:
+  std::map<std::string, double> defaults_;
+  std::vector<std::string> names_;
+  Fn f_;
+};
+
+void CheckMetric(const std::string& metric, const std::string& key_path,
+                 const sim::SourceLocation& where, const std::vector<std::string>& names) {
+  for (const std::string& n : names)
+    if (n == metric) return;
+  throw InputError(where, key_path,
+                   "a scalar metric of summary.json (vval_max, vval.<BB>, peak_force.<BB or ABB>, "
+                   "whirl.<BB>.frequency_hz, stop_time, ...)",
+                   "'" + metric + "'", sim::DidYouMeanHint(metric, names));
+}
+
+}  // namespace
+
+const std::string& CodeVersion() {
+  static const std::string v = TOUCHDOWN_CODE_VERSION;
+  return v;
+}
+
+std::string ContentHash(const std::string& text) {
+  boost::uuids::detail::sha1 sha;
+  sha.process_bytes(text.data(), text.size());
+  boost::uuids::detail::sha1::digest_type digest;
+  sha.get_digest(digest);
+  char hex[41];
+  for (int i = 0; i < 5; ++i) std::snprintf(hex + 8 * i, 9, "%08x", digest[i]);
+  return std::string(hex, 40);
+}
+
+std::shared_ptr<const Evaluator> MakeSimulatorEvaluator(const std::string& problem_path,
+                                                        const std::vector<Setting>& base) {
+  return std::make_shared<SimulatorEvaluator>(problem_path, base);
+}
+
+std::shared_ptr<const Evaluator> MakeFunctionEvaluator(
+    std::map<std::string, double> defaults, std::vector<std::string> metric_names,
+    std::function<std::map<std::string, double>(const std::map<std::string, double>&)> f) {
+  return std::make_shared<FunctionEvaluator>(std::move(defaults), std::move(metric_names),
+                                             std::move(f));
+}
+
+void CheckStudy(const StudySpec& study, const Evaluator& evaluator) {
+  std::set<std::string> design;
+  for (const Variable& v : study.variables) {
+    evaluator.CheckNumericPath(v.path, "variables", v.where);
+    design.insert(v.path);
+  }
+  for (const SweepAxis& a : study.sweep) {
+    evaluator.CheckNumericPath(a.path, "sweep", a.where);
+    design.insert(a.path);
+  }
+  for (const EnsembleVary& v : study.ensemble.vary) {
+    evaluator.CheckNumericPath(v.path, "ensemble.vary", v.where);
+    if (design.count(v.path))
+      throw InputError(v.where, "ensemble.vary." + v.path, "a path that is not a design variable",
+                       "the design variable '" + v.path + "'",
+                       "a draw would override the design; remove one of them");
+  }
+  std::set<std::string> drawn;
+  for (const EnsembleVary& v : study.ensemble.vary) drawn.insert(v.path);
+  for (const Scenario& s : study.scenarios) {
+    for (const Setting& set : s.settings) {
+      const std::string key = "scenarios." + s.name + "." + set.path;
+      if (design.count(set.path))
+        throw InputError(s.where, key, "a path that is not a design variable",
+                         "an override of the design variable '" + set.path + "'",
+                         "a scenario must not set what the study varies");
+      if (drawn.count(set.path))
+        throw InputError(s.where, key, "a path that is not an ensemble draw",
+                         "an override of the drawn value '" + set.path + "'");
+    }
+    if (const auto* se = dynamic_cast<const SimulatorEvaluator*>(&evaluator))
+      se->CheckLoad(s.settings, "scenarios." + s.name, s.where);
+  }
+  const std::vector<std::string> names = evaluator.MetricNames();
+  if (study.objective)
+    CheckMetric(study.objective->metric, "objective.metric", study.objective->where, names);
+  for (std::size_t i = 0; i < study.constraints.size(); ++i)
+    CheckMetric(study.constraints[i].value.metric, "constraints[" + std::to_string(i) + "].metric",
+                study.constraints[i].value.where, names);
+  for (const std::string& m : study.metrics)
+    CheckMetric(m, "metrics", sim::SourceLocation{study.file, 0, 0}, names);
+  if (study.sensitivity)
+    for (const std::string& m : study.sensitivity->metrics)
+      CheckMetric(m, "sensitivity.metrics", sim::SourceLocation{study.file, 0, 0}, names);
+}
+
+}  // namespace touchdown::optimize

@@ -1,0 +1,479 @@
+// `touchdown optimize` (optimizer.h): NLopt on the unit cube of the design variables, every
+// objective call one design point (scenarios x members simulated in parallel), constraints from
+// the same point, multi-start, and the out-of-sample validation.
+#include "touchdown/optimize/optimizer.h"
+
+#include <nlopt.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "csv.h"
+#include "study_output.h"
+#include "touchdown/optimize/ensemble.h"
+#include "touchdown/sim/yaml_reader.h"
+
+namespace touchdown::optimize {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct PointRecord {
+  std::vector<double> u, x;  // unit and physical coordinates
+  Estimate objective;
+  std::vector<Estimate> constraints;
+  bool success = false;
+  bool feasible = false;
+  double violation = 0;   // sum of positive normalised constraint values
+  double penalised = 0;   // what the optimizer saw
+  std::vector<double> g;  // normalised constraint values (<= 0 feasible)
+};
+
+double ConstraintScale(double bound) { return bound != 0 ? std::abs(bound) : 1.0; }
+
+std::string ResultName(nlopt::result r) {
+  return nlopt_result_to_string(static_cast<nlopt_result>(r));
+}
+
+bool IsLocal(const std::string& algorithm) {
+  return algorithm.size() > 2 && algorithm[0] == 'L' && algorithm[2] == '_';
+}
+
+class Optimization {
+ public:
+  Optimization(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+               const EngineOptions& options)
+      : study_(study), options_(options), engine_(study, evaluator, options) {
+    members_ = DrawEnsemble(study.ensemble);
+    names_ = ScenarioNames(study);
+    const std::size_t n = study.variables.size();
+    if (!options.output_dir.empty()) {
+      std::vector<std::string> header = {"point", "start", "kind"};
+      for (const Variable& v : study.variables) header.push_back(v.path);
+      header.insert(header.end(), {"objective", "objective.std_error"});
+      for (const Constraint& c : study.constraints) {
+        header.push_back(c.value.metric);
+        header.push_back(c.value.metric + ".std_error");
+      }
+      header.insert(header.end(), {"feasible", "best_objective", "status", "reason"});
+      history_.Open((std::filesystem::path(options.output_dir) / "history.csv").string(), header);
+    }
+    (void)n;
+  }
+
+  Engine& engine() { return engine_; }
+  const std::vector<PointRecord>& points() const { return points_; }
+  int failed_points() const { return failed_points_; }
+  int best() const { return best_; }
+  int start() const { return start_; }
+  void set_start(int s) { start_ = s; }
+
+  // Evaluates unit points not seen before (one batch), returns their record indices.
+  std::vector<int> EvaluateUnit(const std::vector<std::vector<double>>& us,
+                                const std::string& kind) {
+    std::vector<int> idx(us.size(), -1);
+    std::vector<std::vector<Setting>> designs;
+    std::vector<std::vector<double>> new_u, new_x;
+    std::map<std::vector<double>, int> batch;
+    for (std::size_t i = 0; i < us.size(); ++i) {
+      const auto m = memo_.find(us[i]);
+      if (m != memo_.end()) {
+        idx[i] = m->second;
+        continue;
+      }
+      if (batch.count(us[i])) continue;
+      batch[us[i]] = static_cast<int>(new_u.size());
+      std::vector<double> x(us[i].size());
+      for (std::size_t j = 0; j < x.size(); ++j) x[j] = study_.variables[j].FromUnit(us[i][j]);
+      designs.push_back(Engine::DesignSettings(study_.variables, x));
+      new_u.push_back(us[i]);
+      new_x.push_back(x);
+    }
+    if (!designs.empty()) {
+      engine_.Plan(static_cast<long>(designs.size()) * static_cast<long>(study_.scenarios.size()) *
+                   static_cast<long>(members_.size()));
+      const std::vector<PointResult> results = engine_.Evaluate(designs, members_);
+      for (std::size_t k = 0; k < results.size(); ++k) {
+        if (results[k].interrupted) throw nlopt::forced_stop();
+        memo_[new_u[k]] = Record(results[k], new_u[k], new_x[k], kind);
+      }
+    }
+    for (std::size_t i = 0; i < us.size(); ++i)
+      if (idx[i] < 0) idx[i] = memo_.at(us[i]);
+    return idx;
+  }
+
+  double Objective(const std::vector<double>& u, std::vector<double>& grad) {
+    if (engine_.interrupted()) throw nlopt::forced_stop();
+    if (grad.empty()) return points_[EvaluateUnit({u}, "optimizer")[0]].penalised;
+    // Central differences on the unit cube (one-sided at a bound), all in one batch.
+    const double h = study_.gradient_step;
+    std::vector<std::vector<double>> batch = {u};
+    for (std::size_t j = 0; j < u.size(); ++j) {
+      std::vector<double> up = u, dn = u;
+      up[j] = std::min(1.0, u[j] + h);
+      dn[j] = std::max(0.0, u[j] - h);
+      batch.push_back(up);
+      batch.push_back(dn);
+    }
+    const std::vector<int> idx = EvaluateUnit(batch, "gradient");
+    for (std::size_t j = 0; j < u.size(); ++j) {
+      const PointRecord& a = points_[idx[1 + 2 * j]];
+      const PointRecord& b = points_[idx[2 + 2 * j]];
+      grad[j] = (a.penalised - b.penalised) / (a.u[j] - b.u[j]);
+    }
+    return points_[idx[0]].penalised;
+  }
+
+  double ConstraintValue(const std::vector<double>& u, std::size_t c) {
+    return points_[EvaluateUnit({u}, "optimizer")[0]].g[c];
+  }
+
+ private:
+  int Record(const PointResult& r, const std::vector<double>& u, const std::vector<double>& x,
+             const std::string& kind) {
+    PointRecord p;
+    p.u = u;
+    p.x = x;
+    p.success = r.failed == 0;
+    const MetricAggregate& obj = *study_.objective;
+    p.objective = AggregateEstimate(r.Values(obj.metric), obj.over_ensemble, obj.over_scenarios);
+    if (std::isnan(p.objective.value)) p.success = false;
+    for (const Constraint& c : study_.constraints) {
+      const Estimate e = AggregateEstimate(r.Values(c.value.metric), c.value.over_ensemble,
+                                           c.value.over_scenarios);
+      p.constraints.push_back(e);
+      double g = -std::numeric_limits<double>::infinity();
+      if (c.max) g = std::max(g, (e.value - *c.max) / ConstraintScale(*c.max));
+      if (c.min) g = std::max(g, (*c.min - e.value) / ConstraintScale(*c.min));
+      if (std::isnan(e.value)) p.success = false;
+      p.g.push_back(g);
+    }
+    if (p.success) {
+      p.feasible = true;
+      for (double g : p.g) {
+        if (g > 0) {
+          p.feasible = false;
+          p.violation += g;
+        }
+      }
+      p.penalised = p.objective.value;
+      worst_ = any_success_ ? std::max(worst_, p.objective.value) : p.objective.value;
+      any_success_ = true;
+    } else {
+      ++failed_points_;
+      p.penalised = FailurePenalty(worst_, any_success_);
+      for (double& g : p.g) g = 1.0;  // a failed point violates every constraint
+    }
+    const int index = static_cast<int>(points_.size());
+    points_.push_back(p);
+    if (IsBetter(index)) {
+      best_ = index;
+      WriteBest();
+    }
+    if (best_ >= 0) {
+      std::ostringstream b;
+      b << points_[best_].objective.value << (points_[best_].feasible ? "" : " (infeasible)");
+      engine_.SetBest(b.str());
+    }
+    if (history_.is_open()) {
+      std::vector<std::string> row = {std::to_string(r.id), std::to_string(start_), kind};
+      for (double v : x) row.push_back(CsvNumber(v));
+      row.push_back(CsvNumber(p.success ? p.objective.value : kNaN));
+      row.push_back(CsvNumber(p.success ? p.objective.std_error : kNaN));
+      for (const Estimate& e : p.constraints) {
+        row.push_back(CsvNumber(e.value));
+        row.push_back(CsvNumber(e.std_error));
+      }
+      row.push_back(p.success ? (p.feasible ? "1" : "0") : "");
+      row.push_back(best_ >= 0 && points_[best_].success ? CsvNumber(points_[best_].objective.value)
+                                                         : "");
+      row.push_back(p.success ? "ok" : "failed");
+      row.push_back(r.FirstFailure(names_));
+      history_.Write(row);
+    }
+    return index;
+  }
+
+  // Feasible beats infeasible; among feasible the lower objective; among infeasible the lower
+  // violation. Failed points are never best.
+  bool IsBetter(int i) const {
+    const PointRecord& p = points_[i];
+    if (!p.success) return false;
+    if (best_ < 0) return true;
+    const PointRecord& b = points_[best_];
+    if (p.feasible != b.feasible) return p.feasible;
+    if (p.feasible) return p.objective.value < b.objective.value;
+    return p.violation < b.violation;
+  }
+
+  void WriteBest() {
+    if (options_.output_dir.empty()) return;
+    WriteTextAtomically(options_.output_dir, "best.yaml",
+                        engine_.evaluator().ProblemYaml(
+                            Engine::DesignSettings(study_.variables, points_[best_].x)));
+  }
+
+  const StudySpec& study_;
+  EngineOptions options_;
+  Engine engine_;
+  std::vector<std::vector<Setting>> members_;
+  std::vector<std::string> names_;
+  std::vector<PointRecord> points_;
+  std::map<std::vector<double>, int> memo_;
+  CsvWriter history_;
+  int best_ = -1;
+  int failed_points_ = 0;
+  int start_ = 0;
+  double worst_ = 0;
+  bool any_success_ = false;
+};
+
+void ConfigureLocal(nlopt::opt* opt, const StudySpec& study) {
+  opt->set_xtol_rel(study.xtol_rel);
+  if (study.ftol_rel > 0) opt->set_ftol_rel(study.ftol_rel);
+}
+
+}  // namespace
+
+double FailurePenalty(double worst_so_far, bool any_success) {
+  if (!any_success) return 1e30;
+  return worst_so_far + std::max(std::abs(worst_so_far), 1.0);
+}
+
+std::string OptimizeSummary::BriefReport() const {
+  std::ostringstream o;
+  o << "touchdown optimize: " << termination << " (NLopt " << nlopt_result << "), " << evaluations
+    << " design points (" << failed_evaluations << " failed), " << simulations << " simulations ("
+    << run << " run), wall " << wall_time << " s\n";
+  o << "  best objective " << objective.value << " +- " << objective.std_error
+    << (feasible ? "" : " (infeasible)") << " at";
+  for (double x : best) o << " " << x;
+  o << "\n";
+  if (validation)
+    o << "  validation (" << validation->members << " members): initial "
+      << validation->initial.value << " +- " << validation->initial.std_error << ", best "
+      << validation->best.value << " +- " << validation->best.std_error << ", best - initial "
+      << validation->paired_difference.value << " +- " << validation->paired_difference.std_error
+      << "\n";
+  return o.str();
+}
+
+OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                            const EngineOptions& options) {
+  CheckStudy(study, *evaluator);
+  TD_CHECK(study.objective.has_value(), "LoadStudy(kOptimize) requires an objective");
+  const int n = static_cast<int>(study.variables.size());
+  if (study.starts > 1 && !IsLocal(study.algorithm))
+    throw sim::InputError(sim::SourceLocation{study.file, 0, 0}, "multistart.starts",
+                          "1 for the global algorithm " + study.algorithm,
+                          std::to_string(study.starts),
+                          "multi-start is for local algorithms (LN_*, LD_*)");
+  // Does the algorithm take constraints? Ask NLopt before any simulation runs.
+  auto make_opt = [&](int maxeval) {
+    nlopt::opt opt(study.algorithm.c_str(), static_cast<unsigned>(n));
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    ConfigureLocal(&opt, study);
+    opt.set_maxeval(maxeval);
+    if (study.algorithm.rfind("AUGLAG", 0) == 0 || study.algorithm.rfind("G_MLSL", 0) == 0) {
+      nlopt::opt local(study.local_algorithm.c_str(), static_cast<unsigned>(n));
+      ConfigureLocal(&local, study);
+      opt.set_local_optimizer(local);
+    }
+    return opt;
+  };
+  {
+    nlopt::opt probe = make_opt(1);
+    try {
+      for (std::size_t c = 0; c < study.constraints.size(); ++c)
+        probe.add_inequality_constraint([](unsigned, const double*, double*, void*) { return 0.0; },
+                                        nullptr, 0.0);
+    } catch (const std::invalid_argument&) {
+      throw sim::InputError(
+          sim::SourceLocation{study.file, 0, 0}, "algorithm",
+          "an NLopt algorithm that supports inequality constraints (LN_COBYLA, GN_ISRES, "
+          "GN_AGS, AUGLAG with local_algorithm, LD_MMA, LD_SLSQP)",
+          study.algorithm + " with " + std::to_string(study.constraints.size()) + " constraint(s)");
+    }
+  }
+
+  Optimization run(study, evaluator, options);
+  OptimizeSummary summary;
+  for (const Variable& v : study.variables) summary.initial.push_back(v.Start());
+
+  // Starting points: the initial design, then uniform draws on the unit cube.
+  std::vector<std::vector<double>> starts;
+  {
+    std::vector<double> u0;
+    for (const Variable& v : study.variables) u0.push_back(v.ToUnit(v.Start()));
+    starts.push_back(u0);
+    std::mt19937_64 rng(study.start_seed);
+    for (int s = 1; s < study.starts; ++s) {
+      std::vector<double> u(n);
+      for (double& x : u) x = UnitFromBits(rng());
+      starts.push_back(u);
+    }
+  }
+  const auto clock_start = std::chrono::steady_clock::now();
+  std::string last_result = "NONE";
+  bool interrupted = false;
+  for (std::size_t s = 0; s < starts.size() && !interrupted; ++s) {
+    run.set_start(static_cast<int>(s));
+    const int budget =
+        study.max_evaluations / study.starts + (s == 0 ? study.max_evaluations % study.starts : 0);
+    if (budget < 1) continue;
+    nlopt::opt opt = make_opt(budget);
+    if (IsLocal(study.algorithm)) opt.set_initial_step(study.initial_step);
+    if (study.max_time > 0) {
+      const double used =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+      if (used >= study.max_time) {
+        last_result = "MAXTIME_REACHED";
+        break;
+      }
+      opt.set_maxtime(study.max_time - used);
+    }
+    nlopt::srand(study.start_seed + s);  // stochastic algorithms (CRS, ISRES, ...) reproducible
+    opt.set_min_objective(
+        [](const std::vector<double>& u, std::vector<double>& grad, void* data) {
+          return static_cast<Optimization*>(data)->Objective(u, grad);
+        },
+        &run);
+    struct ConstraintData {
+      Optimization* run;
+      std::size_t c;
+    };
+    std::vector<ConstraintData> cdata;
+    for (std::size_t c = 0; c < study.constraints.size(); ++c) cdata.push_back({&run, c});
+    for (ConstraintData& cd : cdata)
+      opt.add_inequality_constraint(
+          [](const std::vector<double>& u, std::vector<double>& grad, void* data) {
+            auto* d = static_cast<ConstraintData*>(data);
+            if (!grad.empty()) std::fill(grad.begin(), grad.end(), 0.0);  // no gradients
+            return d->run->ConstraintValue(u, d->c);
+          },
+          &cd, 0.0);
+    std::vector<double> u = starts[s];
+    double f = 0;
+    try {
+      last_result = ResultName(opt.optimize(u, f));
+    } catch (const nlopt::forced_stop&) {
+      last_result = "FORCED_STOP";
+      interrupted = true;
+    } catch (const nlopt::roundoff_limited&) {
+      last_result = "ROUNDOFF_LIMITED";
+    } catch (const std::invalid_argument& e) {
+      throw sim::InputError(std::string("NLopt rejected the problem: ") + e.what());
+    } catch (const std::runtime_error& e) {
+      last_result = std::string("FAILURE (") + e.what() + ")";
+    }
+    if (run.engine().interrupted()) interrupted = true;
+  }
+
+  Engine& engine = run.engine();
+  summary.nlopt_result = last_result;
+  summary.evaluations = static_cast<int>(run.points().size());
+  summary.failed_evaluations = run.failed_points();
+  if (interrupted) summary.termination = "interrupted";
+  if (run.best() >= 0) {
+    const PointRecord& b = run.points()[run.best()];
+    summary.best = b.x;
+    summary.feasible = b.feasible;
+    summary.objective = b.objective;
+    summary.constraints = b.constraints;
+    for (double t : b.u) summary.active_bounds.push_back(t < 1e-3 || t > 1 - 1e-3);
+    if (!b.feasible && !interrupted) summary.termination = "no_feasible_point";
+  } else {
+    summary.best = summary.initial;
+    summary.objective = {kNaN, kNaN};
+    if (!interrupted) summary.termination = "no_feasible_point";
+  }
+
+  // Out-of-sample validation of best against initial, on fresh members.
+  if (!interrupted && run.best() >= 0 && study.validation && study.validation->members > 0) {
+    const std::vector<std::vector<Setting>> fresh = DrawEnsemble(*study.validation);
+    const std::vector<std::vector<Setting>> designs = {
+        Engine::DesignSettings(study.variables, summary.initial),
+        Engine::DesignSettings(study.variables, summary.best)};
+    engine.Plan(2L * static_cast<long>(study.scenarios.size()) * static_cast<long>(fresh.size()));
+    const std::vector<PointResult> r = engine.Evaluate(designs, fresh);
+    if (r[0].interrupted || r[1].interrupted) {
+      summary.termination = "interrupted";
+    } else {
+      const MetricAggregate& o = *study.objective;
+      ValidationResult v;
+      v.members = static_cast<int>(fresh.size());
+      const auto a = r[0].Values(o.metric), b = r[1].Values(o.metric);
+      v.initial = AggregateEstimate(a, o.over_ensemble, o.over_scenarios);
+      v.best = AggregateEstimate(b, o.over_ensemble, o.over_scenarios);
+      v.paired_difference = PairedDifference(a, b, o.over_ensemble, o.over_scenarios);
+      summary.validation = v;
+    }
+  }
+  summary.simulations = engine.simulations_done();
+  summary.run = engine.simulations_run();
+  summary.failed_simulations = engine.simulations_failed();
+  summary.wall_time = engine.elapsed();
+
+  // result.json
+  nlohmann::json j;
+  nlohmann::json best = nlohmann::json::object(), initial = nlohmann::json::object();
+  for (int i = 0; i < n; ++i) {
+    best[study.variables[i].path] = summary.best[i];
+    initial[study.variables[i].path] = summary.initial[i];
+  }
+  j["termination"] = summary.termination;
+  j["best"] = best;
+  j["initial"] = initial;
+  j["objective"] = JsonNumber(summary.objective.value);
+  j["objective_std_error"] = JsonNumber(summary.objective.std_error);
+  j["feasible"] = summary.feasible;
+  nlohmann::json cons = nlohmann::json::object();
+  for (std::size_t c = 0; c < study.constraints.size(); ++c) {
+    const Constraint& con = study.constraints[c];
+    nlohmann::json e = {{"over_ensemble", ToString(con.value.over_ensemble)},
+                        {"over_scenarios", ToString(con.value.over_scenarios)}};
+    if (c < summary.constraints.size()) {
+      e["value"] = JsonNumber(summary.constraints[c].value);
+      e["std_error"] = JsonNumber(summary.constraints[c].std_error);
+    }
+    if (con.max) e["max"] = *con.max;
+    if (con.min) e["min"] = *con.min;
+    cons[con.value.metric] = e;
+  }
+  j["constraints"] = cons;
+  nlohmann::json active = nlohmann::json::array();
+  for (std::size_t i = 0; i < summary.active_bounds.size(); ++i)
+    if (summary.active_bounds[i]) {
+      const PointRecord& b = run.points()[run.best()];
+      active.push_back(
+          {{"path", study.variables[i].path}, {"bound", b.u[i] < 0.5 ? "lower" : "upper"}});
+    }
+  j["active_bounds"] = active;
+  j["algorithm"] = study.algorithm;
+  j["nlopt_result"] = summary.nlopt_result;
+  j["evaluations"] = summary.evaluations;
+  j["failed_evaluations"] = summary.failed_evaluations;
+  j["simulations"] = summary.simulations;
+  j["failed_simulations"] = summary.failed_simulations;
+  if (summary.validation) {
+    const ValidationResult& v = *summary.validation;
+    auto est = [](const Estimate& e) {
+      return nlohmann::json{{"mean", JsonNumber(e.value)}, {"std_error", JsonNumber(e.std_error)}};
+    };
+    j["validation"] = {{"members", v.members},
+                       {"initial", est(v.initial)},
+                       {"best", est(v.best)},
+                       {"paired_difference", est(v.paired_difference)}};
+  }
+  WriteJsonAtomically(options.output_dir, "result.json", j);
+  engine.Finish();
+  return summary;
+}
+
+}  // namespace touchdown::optimize

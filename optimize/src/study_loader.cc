@@ -1,0 +1,400 @@
+// Study files: YAML -> StudySpec, strictly (unknown keys, types, bounds, names).
+#include <nlopt.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "touchdown/optimize/study.h"
+#include "touchdown/sim/yaml_reader.h"
+
+namespace touchdown::optimize {
+namespace {
+
+using sim::Bounds;
+using sim::FormatNumber;
+using sim::InputError;
+using sim::YamlMap;
+using sim::YamlValue;
+
+const std::vector<std::string> kEnsembleAggregates = {"mean", "max", "p90", "p95"};
+const std::vector<std::string> kScenarioAggregates = {"max", "mean"};
+
+Aggregate ParseAggregate(const std::string& s) {
+  if (s == "mean") return Aggregate::kMean;
+  if (s == "max") return Aggregate::kMax;
+  if (s == "p90") return Aggregate::kP90;
+  return Aggregate::kP95;
+}
+
+MetricAggregate ReadMetricAggregate(const YamlMap& m, Aggregate default_scenarios) {
+  MetricAggregate a;
+  a.where = m.KeyWhere("metric");
+  a.metric = m.String("metric");
+  if (a.metric.empty()) m.Get("metric").Fail("a summary metric name such as vval_max");
+  a.over_ensemble = ParseAggregate(m.Choice("over_ensemble", kEnsembleAggregates, "mean"));
+  a.over_scenarios =
+      ParseAggregate(m.Choice("over_scenarios", kScenarioAggregates, ToString(default_scenarios)));
+  return a;
+}
+
+Distribution ReadDistribution(const YamlMap& m) {
+  Distribution d;
+  const std::vector<std::string> kinds = {"uniform", "normal", "lognormal", "values"};
+  std::vector<std::string> present;
+  for (const auto& k : kinds)
+    if (m.Has(k)) present.push_back(k);
+  if (present.size() != 1)
+    m.value().Fail(
+        "exactly one of uniform: [a, b], normal: {mean, std}, lognormal: "
+        "{median, sigma}, values: [..]",
+        present.empty() ? "none" : std::to_string(present.size()) + " of them");
+  const std::string& kind = present.front();
+  if (kind == "uniform") {
+    d.kind = Distribution::Kind::kUniform;
+    const YamlValue v = m.Get("uniform");
+    const std::vector<double> ab = v.AsNumbers(2);
+    if (!(ab[0] < ab[1])) v.Fail("[a, b] with a < b");
+    d.a = ab[0];
+    d.b = ab[1];
+  } else if (kind == "normal") {
+    d.kind = Distribution::Kind::kNormal;
+    const YamlMap n = m.Map("normal");
+    d.a = n.Number("mean");
+    d.b = n.Number("std", Bounds::Positive());
+    n.CheckNoUnknownKeys();
+  } else if (kind == "lognormal") {
+    d.kind = Distribution::Kind::kLognormal;
+    const YamlMap n = m.Map("lognormal");
+    d.a = n.Number("median", Bounds::Positive());
+    d.b = n.Number("sigma", Bounds::Positive());
+    n.CheckNoUnknownKeys();
+  } else {
+    d.kind = Distribution::Kind::kValues;
+    d.values = m.Get("values").AsNumbers();
+    if (d.values.empty()) m.Get("values").Fail("a non-empty list of numbers");
+  }
+  if (auto t = m.Find("truncate")) {
+    if (d.kind != Distribution::Kind::kNormal && d.kind != Distribution::Kind::kLognormal)
+      t->Fail("no truncate (only normal and lognormal draws are truncated)", "truncate");
+    const std::vector<double> lohi = t->AsNumbers(2);
+    if (!(lohi[0] < lohi[1])) t->Fail("[lower, upper] with lower < upper");
+    if (d.kind == Distribution::Kind::kLognormal && !(lohi[1] > 0))
+      t->Fail("an upper truncation > 0 for a lognormal draw");
+    d.truncate_lower = lohi[0];
+    d.truncate_upper = lohi[1];
+  }
+  m.CheckNoUnknownKeys();
+  return d;
+}
+
+EnsembleSpec ReadEnsemble(const YamlMap& m, bool with_vary, long min_members = 1) {
+  EnsembleSpec e;
+  e.members = static_cast<int>(m.Integer("members", 1, min_members, 1000000));
+  e.seed = static_cast<std::uint64_t>(m.Integer("seed", 1, 0, std::numeric_limits<long>::max()));
+  if (with_vary) {
+    if (auto vary = m.OptionalMap("vary")) {
+      for (const auto& entry : vary->Entries()) {
+        EnsembleVary v;
+        v.path = entry.key;
+        v.where = entry.key_where;
+        v.distribution = ReadDistribution(entry.value.AsMap());
+        e.vary.push_back(std::move(v));
+      }
+    }
+  }
+  m.CheckNoUnknownKeys();
+  return e;
+}
+
+std::vector<Variable> ReadVariables(const YamlMap& m) {
+  std::vector<Variable> vars;
+  for (const auto& entry : m.Entries()) {
+    const YamlMap vm = entry.value.AsMap();
+    Variable v;
+    v.path = entry.key;
+    v.where = entry.key_where;
+    v.lower = vm.Number("lower");
+    v.upper = vm.Number("upper");
+    if (!(v.lower < v.upper))
+      throw InputError(vm.KeyWhere("upper"), vm.KeyPath("upper"),
+                       "upper > lower (" + FormatNumber(v.lower) + ")", FormatNumber(v.upper),
+                       "the bounds must span a range");
+    v.log = vm.Choice("scale", {"linear", "log"}, "linear") == "log";
+    if (v.log && !(v.lower > 0))
+      throw InputError(vm.KeyWhere("lower"), vm.KeyPath("lower"), "lower > 0 for scale: log",
+                       FormatNumber(v.lower));
+    if (vm.Has("initial")) {
+      const double x0 = vm.Number("initial");
+      if (x0 < v.lower || x0 > v.upper)
+        throw InputError(vm.KeyWhere("initial"), vm.KeyPath("initial"),
+                         "a value in [" + FormatNumber(v.lower) + ", " + FormatNumber(v.upper) +
+                             "] (the bounds)",
+                         FormatNumber(x0));
+      v.initial = x0;
+    }
+    vm.CheckNoUnknownKeys();
+    vars.push_back(std::move(v));
+  }
+  return vars;
+}
+
+std::vector<SweepAxis> ReadSweep(const YamlMap& m) {
+  std::vector<SweepAxis> axes;
+  for (const auto& entry : m.Entries()) {
+    const YamlMap am = entry.value.AsMap();
+    SweepAxis a;
+    a.path = entry.key;
+    a.where = entry.key_where;
+    if (am.Has("values")) {
+      am.Allow({"from", "to", "steps", "scale"});
+      for (const char* k : {"from", "to", "steps", "scale"})
+        if (am.Has(k))
+          am.Get(k).Fail("no '" + std::string(k) +
+                             "' next to values: (give either values or "
+                             "from/to/steps)",
+                         k);
+      a.values = am.Get("values").AsNumbers();
+      if (a.values.empty()) am.Get("values").Fail("a non-empty list of numbers");
+    } else {
+      const double from = am.Number("from");
+      const double to = am.Number("to");
+      const long steps = am.Integer("steps", 1, 100000);
+      const bool log = am.Choice("scale", {"linear", "log"}, "linear") == "log";
+      if (log && !(from > 0 && to > 0)) am.Get("from").Fail("from > 0 and to > 0 for scale: log");
+      if (steps == 1 && from != to)
+        am.Get("steps").Fail(
+            "at least 2 points (steps counts the grid points, both ends "
+            "included)");
+      for (long i = 0; i < steps; ++i) {
+        const double t = steps == 1 ? 0.0 : static_cast<double>(i) / (steps - 1);
+        double x = log ? from * std::pow(to / from, t) : from + t * (to - from);
+        if (i == steps - 1) x = to;  // exact end point
+        a.values.push_back(x);
+      }
+    }
+    am.CheckNoUnknownKeys();
+    axes.push_back(std::move(a));
+  }
+  if (axes.empty() || axes.size() > 2)
+    m.value().Fail("one or two axes (key paths)", std::to_string(axes.size()) + " axes");
+  return axes;
+}
+
+SensitivitySpec ReadSensitivity(const YamlMap& m) {
+  SensitivitySpec s;
+  const std::string method = m.Choice("method", {"oat", "morris"}, "oat");
+  s.method = method == "oat" ? SensitivitySpec::Method::kOat : SensitivitySpec::Method::kMorris;
+  if (s.method == SensitivitySpec::Method::kOat) {
+    if (auto st = m.Find("step")) {
+      if (st->IsScalar() && st->AsString() == "auto") {
+        s.auto_step = true;
+      } else {
+        s.step = st->AsNumber(Bounds{0.0, 0.5, true, false});
+      }
+    }
+    m.Allow({"trajectories", "levels", "seed"});
+    for (const char* k : {"trajectories", "levels", "seed"})
+      if (m.Has(k)) m.Get(k).Fail("no '" + std::string(k) + "' for method: oat (Morris only)", k);
+  } else {
+    s.trajectories = static_cast<int>(m.Integer("trajectories", 10, 2, 100000));
+    s.levels = static_cast<int>(m.Integer("levels", 4, 2, 1000));
+    if (s.levels % 2 != 0)
+      m.Get("levels").Fail("an even number of levels (Morris' jump p/(2(p-1)))");
+    s.seed = static_cast<std::uint64_t>(m.Integer("seed", 1, 0, std::numeric_limits<long>::max()));
+    m.Allow({"step"});
+    if (m.Has("step")) m.Get("step").Fail("no 'step' for method: morris (OAT only)", "step");
+  }
+  if (m.Has("metrics")) s.metrics = m.Get("metrics").AsStrings();
+  m.CheckNoUnknownKeys();
+  return s;
+}
+
+void CheckAlgorithm(const YamlMap& root, const std::string& key, const std::string& name) {
+  if (nlopt_algorithm_from_string(name.c_str()) >= 0) return;
+  const std::optional<YamlValue> v = root.Find(key);
+  throw InputError(v ? v->where() : root.where(), key,
+                   "an NLopt algorithm name (LN_BOBYQA, LN_COBYLA, LN_NELDERMEAD, GN_DIRECT_L, "
+                   "GN_ISRES, ...)",
+                   "'" + name + "'", sim::DidYouMeanHint(name, NloptAlgorithmNames()));
+}
+
+StudySpec Read(const sim::YamlDocument& doc, StudyKind kind, const std::string& base_dir) {
+  StudySpec s;
+  s.file = doc.file();
+  const YamlMap root(doc.Root());
+  root.Allow({"name", "description"});
+  if (root.Has("name")) root.String("name");
+  if (root.Has("description")) root.String("description");
+
+  // problem, relative to the study file's directory.
+  const YamlValue pv = root.Get("problem", "the problem file the study runs");
+  s.problem_where = pv.where();
+  std::filesystem::path p(pv.AsString());
+  if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+  s.problem = p.lexically_normal().string();
+  if (!std::filesystem::exists(s.problem))
+    pv.Fail("an existing problem file (relative to the study file)",
+            "'" + pv.AsString() + "' (" + s.problem + " does not exist)");
+
+  if (auto sc = root.OptionalMap("scenarios")) {
+    for (const auto& entry : sc->Entries()) {
+      Scenario scen;
+      scen.name = entry.key;
+      scen.where = entry.key_where;
+      const YamlMap sm = entry.value.AsMap();
+      for (const auto& set : sm.Entries()) {
+        if (!set.value.IsScalar())
+          set.value.Fail("a scalar value for the problem path (as --set PATH=VALUE)");
+        scen.settings.push_back({set.key, set.value.AsString()});
+      }
+      s.scenarios.push_back(std::move(scen));
+    }
+    if (s.scenarios.empty()) sc->value().Fail("at least one scenario (or no scenarios: key)");
+  }
+  if (s.scenarios.empty()) s.scenarios.push_back({"default", {}, {}});
+
+  if (auto e = root.OptionalMap("ensemble")) s.ensemble = ReadEnsemble(*e, true);
+
+  if (auto v = root.OptionalMap("variables")) {
+    s.variables = ReadVariables(*v);
+    if (s.variables.empty())
+      v->value().Fail("at least one variable (path: {lower, upper, initial, scale})",
+                      "an empty map");
+  }
+  if (auto o = root.OptionalMap("objective")) {
+    s.objective = ReadMetricAggregate(*o, Aggregate::kMax);
+    o->CheckNoUnknownKeys();
+  }
+  if (root.Has("constraints")) {
+    for (const YamlValue& cv : root.Sequence("constraints")) {
+      const YamlMap cm = cv.AsMap();
+      Constraint c;
+      c.value = ReadMetricAggregate(cm, Aggregate::kMax);
+      if (cm.Has("max")) c.max = cm.Number("max");
+      if (cm.Has("min")) c.min = cm.Number("min");
+      if (!c.max && !c.min) cv.Fail("a constraint with max: and/or min:", "neither");
+      if (c.max && c.min && !(*c.min < *c.max))
+        cm.Get("max").Fail("max > min (" + FormatNumber(*c.min) + ")");
+      cm.CheckNoUnknownKeys();
+      s.constraints.push_back(std::move(c));
+    }
+  }
+  if (root.Has("metrics")) s.metrics = root.Get("metrics").AsStrings();
+
+  s.algorithm = root.String("algorithm", s.algorithm);
+  CheckAlgorithm(root, "algorithm", s.algorithm);
+  s.local_algorithm = root.String("local_algorithm", s.local_algorithm);
+  CheckAlgorithm(root, "local_algorithm", s.local_algorithm);
+  s.max_evaluations = static_cast<int>(root.Integer("max_evaluations", 100, 1, 100000000));
+  s.max_time = root.Number("max_time", 0.0, Bounds::NonNegative());
+  if (auto ms = root.OptionalMap("multistart")) {
+    s.starts = static_cast<int>(ms->Integer("starts", 1, 1, 100000));
+    s.start_seed =
+        static_cast<std::uint64_t>(ms->Integer("seed", 1, 0, std::numeric_limits<long>::max()));
+    ms->CheckNoUnknownKeys();
+  }
+  s.xtol_rel = root.Number("xtol_rel", s.xtol_rel, Bounds::NonNegative());
+  s.ftol_rel = root.Number("ftol_rel", s.ftol_rel, Bounds::NonNegative());
+  s.initial_step = root.Number("initial_step", s.initial_step, Bounds{0.0, 1.0, true, false});
+  s.gradient_step = root.Number("gradient_step", s.gradient_step, Bounds{0.0, 0.5, true, false});
+  if (auto val = root.OptionalMap("validation")) {
+    EnsembleSpec v = ReadEnsemble(*val, false, 0);  // members: 0 = no validation
+    v.vary = s.ensemble.vary;
+    s.validation = v;
+  }
+  if (auto sw = root.OptionalMap("sweep")) s.sweep = ReadSweep(*sw);
+  if (auto se = root.OptionalMap("sensitivity")) s.sensitivity = ReadSensitivity(*se);
+  root.CheckNoUnknownKeys();
+
+  // What each command needs.
+  switch (kind) {
+    case StudyKind::kSweep:
+      if (s.sweep.empty())
+        throw InputError(root.where(), "sweep",
+                         "a sweep: map of one or two key paths ({from, to, steps} or values)",
+                         "no sweep key");
+      break;
+    case StudyKind::kSensitivity:
+      if (s.variables.empty())
+        throw InputError(root.where(), "variables", "the variables whose sensitivity is wanted",
+                         "no variables key");
+      if (!s.sensitivity) s.sensitivity = SensitivitySpec{};
+      if (s.sensitivity->metrics.empty()) {
+        if (!s.objective)
+          throw InputError(root.where(), "sensitivity.metrics",
+                           "the metrics to differentiate (or an objective:)", "neither");
+        s.sensitivity->metrics = {s.objective->metric};
+      }
+      break;
+    case StudyKind::kOptimize:
+      if (s.variables.empty())
+        throw InputError(root.where(), "variables", "the design variables to optimize",
+                         "no variables key");
+      if (!s.objective)
+        throw InputError(root.where(), "objective",
+                         "an objective: {metric, over_ensemble, over_scenarios}", "no objective");
+      if (!s.validation) {
+        // Default out-of-sample check: 3x the members (at least 8), a seed the study did not use.
+        EnsembleSpec v = s.ensemble;
+        v.members = std::max(8, 3 * s.ensemble.members);
+        v.seed = s.ensemble.seed + 1000003;
+        s.validation = v;
+      }
+      break;
+  }
+  // A name used twice would make the columns ambiguous.
+  std::set<std::string> seen;
+  for (const Variable& v : s.variables)
+    if (!seen.insert(v.path).second)
+      throw InputError(v.where, "variables." + v.path, "each variable once", "a repeat");
+  return s;
+}
+
+}  // namespace
+
+const char* ToString(Aggregate a) {
+  switch (a) {
+    case Aggregate::kMean:
+      return "mean";
+    case Aggregate::kMax:
+      return "max";
+    case Aggregate::kP90:
+      return "p90";
+    case Aggregate::kP95:
+      return "p95";
+  }
+  return "?";
+}
+
+double Variable::ToUnit(double x) const {
+  return log ? std::log(x / lower) / std::log(upper / lower) : (x - lower) / (upper - lower);
+}
+
+double Variable::FromUnit(double t) const {
+  if (t <= 0) return lower;
+  if (t >= 1) return upper;
+  return log ? lower * std::pow(upper / lower, t) : lower + t * (upper - lower);
+}
+
+double Variable::Start() const { return initial ? *initial : FromUnit(0.5); }
+
+std::vector<std::string> NloptAlgorithmNames() {
+  std::vector<std::string> names;
+  for (int a = 0; a < NLOPT_NUM_ALGORITHMS; ++a)
+    names.push_back(nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(a)));
+  return names;
+}
+
+StudySpec LoadStudy(const std::string& path, StudyKind kind) {
+  const sim::YamlDocument doc = sim::YamlDocument::FromFile(path);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return Read(doc, kind, dir.empty() ? "." : dir);
+}
+
+StudySpec LoadStudyFromString(const std::string& yaml, const std::string& file_label,
+                              StudyKind kind, const std::string& base_dir) {
+  return Read(sim::YamlDocument::FromString(yaml, file_label), kind, base_dir);
+}
+
+}  // namespace touchdown::optimize

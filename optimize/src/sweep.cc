@@ -1,0 +1,141 @@
+// `touchdown sweep` (sweep.h): the whole grid as one batch of simulations.
+#include "touchdown/optimize/sweep.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "csv.h"
+#include "study_output.h"
+#include "touchdown/optimize/ensemble.h"
+#include "touchdown/optimize/statistics.h"
+#include "touchdown/sim/yaml_reader.h"
+
+namespace touchdown::optimize {
+
+std::string SweepSummary::BriefReport() const {
+  std::ostringstream o;
+  o << "touchdown sweep: " << termination << ", " << rows.size() << " grid points, " << simulations
+    << " simulations (" << run << " run, " << simulations - run << " from the cache, " << failed
+    << " failed), wall " << wall_time << " s\n";
+  return o.str();
+}
+
+SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                      const EngineOptions& options) {
+  CheckStudy(study, *evaluator);
+  Engine engine(study, evaluator, options);
+  const std::vector<std::vector<Setting>> members = DrawEnsemble(study.ensemble);
+  const int S = static_cast<int>(study.scenarios.size());
+
+  // The grid, first axis slowest.
+  std::vector<std::vector<double>> grid;
+  if (study.sweep.size() == 1) {
+    for (double x : study.sweep[0].values) grid.push_back({x});
+  } else {
+    for (double x : study.sweep[0].values)
+      for (double y : study.sweep[1].values) grid.push_back({x, y});
+  }
+  std::vector<std::vector<Setting>> designs;
+  for (const auto& x : grid) {
+    std::vector<Setting> d;
+    for (std::size_t a = 0; a < x.size(); ++a)
+      d.push_back({study.sweep[a].path, sim::FormatNumber(x[a])});
+    designs.push_back(std::move(d));
+  }
+  engine.Plan(static_cast<long>(designs.size()) * S * static_cast<long>(members.size()));
+  const std::vector<PointResult> points = engine.Evaluate(designs, members);
+
+  SweepSummary summary;
+  const std::vector<std::string> metrics =
+      study.metrics.empty() ? engine.metric_names() : study.metrics;
+  for (const std::string& m : metrics) {
+    if (S == 1) {
+      summary.columns.push_back(m);
+    } else {
+      for (const Scenario& sc : study.scenarios) summary.columns.push_back(m + "[" + sc.name + "]");
+    }
+  }
+  std::vector<std::string> header;
+  for (const SweepAxis& a : study.sweep) header.push_back(a.path);
+  if (study.objective) {
+    header.push_back("objective");
+    header.push_back("objective.std_error");
+  }
+  for (const std::string& c : summary.columns) {
+    header.push_back(c + ".mean");
+    header.push_back(c + ".std_error");
+  }
+  header.push_back("failed");
+  CsvWriter sweep_csv;
+  if (!options.output_dir.empty())
+    sweep_csv.Open((std::filesystem::path(options.output_dir) / "sweep.csv").string(), header);
+
+  std::vector<std::string> hist_header = {"point"};
+  for (const SweepAxis& a : study.sweep) hist_header.push_back(a.path);
+  if (study.objective) {
+    hist_header.push_back("objective");
+    hist_header.push_back("objective.std_error");
+  }
+  hist_header.insert(hist_header.end(), {"failed", "status", "reason"});
+  CsvWriter history;
+  if (!options.output_dir.empty())
+    history.Open((std::filesystem::path(options.output_dir) / "history.csv").string(), hist_header);
+
+  const std::vector<std::string> names = ScenarioNames(study);
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const PointResult& pr = points[p];
+    if (pr.interrupted) {
+      summary.termination = "interrupted";
+      continue;
+    }
+    SweepRow row;
+    row.x = grid[p];
+    row.failed = pr.failed;
+    for (const std::string& m : metrics) {
+      const auto values = pr.Values(m);
+      for (int s = 0; s < S; ++s) {
+        // A failed member leaves a NaN: the statistics use the members that succeeded.
+        std::vector<double> ok;
+        for (double v : values[s])
+          if (!std::isnan(v)) ok.push_back(v);
+        row.mean.push_back(ok.empty() ? std::nan("") : Mean(ok));
+        row.std_error.push_back(StdError(ok));
+      }
+    }
+    std::vector<std::string> cells;
+    for (double x : row.x) cells.push_back(CsvNumber(x));
+    row.objective = row.objective_std_error = std::nan("");
+    if (study.objective) {
+      const Estimate e =
+          AggregateEstimate(pr.Values(study.objective->metric), study.objective->over_ensemble,
+                            study.objective->over_scenarios);
+      row.objective = e.value;
+      row.objective_std_error = e.std_error;
+      cells.push_back(CsvNumber(e.value));
+      cells.push_back(CsvNumber(e.std_error));
+    }
+    std::vector<std::string> hist = {std::to_string(pr.id)};
+    hist.insert(hist.end(), cells.begin(), cells.end());
+    for (std::size_t c = 0; c < row.mean.size(); ++c) {
+      cells.push_back(CsvNumber(row.mean[c]));
+      cells.push_back(CsvNumber(row.std_error[c]));
+    }
+    cells.push_back(std::to_string(row.failed));
+    if (sweep_csv.is_open()) sweep_csv.Write(cells);
+    hist.push_back(std::to_string(row.failed));
+    hist.push_back(row.failed ? "failed" : "ok");
+    hist.push_back(pr.FirstFailure(names));
+    if (history.is_open()) history.Write(hist);
+    summary.rows.push_back(std::move(row));
+  }
+  if (engine.interrupted()) summary.termination = "interrupted";
+  summary.simulations = engine.simulations_done();
+  summary.run = engine.simulations_run();
+  summary.failed = engine.simulations_failed();
+  summary.wall_time = engine.elapsed();
+  engine.Finish();
+  return summary;
+}
+
+}  // namespace touchdown::optimize

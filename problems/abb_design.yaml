@@ -1,0 +1,42 @@
+# ABB design study of the turbo rotor (problems/turbo_2400kg.yaml): the contact radius, stiffness,
+# damping and pad friction of the axial backup bearing that minimise the drop severity vval_max
+# in the worst of three process thrusts, with the distributed ring law. Run with
+#     touchdown optimize problems/abb_design.yaml -o out/abb_design --threads 2
+# Outcome, cost and how it was sized: docs/optimize-abb.md.
+problem: turbo_2400kg.yaml
+scenarios:
+  # The thrust that pushes the rotor onto the +z ring when the AMBs fail; every scenario uses
+  # the distributed ring (docs/physics.md section 8.3) and a shorter record than the file's 1 s:
+  # 0.6 s holds the drop at 0.05 s and the first 0.55 s of contact, where vval_max peaks (0.1 s
+  # windows), at about 60 % of the cost of the full record.
+  thrust_0kN:
+    {loads.axial_force: 0, axial_backup_bearings.ABB.ring_model: distributed,
+     simulation.duration: 0.6}
+  thrust_10kN:
+    {loads.axial_force: 10000, axial_backup_bearings.ABB.ring_model: distributed,
+     simulation.duration: 0.6}
+  thrust_20kN:
+    {loads.axial_force: 20000, axial_backup_bearings.ABB.ring_model: distributed,
+     simulation.duration: 0.6}
+ensemble:
+  # The unbalance phase is the nuisance that makes one run's vval_max scatter by about 10 %;
+  # every design point sees the same six phases (common random numbers).
+  members: 6
+  seed: 1
+  vary:
+    loads.unbalance.U1.phase_deg: {uniform: [0, 360]}
+variables:
+  # R_ABB up to the 0.14 m rim of the 0.28 m runner disk.
+  axial_backup_bearings.ABB.radius:    {lower: 0.08, upper: 0.14, initial: 0.12}
+  axial_backup_bearings.ABB.stiffness: {lower: 1e8, upper: 2e9, initial: 5e8, scale: log}
+  axial_backup_bearings.ABB.damping:   {lower: 2e3, upper: 5e4, initial: 1e4, scale: log}
+  axial_backup_bearings.ABB.friction:  {lower: 0.05, upper: 0.3, initial: 0.1}
+objective: {metric: vval_max, over_ensemble: mean, over_scenarios: max}
+# The ABB must not be loaded harder than the initial design loads it in the worst case
+# (about 6e4 N at 10 kN thrust): a softer, better-damped ring may lower vval_max, but not by
+# slamming the runner harder.
+constraints: [{metric: peak_force.ABB, over_ensemble: mean, over_scenarios: max, max: 8e4}]
+algorithm: LN_COBYLA
+initial_step: 0.25
+max_evaluations: 30
+validation: {members: 16, seed: 2}

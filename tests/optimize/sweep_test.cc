@@ -1,0 +1,70 @@
+// Sweeps: grid order and statistics (analytic), and a sweep point equal to the same simulation
+// run directly.
+#include "touchdown/optimize/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "optimize/fixtures.h"
+#include "touchdown/optimize/ensemble.h"
+#include "touchdown/optimize/statistics.h"
+#include "touchdown/sim/model.h"
+#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/simulator.h"
+#include "util/test_util.h"
+
+namespace touchdown::optimize {
+namespace {
+
+TEST(SweepTest, TwoAxisGridWithEnsembleStatistics) {
+  const auto ev = MakeFunctionEvaluator({{"a", 0}, {"b", 0}, {"n", 0}}, {"f"}, [](const auto& v) {
+    return std::map<std::string, double>{{"f", 10 * v.at("a") + v.at("b") + v.at("n")}};
+  });
+  StudySpec s;
+  s.scenarios = {{"default", {}, {}}};
+  s.ensemble.members = 4;
+  const Distribution d = Distribution::Values({-1, 1, -2, 2});
+  s.ensemble.vary.push_back({"n", d, {}});
+  s.sweep = {{"a", {1, 2}, {}}, {"b", {0, 5, 7}, {}}};
+  s.objective = MetricAggregate{"f", Aggregate::kMax, Aggregate::kMax, {}};
+  const std::string dir = testing::FreshTempDir("sweep_grid");
+  EngineOptions o;
+  o.output_dir = dir;
+  const SweepSummary r = RunSweep(s, ev, o);
+  ASSERT_EQ(r.rows.size(), 6u);
+  EXPECT_EQ(r.rows[4].x, (std::vector<double>{2, 5}));  // first axis slowest
+  EXPECT_DOUBLE_EQ(r.rows[4].mean[0], 25);              // the draws average to zero
+  EXPECT_DOUBLE_EQ(r.rows[4].std_error[0], StdError({-1, 1, -2, 2}));
+  EXPECT_DOUBLE_EQ(r.rows[4].objective, 27);  // max over members
+  EXPECT_EQ(r.simulations, 24);
+  const std::string csv = testing::ReadTextFile(dir + "/sweep.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "a,b,objective,objective.std_error,f.mean,f.std_error,failed");
+  EXPECT_NE(csv.find("\n2,5,27,"), std::string::npos);
+}
+
+TEST(SweepTest, PointEqualsTheSameSimulateRun) {
+  const std::string dir = testing::FreshTempDir("sweep_simulate");
+  const std::string problem =
+      testing::WriteTextFile(dir, "rotor.yaml", testing::SpinDownProblemYaml());
+  const StudySpec s = LoadStudyFromString(
+      "problem: rotor.yaml\n"
+      "sweep: {axial_backup_bearings.ABB.friction: {values: [0.25, 0.3]}}\n"
+      "metrics: [stop_time, peak_force.ABB, steps]\n",
+      "study.yaml", StudyKind::kSweep, dir);
+  const SweepSummary r = RunSweep(s, MakeSimulatorEvaluator(s.problem), EngineOptions{});
+  ASSERT_EQ(r.rows.size(), 2u);
+  ASSERT_EQ(r.failed, 0);
+  const auto model = sim::AssembleModel(
+      sim::LoadProblem(problem, {{"axial_backup_bearings.ABB.friction", "0.3"}}));
+  const sim::SimulationSummary direct = sim::Simulate(*model, {});
+  ASSERT_TRUE(direct.stop_time);
+  EXPECT_EQ(r.rows[1].mean[0], *direct.stop_time);  // exactly: same problem, same code path
+  EXPECT_EQ(r.rows[1].mean[1], direct.peak_force.at("ABB"));
+  EXPECT_EQ(r.rows[1].mean[2], static_cast<double>(direct.steps));
+  EXPECT_LT(r.rows[1].mean[0], r.rows[0].mean[0]);  // more friction stops sooner
+}
+
+}  // namespace
+}  // namespace touchdown::optimize
