@@ -16,8 +16,6 @@ ensemble:
   vary:
     loads.unbalance.U1.phase_deg: {values: [0, 120, 240]}
 objective: {metric: vval_max, over_ensemble: mean}
-metrics: [vval_max, vval.BB1, vval.BB2, peak_force.BB1, peak_force.BB2, peak_force.ABB,
-          first_contact_time.ABB, speed_final, whirl.BB1.frequency_hz, whirl.BB2.frequency_hz,
-          whirl.BB1.contact_fraction, whirl.BB2.contact_fraction, steps]
+metrics: [vval_max, vval.BB1, vval.BB2, peak_force.BB1, peak_force.BB2, peak_force.ABB, first_contact_time.ABB, speed_final, whirl.BB1.frequency_hz, whirl.BB2.frequency_hz, whirl.BB1.contact_fraction, whirl.BB2.contact_fraction, steps]
 # steps = number of grid points, both ends included: 0.02, 0.03, ..., 0.20 m (19 points).
 sweep: {axial_backup_bearings.ABB.radius: {from: 0.02, to: 0.20, steps: 19}}

@@ -13,8 +13,6 @@ ensemble:
   vary:
     loads.unbalance.U1.phase_deg: {values: [0, 120, 240]}
 objective: {metric: vval_max, over_ensemble: mean}
-metrics: [vval_max, vval.BB1, vval.BB2, peak_force.BB1, peak_force.BB2, peak_force.ABB,
-          first_contact_time.ABB, speed_final, whirl.BB1.frequency_hz, whirl.BB2.frequency_hz,
-          whirl.BB1.contact_fraction, whirl.BB2.contact_fraction, steps]
+metrics: [vval_max, vval.BB1, vval.BB2, peak_force.BB1, peak_force.BB2, peak_force.ABB, first_contact_time.ABB, speed_final, whirl.BB1.frequency_hz, whirl.BB2.frequency_hz, whirl.BB1.contact_fraction, whirl.BB2.contact_fraction, steps]
 # steps = number of grid points, both ends included: 0, 1000, ..., 25000 N (26 points).
 sweep: {loads.axial_force: {from: 0, to: 25000, steps: 26}}

@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
-"""Run a one-variable sweep study (SPEC section 7: `problem:`, `scenarios:`, `sweep:`) through
-`touchdown simulate --set`, until the `sweep` command exists. Python 3 standard library only.
+"""Run a one-variable sweep study (`problem:`, `scenarios:` or a listed `ensemble:`, `sweep:`)
+through `touchdown simulate --set`, keeping each run's timeseries long enough to compute the ABB
+channels' contact fraction, mean force and largest tilt, and the per-window histories that
+summary.json does not give. `touchdown sweep` runs the same files and writes sweep.csv and
+evaluations.csv (docs/optimize.md); this script remains for those extra columns.
+Python 3 standard library only.
 
-    python3 scripts/seed_study.py problems/seed_study_radius.yaml
-    python3 scripts/seed_study.py problems/seed_study_axial_force.yaml --jobs 2
+    python3 scripts/seed_study.py problems/seed_fig8_radius.yaml
+    python3 scripts/seed_study.py problems/seed_fig9_axial_force.yaml --jobs 2
     # the same grid with 40 modes, written next to the baseline as radius-modes40:
-    python3 scripts/seed_study.py problems/seed_study_radius.yaml \
+    python3 scripts/seed_study.py problems/seed_fig8_radius.yaml \
         --variant modes40 --set 'rotor.reduction={modes: 40}'
     # a noise check at a few points and one scenario:
-    python3 scripts/seed_study.py problems/seed_study_radius.yaml --variant rtol1e-7 \
+    python3 scripts/seed_study.py problems/seed_fig8_radius.yaml --variant rtol1e-7 \
         --set simulation.rtol=1e-7 --set simulation.atol=1e-10 --values 0.02,0.12,0.2 \
         --scenarios phase0
 
@@ -243,8 +247,8 @@ class Study:
         self.path = path
         doc = load_study(path)
         for key in doc:
-            if key not in ("problem", "scenarios", "sweep", "objective", "variables",
-                           "constraints", "algorithm", "max_evaluations"):
+            if key not in ("problem", "scenarios", "ensemble", "sweep", "objective", "variables",
+                           "constraints", "algorithm", "max_evaluations", "metrics"):
                 raise StudyError(f"{path}: unknown key '{key}'")
         if "problem" not in doc or "sweep" not in doc:
             raise StudyError(f"{path}: a sweep study needs 'problem:' and 'sweep:'")
@@ -256,11 +260,23 @@ class Study:
         self.values = grid(spec, f"{path}: sweep.{self.variable}")
         scen = doc.get("scenarios") or {"default": {}}
         self.scenarios = {str(k): dict(v or {}) for k, v in scen.items()}
+        # An ensemble of listed values (`vary: {PATH: {values: [..]}}`, as in the seed_fig*
+        # sweep files) becomes one run per value, named like the scenarios of the CSVs
+        # (loads.unbalance.U1.phase_deg 120 -> phase120).
+        vary = (doc.get("ensemble") or {}).get("vary") or {}
+        if vary:
+            if len(vary) != 1 or len(self.scenarios) != 1:
+                raise StudyError(f"{path}: this script runs one listed ensemble draw or scenarios")
+            (vpath, dist), = vary.items()
+            if not isinstance(dist, dict) or "values" not in dist:
+                raise StudyError(f"{path}: ensemble.vary.{vpath}: this script needs values: [..]")
+            stem = vpath.split(".")[-1].replace("_deg", "")
+            self.scenarios = {f"{stem}{fmt_value(v)}": {vpath: v} for v in dist["values"]}
         obj = doc.get("objective") or {}
         self.objective = obj.get("metric", "vval_max")
         self.over = obj.get("over_scenarios", "mean")
         stem = os.path.splitext(os.path.basename(path))[0]
-        self.name = stem[len("seed_study_"):] if stem.startswith("seed_study_") else stem
+        self.name = re.sub(r"^seed_(study|fig\d+)_", "", stem)
         self.short = self.variable.split(".")[-1]
 
 
