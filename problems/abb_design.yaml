@@ -20,8 +20,8 @@ scenarios:
      simulation.duration: 0.6}
 ensemble:
   # The unbalance phase is the nuisance that makes one run's vval_max scatter by about 10 %;
-  # every design point sees the same six phases (common random numbers).
-  members: 6
+  # every design point sees the same three phases (common random numbers).
+  members: 3
   seed: 1
   vary:
     loads.unbalance.U1.phase_deg: {uniform: [0, 360]}
@@ -32,11 +32,11 @@ variables:
   axial_backup_bearings.ABB.damping:   {lower: 2e3, upper: 5e4, initial: 1e4, scale: log}
   axial_backup_bearings.ABB.friction:  {lower: 0.05, upper: 0.3, initial: 0.1}
 objective: {metric: vval_max, over_ensemble: mean, over_scenarios: max}
-# The ABB must not be loaded harder than the initial design loads it in the worst case
-# (about 6e4 N at 10 kN thrust): a softer, better-damped ring may lower vval_max, but not by
-# slamming the runner harder.
-constraints: [{metric: peak_force.ABB, over_ensemble: mean, over_scenarios: max, max: 8e4}]
+# The ABB may not be loaded much harder than the initial design loads it: its worst-case mean
+# peak force (9.6e4 N, at 20 kN thrust) plus 25 %. A softer or better-damped ring that lowers
+# vval_max is welcome, one that slams the runner harder is not.
+constraints: [{metric: peak_force.ABB, over_ensemble: mean, over_scenarios: max, max: 1.2e5}]
 algorithm: LN_COBYLA
 initial_step: 0.25
-max_evaluations: 30
-validation: {members: 16, seed: 2}
+max_evaluations: 16
+validation: {members: 8, seed: 2}

@@ -141,7 +141,6 @@ class SimulatorEvaluator final : public Evaluator {
           sim::LoadProblemFromString(text_, path_, ToOverrides(base_, settings));
       const auto model = sim::AssembleModel(spec);
       sim::SimulateOptions options;
-      options.output_dir = "";
       options.interrupt = interrupt;
       const sim::SimulationSummary s = sim::Simulate(*model, options);
       r.status = sim::ToString(s.status);

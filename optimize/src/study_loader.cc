@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "touchdown/optimize/study.h"
@@ -374,7 +375,13 @@ double Variable::ToUnit(double x) const {
 double Variable::FromUnit(double t) const {
   if (t <= 0) return lower;
   if (t >= 1) return upper;
-  return log ? lower * std::pow(upper / lower, t) : lower + t * (upper - lower);
+  const double x = log ? lower * std::pow(upper / lower, t) : lower + t * (upper - lower);
+  // The round trip ToUnit -> FromUnit of the initial value may miss it by an ulp or two (log,
+  // pow); snap back so that the start point is the initial design exactly.
+  if (initial &&
+      std::abs(x - *initial) <= 8 * std::numeric_limits<double>::epsilon() * std::abs(*initial))
+    return *initial;
+  return x;
 }
 
 double Variable::Start() const { return initial ? *initial : FromUnit(0.5); }

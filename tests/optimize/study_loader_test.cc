@@ -64,6 +64,8 @@ TEST_F(StudyLoaderTest, ReadsEveryKey) {
   EXPECT_EQ(*s.variables[0].initial, 0.2);
   EXPECT_TRUE(s.variables[1].log);
   EXPECT_DOUBLE_EQ(s.variables[1].Start(), 1e6);  // log middle of [1e5, 1e7]
+  const Variable& f = s.variables[0];
+  EXPECT_EQ(f.FromUnit(f.ToUnit(0.2)), 0.2);  // the initial design exactly
   EXPECT_EQ(s.objective->over_ensemble, Aggregate::kP90);
   EXPECT_EQ(s.objective->over_scenarios, Aggregate::kMean);
   ASSERT_EQ(s.constraints.size(), 1u);
