@@ -104,6 +104,13 @@ class SimulatorEvaluator final : public Evaluator {
       : path_(std::move(path)), base_(std::move(base)), text_(ReadFile(path_)) {
     spec_ = sim::LoadProblemFromString(text_, path_, ToOverrides(base_, {}));
     doc_tree_ = sim::ParseYaml(text_, path_);
+    // One rotor (FE matrices, modes, reduction) for the whole study; AssembleModel reuses it for
+    // every simulation whose overrides leave the rotor structure alone and rebuilds otherwise.
+    try {
+      rotor_ = sim::AssembleRotor(spec_);
+    } catch (const InputError&) {
+      rotor_ = nullptr;  // the base problem does not assemble: every Run reports why
+    }
   }
 
   std::vector<std::string> MetricNames() const override {
@@ -139,7 +146,7 @@ class SimulatorEvaluator final : public Evaluator {
     try {
       const sim::ProblemSpec spec =
           sim::LoadProblemFromString(text_, path_, ToOverrides(base_, settings));
-      const auto model = sim::AssembleModel(spec);
+      const auto model = rotor_ ? sim::AssembleModel(spec, rotor_) : sim::AssembleModel(spec);
       sim::SimulateOptions options;
       options.interrupt = interrupt;
       const sim::SimulationSummary s = sim::Simulate(*model, options);
@@ -220,6 +227,7 @@ class SimulatorEvaluator final : public Evaluator {
   std::string text_;
   sim::ProblemSpec spec_;
   YAML::Node doc_tree_;
+  std::shared_ptr<const sim::Rotor> rotor_;  ///< shared by every simulation that fits it
 };
 
 class FunctionEvaluator final : public Evaluator {

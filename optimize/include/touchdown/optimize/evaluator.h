@@ -42,8 +42,9 @@ class Evaluator {
 };
 
 /// The rotor-drop simulator on the study's problem file, `base` settings (e.g. `--set`) applied
-/// before every simulation's own. Loads the problem once; per simulation it applies the
-/// settings, assembles and simulates without file output.
+/// before every simulation's own. Loads the problem and assembles its rotor (FE matrices, modes,
+/// reduction) once; per simulation it applies the settings, builds the model on the shared rotor
+/// (rebuilding the rotor only when the settings change its structure) and simulates.
 std::shared_ptr<const Evaluator> MakeSimulatorEvaluator(const std::string& problem_path,
                                                         const std::vector<Setting>& base = {});
 
