@@ -9,8 +9,12 @@ first-contact times, peak forces, the BB orbit up to a time), and (2) the ensemb
 standard error of the whole-record metrics.
 
   bench/tolerance_ensemble.py BUILD/bin/touchdown problems/turbo_2400kg.yaml OUTDIR [--members 8]
+      [--duration 0.3] [--schemes modal_1e-7,modal_1e-8]
 
-Each run goes to OUTDIR/<scheme>/m<k>/; finished runs are reused, so the study resumes.
+Each run goes to OUTDIR/<scheme>/m<k>/; finished runs are reused, so the study resumes. Every
+scheme is (rate_tolerance, rtol, integrator); an integrator other than dopri5 ("imex", "imex3",
+"imex5") sets simulation.integrator = imex and its order, for a build that has that key. The CPU
+s per run (user + system of the child) is kept in OUTDIR/<scheme>/m<k>/cpu_s.
 """
 import argparse
 import csv
@@ -22,21 +26,21 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-SCHEMES = {  # name: (rate_tolerance, rtol); atol = 1e-3 rtol as in the problem files
-    "uniform_1e-8": ("uniform", 1e-8),
-    "uniform_1e-6": ("uniform", 1e-6),
-    "modal_1e-6": ("modal", 1e-6),
-    "modal_1e-7": ("modal", 1e-7),
-    "modal_1e-8": ("modal", 1e-8),
+SCHEMES = {  # name: (rate_tolerance, rtol, integrator); atol = 1e-3 rtol as in the problem files
+    "uniform_1e-8": ("uniform", 1e-8, "dopri5"),
+    "uniform_1e-6": ("uniform", 1e-6, "dopri5"),
+    "modal_1e-6": ("modal", 1e-6, "dopri5"),
+    "modal_1e-7": ("modal", 1e-7, "dopri5"),
+    "modal_1e-8": ("modal", 1e-8, "dopri5"),
 }
 for extra in os.environ.get("EXTRA_SCHEMES", "").split():
-    name, rate, rtol = extra.split(":")  # name:rate_tolerance:rtol
-    SCHEMES[name] = (rate, float(rtol))
+    name, rate, rtol, *integ = extra.split(":")  # name:rate_tolerance:rtol[:integrator]
+    SCHEMES[name] = (rate, float(rtol), integ[0] if integ else "dopri5")
 REFERENCE = "uniform_1e-8"
 
 
-def run(exe, problem, out, scheme, member, members):
-    rate, rtol = SCHEMES[scheme]
+def run(exe, problem, out, scheme, member, members, duration):
+    rate, rtol, integ = SCHEMES[scheme]
     d = os.path.join(out, scheme, f"m{member}")
     if os.path.exists(os.path.join(d, "summary.json")):
         return d
@@ -45,8 +49,23 @@ def run(exe, problem, out, scheme, member, members):
            "--set", f"simulation.rate_tolerance={rate}",
            "--set", f"simulation.rtol={rtol}", "--set", f"simulation.atol={rtol * 1e-3}",
            "--set", f"loads.unbalance.U1.phase_deg={phase}"]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    if integ != "dopri5":
+        order = integ[4:] or "4"
+        cmd += ["--set", "simulation.integrator=imex", "--set", f"simulation.imex_order={order}"]
+    if duration > 0:
+        cmd += ["--set", f"simulation.duration={duration}"]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL)
+    _, status, usage = os.wait4(p.pid, 0)
+    if status != 0:
+        sys.exit(f"{' '.join(cmd)} failed ({status})")
+    with open(os.path.join(d, "cpu_s"), "w") as f:
+        f.write(f"{usage.ru_utime + usage.ru_stime}\n")
     return d
+
+
+def cpu(d):
+    p = os.path.join(d, "cpu_s")
+    return float(open(p).read()) if os.path.exists(p) else float("nan")
 
 
 def orbit(d, t_end):
@@ -70,6 +89,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--schemes", default="", help="comma-separated subset of the schemes "
                     "(the reference is always run)")
+    ap.add_argument("--duration", type=float, default=0.0,
+                    help="s, simulation.duration of every run (0 = the file's)")
     ap.add_argument("--orbit-until", type=float, default=0.07,
                     help="s, end of the orbit and early-peak comparison (first impact: 0.059 s)")
     a = ap.parse_args()
@@ -80,14 +101,15 @@ def main():
                 del SCHEMES[name]
     jobs = [(s, m) for s in SCHEMES for m in range(a.members)]
     with ThreadPoolExecutor(a.jobs) as ex:
-        dirs = dict(zip(jobs, ex.map(lambda j: run(a.exe, a.problem, a.out, j[0], j[1], a.members), jobs)))
+        dirs = dict(zip(jobs, ex.map(lambda j: run(a.exe, a.problem, a.out, j[0], j[1], a.members, a.duration), jobs)))
     summ = {j: json.load(open(os.path.join(d, "summary.json"))) for j, d in dirs.items()}
-    print(f"{'scheme':14} {'steps':>8} {'wall s':>6} | early vs {REFERENCE}: "
+    print(f"{'scheme':14} {'steps':>8} {'wall s':>6} {'CPU s':>6} | early vs {REFERENCE}: "
           f"{'orbit':>8} {'win1':>8} {'peak BB1 early':>8} | ensemble mean +- s.e.: "
           f"{'vval_max':>14} {'vval BB1':>14} {'vval BB2':>14} | paired vval_max - reference")
     for s in SCHEMES:
         steps = [summ[(s, m)]["steps"] for m in range(a.members)]
         wall = [summ[(s, m)]["wall_time"] for m in range(a.members)]
+        cpus = [cpu(dirs[(s, m)]) for m in range(a.members)]
         e_orbit, e_win, e_peak = 0.0, 0.0, 0.0
         for m in range(a.members):
             ref, cur = summ[(REFERENCE, m)], summ[(s, m)]
@@ -110,7 +132,8 @@ def main():
         def ms(key):
             v = [key(summ[(s, m)]) for m in range(a.members)]
             return f"{statistics.mean(v):7.1f}+-{statistics.stdev(v) / math.sqrt(len(v)):5.1f}"
-        print(f"{s:14} {statistics.mean(steps):8.0f} {statistics.mean(wall):6.2f} | "
+        print(f"{s:14} {statistics.mean(steps):8.0f} {statistics.mean(wall):6.2f} "
+              f"{statistics.mean(cpus):6.2f} | "
               f"{' ' * 18}{e_orbit:8.1e} {e_win:8.1e} {e_peak:8.1e} | {' ' * 22}"
               f"{ms(lambda d: d['vval_max'])} {ms(lambda d: d['vval']['BB1'])} "
               f"{ms(lambda d: d['vval']['BB2'])} | {paired(lambda d: d['vval_max'])}")
