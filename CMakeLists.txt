@@ -29,6 +29,7 @@ target_compile_options(touchdown_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 
 add_subdirectory(sim)
 add_subdirectory(optimize)
+add_subdirectory(identify)
 add_subdirectory(cli)
 
 if(TOUCHDOWN_BUILD_TESTS)

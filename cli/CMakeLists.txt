@@ -2,7 +2,8 @@ file(GLOB TOUCHDOWN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(FILTER TOUCHDOWN_CLI_SOURCES EXCLUDE REGEX "/report_(data|html)\\.cc$")
 add_executable(touchdown ${TOUCHDOWN_CLI_SOURCES})
 target_include_directories(touchdown PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(touchdown PRIVATE touchdown::sim touchdown::optimize CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(touchdown PRIVATE touchdown::sim touchdown::optimize touchdown::identify CLI11::CLI11
+                                        nlohmann_json::nlohmann_json
                                         touchdown_report touchdown_warnings)
 install(TARGETS touchdown RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -28,5 +28,6 @@ void RegisterReport(CLI::App& app);
 void RegisterSweep(CLI::App& app);
 void RegisterSensitivity(CLI::App& app);
 void RegisterOptimize(CLI::App& app);
+void RegisterIdentify(CLI::App& app);  // identify and synthesize (identify_command.cc)
 
 }  // namespace touchdown::cli

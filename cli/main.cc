@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   cli::RegisterSensitivity(app);
   cli::RegisterOptimize(app);
   cli::RegisterReport(app);
+  cli::RegisterIdentify(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

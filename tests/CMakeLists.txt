@@ -15,6 +15,13 @@ target_link_libraries(sim_tests PRIVATE touchdown_test_util GTest::gtest_main to
 target_compile_definitions(sim_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+file(GLOB IDENTIFY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/identify/*_test.cc)
+add_executable(identify_tests ${IDENTIFY_TESTS})
+target_link_libraries(identify_tests PRIVATE touchdown::identify touchdown_test_util GTest::gtest_main
+                                             touchdown_warnings yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(identify_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(identify_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cc)
 if(CLI_TESTS)
   add_executable(cli_tests ${CLI_TESTS})

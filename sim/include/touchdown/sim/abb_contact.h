@@ -9,7 +9,8 @@
 /// pad law (kDistributed): pressure (K/2pi) p(theta) + (C/2pi) p'(theta) per radian with
 /// p(theta) = Z_r + R (thx sin(theta) - thy cos(theta)) - R_ag, integrated over the seated arc by
 /// Gauss-Legendre quadrature, friction against the local slip at every theta.
-/// Pure function of the kinematics; used by the drop simulator. docs/physics.md section 8.
+/// Pure function of the kinematics; used by the drop simulator. docs/physics.md section 8. The
+/// law is written once, as a template on the scalar type of (K, C, mu), in abb_contact_law.h.
 #include <Eigen/Core>
 #include <vector>
 
@@ -27,16 +28,27 @@ struct AbbKinematics {
   double spin = 0;                     ///< Omega, rad/s
 };
 
-/// Loads on the rotor and energy rates of one ABB.
-struct AbbLoads {
-  double axial_force = 0;                             ///< on the rotor along +z, N
-  Eigen::Vector4d lateral = Eigen::Vector4d::Zero();  ///< Fx, Fy (N), Mx, My (N m) at the node
-  double spin_torque = 0;     ///< on the rotor about +z, N m (braking: opposite to Omega)
-  double normal_force = 0;    ///< total F_N over faces and pads, N
-  double friction_power = 0;  ///< power dissipated by friction, W (>= 0)
-  double damping_power = 0;   ///< sum (F_N - elastic part) * penetration rate, W
-  double elastic_energy = 0;  ///< sum 1/2 K p^2 over contacts in compression, J
-  double tilt = 0;            ///< phi = |(thx, thy)|, rad
+/// Loads on the rotor and energy rates of one ABB, with scalar T (double in the simulator; a
+/// ceres::Jet when the law's parameters are identified, abb_contact_law.h).
+template <typename T>
+struct BasicAbbLoads {
+  T axial_force = T(0);                                             ///< on the rotor along +z, N
+  Eigen::Matrix<T, 4, 1> lateral = Eigen::Matrix<T, 4, 1>::Zero();  ///< Fx, Fy (N), Mx, My (N m)
+  T spin_torque = T(0);     ///< on the rotor about +z, N m (braking: opposite to Omega)
+  T normal_force = T(0);    ///< total F_N over faces and pads, N
+  T friction_power = T(0);  ///< power dissipated by friction, W (>= 0)
+  T damping_power = T(0);   ///< sum (F_N - elastic part) * penetration rate, W
+  T elastic_energy = T(0);  ///< sum 1/2 K p^2 over contacts in compression, J
+  double tilt = 0;          ///< phi = |(thx, thy)|, rad
+};
+using AbbLoads = BasicAbbLoads<double>;
+
+/// The three parameters of the law that drop tests identify (the geometry stays in the spec).
+template <typename T>
+struct AbbLawParameters {
+  T stiffness;  ///< K_ABB, N/m (whole bearing)
+  T damping;    ///< C_ABB, N s/m (whole bearing)
+  T friction;   ///< mu_ABB, -
 };
 
 /// Tilt below which a ring's resultant moves to the axis (untilted ring: no moment, no lateral
@@ -50,7 +62,8 @@ struct GaussLegendreRule {
 };
 const GaussLegendreRule& GaussLegendre(int n);
 
-/// Evaluates the ABB. `pad_forces` (size spec.pads, may be null) receives each pad's F_N.
+/// Evaluates the ABB with the spec's K, C and mu. `pad_forces` (size spec.pads, may be null)
+/// receives each pad's F_N. Same as EvaluateAbbLaw<double> (abb_contact_law.h).
 AbbLoads EvaluateAbb(const AxialBackupBearingSpec& spec, const AbbKinematics& k,
                      double* pad_forces = nullptr);
 

@@ -1,0 +1,241 @@
+#include "touchdown/identify/identification_spec.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "simulation_adapter.h"
+#include "touchdown/sim/yaml_reader.h"
+
+namespace touchdown::identify {
+namespace {
+
+using sim::Bounds;
+using sim::InputError;
+using sim::YamlMap;
+using sim::YamlValue;
+
+std::string Resolve(const std::string& base_dir, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || base_dir.empty()) return path;
+  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+// Flow-style YAML text of a value (the VALUE of an override).
+std::string FlowText(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << node;
+  return e.c_str();
+}
+
+FitWindow ReadWindow(const YamlValue& v) {
+  const YamlMap m = v.AsMap();
+  FitWindow w;
+  w.where = v.where();
+  w.from = m.Number("from", Bounds::AtLeast(0));
+  w.to = m.Number("to", Bounds::Any());
+  m.CheckNoUnknownKeys();
+  if (!(w.to > w.from))
+    throw InputError(m.KeyWhere("to"), m.KeyPath("to"),
+                     "a time after from = " + sim::FormatNumber(w.from) + " s",
+                     sim::FormatNumber(w.to));
+  return w;
+}
+
+// `window: {from, to}` or a list of them.
+std::vector<FitWindow> ReadWindows(const YamlValue& v) {
+  std::vector<FitWindow> out;
+  if (v.IsSequence()) {
+    for (const YamlValue& e : v.AsSequence()) out.push_back(ReadWindow(e));
+    if (out.empty()) v.Fail("at least one window {from: s, to: s}", "an empty list");
+  } else if (v.IsMap()) {
+    out.push_back(ReadWindow(v));
+  } else {
+    v.Fail("a window {from: s, to: s} or a list of them");
+  }
+  return out;
+}
+
+std::vector<sim::Override> ReadOverrides(const YamlValue& v) {
+  std::vector<sim::Override> o;
+  for (const YamlMap::Entry& e : v.AsMap().Entries()) {
+    if (e.value.IsNull()) e.value.Fail("a value for the problem key " + e.key);
+    o.push_back({e.key, FlowText(e.value.node())});
+  }
+  return o;
+}
+
+DropTest ReadDrop(const YamlValue& v, const std::string& base_dir) {
+  DropTest d;
+  d.where = v.where();
+  if (v.IsScalar()) {
+    d.file = Resolve(base_dir, v.AsString());
+    return d;
+  }
+  const YamlMap m = v.AsMap();
+  d.file = Resolve(base_dir, m.String("file"));
+  if (const auto o = m.Find("overrides")) d.overrides = ReadOverrides(*o);
+  if (const auto w = m.Find("window")) d.windows = ReadWindows(*w);
+  m.CheckNoUnknownKeys();
+  return d;
+}
+
+// Rethrows a problem-loader error at the identification file's key.
+[[noreturn]] void Rethrow(const sim::SourceLocation& where, const std::string& key,
+                          const InputError& e) {
+  throw InputError(where.ToString() + ": " + key + ": " + e.what());
+}
+
+void ReadOptions(const YamlMap& m, IdentificationOptions* o) {
+  const std::string method = m.Choice("method", {"output_error", "equation_error"}, "output_error");
+  o->method = method == "equation_error" ? FitMethod::kEquationError : FitMethod::kOutputError;
+  o->start_from_equation_error = m.Bool("start_from_equation_error", false);
+  const std::string loss = m.Choice("loss", {"none", "huber", "cauchy", "soft_l1"}, "none");
+  o->loss = loss == "huber"     ? RobustLoss::kHuber
+            : loss == "cauchy"  ? RobustLoss::kCauchy
+            : loss == "soft_l1" ? RobustLoss::kSoftLOne
+                                : RobustLoss::kNone;
+  o->loss_scale = m.Number("loss_scale", o->loss_scale, Bounds::Positive());
+  o->max_iterations = static_cast<int>(m.Integer("max_iterations", o->max_iterations, 0, 100000));
+  o->threads = static_cast<int>(m.Integer("threads", o->threads, 0, 1024));
+  o->relative_step = m.Number("relative_step", o->relative_step, Bounds{0, 0.1, true, false});
+  o->function_tolerance = m.Number("function_tolerance", o->function_tolerance, Bounds::Positive());
+  o->parameter_tolerance =
+      m.Number("parameter_tolerance", o->parameter_tolerance, Bounds::Positive());
+  o->max_condition = m.Number("max_condition", o->max_condition, Bounds{1, 1e300, true, false});
+  o->max_relative_std_error =
+      m.Number("max_relative_std_error", o->max_relative_std_error, Bounds::Positive());
+  m.CheckNoUnknownKeys();
+}
+
+IdentificationSpec Read(const sim::YamlDocument& doc, const std::string& base_dir) {
+  IdentificationSpec s;
+  s.file = doc.file();
+  const YamlMap root = doc.Root().AsMap();
+  s.problem = Resolve(base_dir, root.String("problem"));
+  const YamlValue data = root.Get("data", "the measured drop tests (a CSV file or a list)");
+  if (data.IsSequence()) {
+    for (const YamlValue& e : data.AsSequence()) s.data.push_back(ReadDrop(e, base_dir));
+    if (s.data.empty()) data.Fail("at least one drop test", "an empty list");
+  } else if (data.IsScalar() && !data.IsNull()) {
+    s.data.push_back(ReadDrop(data, base_dir));
+  } else {
+    data.Fail("a CSV file name or a list of {file: .., overrides: {..}}");
+  }
+  const YamlMap fit = root.Map("fit");
+  for (const YamlMap::Entry& e : fit.Entries()) {
+    const YamlMap c = e.value.AsMap();
+    FitChannel ch;
+    ch.name = e.key;
+    ch.where = e.key_where;
+    ch.sigma = c.Number("sigma", Bounds::Positive());
+    c.CheckNoUnknownKeys();
+    s.fit.push_back(ch);
+  }
+  if (s.fit.empty()) fit.value().Fail("at least one fitted channel {<channel>: {sigma: ..}}");
+  if (const auto w = root.Find("window")) s.windows = ReadWindows(*w);
+  const YamlMap params = root.Map("parameters");
+  for (const YamlMap::Entry& e : params.Entries()) {
+    const YamlMap c = e.value.AsMap();
+    ParameterSpec p;
+    p.path = e.key;
+    p.where = e.key_where;
+    p.initial = c.Number("initial");
+    p.lower = c.Number("lower", p.lower, Bounds::Any());
+    p.upper = c.Number("upper", p.upper, Bounds::Any());
+    c.CheckNoUnknownKeys();
+    if (!(p.lower < p.upper))
+      throw InputError(c.KeyWhere("upper"), c.KeyPath("upper"),
+                       "a bound above lower = " + sim::FormatNumber(p.lower),
+                       sim::FormatNumber(p.upper));
+    if (p.initial < p.lower || p.initial > p.upper)
+      throw InputError(
+          c.KeyWhere("initial"), c.KeyPath("initial"),
+          "a value in [" + sim::FormatNumber(p.lower) + ", " + sim::FormatNumber(p.upper) + "]",
+          sim::FormatNumber(p.initial));
+    for (const ParameterSpec& q : s.parameters)
+      if (q.path == p.path) e.value.Fail("each parameter path once", p.path + " again");
+    s.parameters.push_back(p);
+  }
+  if (s.parameters.empty())
+    params.value().Fail("at least one identified parameter {<path>: {initial: ..}}");
+  if (const auto o = root.OptionalMap("options")) ReadOptions(*o, &s.options);
+  root.CheckNoUnknownKeys();
+  return s;
+}
+
+// Loads the problem of every drop with its overrides and the parameters at their initial values
+// (checks every path and value), and checks the fitted channels against the model's channels.
+void CheckAgainstProblem(const IdentificationSpec& s) {
+  std::vector<std::string> channels;
+  for (size_t i = 0; i < s.data.size(); ++i) {
+    const DropTest& d = s.data[i];
+    sim::ProblemSpec spec;
+    try {
+      spec = internal::LoadDropProblem(s.problem, d.overrides);
+    } catch (const InputError& e) {
+      Rethrow(d.where, "data[" + std::to_string(i) + "].overrides", e);
+    }
+    for (const ParameterSpec& p : s.parameters) {
+      try {
+        internal::WithValues(s.problem, d.overrides, {p.path}, {p.initial});
+      } catch (const InputError& e) {
+        Rethrow(p.where, "parameters." + p.path, e);
+      }
+    }
+    channels = internal::ChannelNames(spec);
+  }
+  for (const FitChannel& c : s.fit) {
+    if (std::find(channels.begin(), channels.end(), c.name) != channels.end()) continue;
+    std::string hint = sim::DidYouMeanHint(c.name, channels);
+    if (hint.empty()) {
+      hint = "the model's channels are";
+      for (const std::string& k : channels) hint += " " + k;
+    }
+    throw InputError(c.where, "fit." + c.name, "a channel of the model",
+                     "unknown channel '" + c.name + "'", hint);
+  }
+}
+
+}  // namespace
+
+IdentificationSpec LoadIdentificationFromString(const std::string& yaml,
+                                                const std::string& file_label,
+                                                const std::string& base_dir) {
+  const sim::YamlDocument doc = sim::YamlDocument::FromString(yaml, file_label);
+  IdentificationSpec s = Read(doc, base_dir);
+  CheckAgainstProblem(s);
+  return s;
+}
+
+IdentificationSpec LoadIdentification(const std::string& path) {
+  const sim::YamlDocument doc = sim::YamlDocument::FromFile(path);
+  IdentificationSpec s = Read(doc, std::filesystem::path(path).parent_path().string());
+  CheckAgainstProblem(s);
+  return s;
+}
+
+const char* ToString(FitMethod m) {
+  return m == FitMethod::kEquationError ? "equation_error" : "output_error";
+}
+
+const char* ToString(RobustLoss l) {
+  switch (l) {
+    case RobustLoss::kHuber:
+      return "huber";
+    case RobustLoss::kCauchy:
+      return "cauchy";
+    case RobustLoss::kSoftLOne:
+      return "soft_l1";
+    case RobustLoss::kNone:
+      break;
+  }
+  return "none";
+}
+
+}  // namespace touchdown::identify

@@ -1,0 +1,580 @@
+#include "touchdown/identify/identify.h"
+
+#include <ceres/ceres.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "fit_analysis.h"
+#include "simulation_adapter.h"
+#include "touchdown/identify/equation_error.h"
+#include "touchdown/identify/measured_data.h"
+#include "touchdown/sim/error.h"
+#include "touchdown/sim/yaml_reader.h"
+
+namespace touchdown::identify {
+namespace {
+
+using sim::InputError;
+
+// One drop test prepared for the fit: its problem overrides, the simulation's samples inside
+// the windows and the measured channels resampled onto them.
+struct PreparedDrop {
+  std::string file;
+  std::vector<sim::Override> overrides;  // the drop's, plus a shortened duration
+  std::vector<double> time;
+  std::vector<std::vector<double>> measured;  // [channel][sample]
+};
+
+// Parameter scale: |initial|, else the bound span, else 1.
+double Scale(const ParameterSpec& p) {
+  if (p.initial != 0) return std::abs(p.initial);
+  if (std::isfinite(p.upper - p.lower)) return p.upper - p.lower;
+  return 1;
+}
+
+std::vector<PreparedDrop> Prepare(const IdentificationSpec& spec) {
+  std::vector<PreparedDrop> drops;
+  std::vector<double> initial;
+  std::vector<std::string> paths;
+  for (const ParameterSpec& p : spec.parameters) {
+    paths.push_back(p.path);
+    initial.push_back(p.initial);
+  }
+  for (size_t d = 0; d < spec.data.size(); ++d) {
+    const DropTest& test = spec.data[d];
+    const sim::ProblemSpec problem =
+        internal::WithValues(spec.problem, test.overrides, paths, initial);
+    const MeasuredData data = LoadMeasuredData(test.file, internal::ChannelNames(problem));
+    std::vector<FitWindow> windows = test.windows.empty() ? spec.windows : test.windows;
+    if (windows.empty()) windows.push_back({data.time.front(), data.time.back(), test.where});
+    const double fs = problem.simulation.sample_rate;
+    PreparedDrop p;
+    p.file = test.file;
+    p.overrides = test.overrides;
+    double t_end = 0;
+    for (const FitWindow& w : windows) {
+      CheckCovers(data, w.from, w.to, w.where.ToString() + ": window");
+      if (w.to > problem.simulation.duration)
+        throw InputError(w.where, "window.to",
+                         "a time within simulation.duration = " +
+                             sim::FormatNumber(problem.simulation.duration) + " s of " +
+                             spec.problem,
+                         sim::FormatNumber(w.to));
+      // The output samples k / fs inside [from, to] (a tolerance of 1e-9 samples for round-off).
+      const long k0 = static_cast<long>(std::ceil(w.from * fs - 1e-9));
+      const long k1 = static_cast<long>(std::floor(w.to * fs + 1e-9));
+      for (long k = k0; k <= k1; ++k) p.time.push_back(k / fs);
+      t_end = std::max(t_end, w.to);
+    }
+    std::sort(p.time.begin(), p.time.end());
+    p.time.erase(std::unique(p.time.begin(), p.time.end()), p.time.end());
+    p.time.erase(
+        std::remove_if(p.time.begin(), p.time.end(),
+                       [&](double t) { return t < data.time.front() || t > data.time.back(); }),
+        p.time.end());
+    if (p.time.empty())
+      throw InputError(test.where, "window",
+                       "at least one simulation sample (rate " + sim::FormatNumber(fs) +
+                           " Hz) inside the windows",
+                       "none");
+    for (const FitChannel& c : spec.fit) {
+      const ChannelInterpolant f(data, c.name);  // throws for a missing column
+      p.measured.push_back(f.At(p.time));
+    }
+    // The fit needs the drop only up to the last window: end the simulation there.
+    const double end = std::min(problem.simulation.duration, t_end + 2 / fs);
+    p.overrides.push_back({"simulation.duration", sim::FormatNumber(end)});
+    drops.push_back(std::move(p));
+  }
+  return drops;
+}
+
+// The output-error model: parameter values -> residuals and their Jacobian, by simulation.
+class OutputErrorModel {
+ public:
+  using Columns = std::vector<std::vector<double>>;  // [channel][sample]
+
+  OutputErrorModel(const IdentificationSpec& spec, std::vector<PreparedDrop> drops, int threads)
+      : spec_(spec), drops_(std::move(drops)), threads_(threads) {
+    for (const ParameterSpec& p : spec.parameters) {
+      paths_.push_back(p.path);
+      scale_.push_back(Scale(p));
+    }
+    for (const FitChannel& c : spec.fit) {
+      channels_.push_back(c.name);
+      sigma_.push_back(c.sigma);
+    }
+    for (const PreparedDrop& d : drops_) residuals_ += d.time.size() * channels_.size();
+  }
+
+  int residuals() const { return static_cast<int>(residuals_); }
+  int parameters() const { return static_cast<int>(paths_.size()); }
+  const std::vector<double>& scale() const { return scale_; }
+  long simulations() const { return simulations_; }
+  const std::vector<PreparedDrop>& drops() const { return drops_; }
+  const std::vector<std::string>& channels() const { return channels_; }
+
+  // Residual index of (drop d, channel c, sample i).
+  size_t Index(size_t d, size_t c, size_t i) const {
+    size_t off = 0;
+    for (size_t e = 0; e < d; ++e) off += drops_[e].time.size() * channels_.size();
+    return off + c * drops_[d].time.size() + i;
+  }
+
+  // Simulated channels of every drop at `values` (parameter units); false if a run failed.
+  bool Simulated(const std::vector<double>& values,
+                 std::vector<std::vector<std::vector<double>>>* sim) const {
+    sim->assign(drops_.size(), {});
+    for (size_t d = 0; d < drops_.size(); ++d) {
+      const std::shared_ptr<const Columns> r = Run(values, d);
+      if (!r) return false;
+      (*sim)[d] = *r;
+    }
+    return true;
+  }
+
+  // Residuals (size residuals()) at scaled x; jacobian (row-major residuals() x parameters(),
+  // d r / d x) if not null. The runs of one call (nominal and +- steps, every drop) are
+  // simulated in parallel.
+  bool Evaluate(const std::vector<double>& x, double* residuals, double* jacobian) {
+    const size_t n = paths_.size();
+    std::vector<double> v(n);
+    for (size_t j = 0; j < n; ++j) v[j] = x[j] * scale_[j];
+    // The runs: nominal, then per parameter the points of its difference quotient.
+    std::vector<std::vector<double>> points = {v};
+    std::vector<double> step(n, 0.0);
+    std::vector<int> plus(n, -1), minus(n, -1);
+    if (jacobian) {
+      for (size_t j = 0; j < n; ++j) {
+        if (!free_.empty() && !free_[j]) continue;
+        const ParameterSpec& p = spec_.parameters[j];
+        const double h = spec_.options.relative_step * std::max(std::abs(v[j]), scale_[j]);
+        step[j] = h;
+        std::vector<double> a = v, b = v;
+        a[j] = v[j] + h;
+        b[j] = v[j] - h;
+        // Central where both points lie inside the bounds, else one-sided from v.
+        if (a[j] <= p.upper) {
+          plus[j] = static_cast<int>(points.size());
+          points.push_back(a);
+        }
+        if (b[j] >= p.lower) {
+          minus[j] = static_cast<int>(points.size());
+          points.push_back(b);
+        }
+      }
+    }
+    std::vector<std::pair<size_t, size_t>> tasks;  // (point, drop)
+    for (size_t p = 0; p < points.size(); ++p)
+      for (size_t d = 0; d < drops_.size(); ++d) tasks.emplace_back(p, d);
+    std::vector<std::shared_ptr<const Columns>> runs(tasks.size());
+    tbb::task_arena arena(threads_);
+    arena.execute([&] {
+      tbb::parallel_for(size_t{0}, tasks.size(),
+                        [&](size_t k) { runs[k] = Run(points[tasks[k].first], tasks[k].second); });
+    });
+    for (const auto& r : runs)
+      if (!r) return false;
+    const auto residual = [&](size_t p, std::vector<double>* out) {
+      out->assign(residuals_, 0.0);
+      for (size_t d = 0; d < drops_.size(); ++d) {
+        const std::vector<std::vector<double>>& s = *runs[p * drops_.size() + d];
+        for (size_t c = 0; c < channels_.size(); ++c)
+          for (size_t i = 0; i < drops_[d].time.size(); ++i)
+            (*out)[Index(d, c, i)] = (s[c][i] - drops_[d].measured[c][i]) / sigma_[c];
+      }
+    };
+    std::vector<double> r0;
+    residual(0, &r0);
+    std::copy(r0.begin(), r0.end(), residuals);
+    if (!jacobian) return true;
+    std::vector<double> ra, rb;
+    for (size_t j = 0; j < n; ++j) {
+      double* col = jacobian + j;
+      if (step[j] == 0) {  // held parameter
+        for (size_t i = 0; i < residuals_; ++i) col[i * n] = 0;
+        continue;
+      }
+      const std::vector<double>* hi = &r0;
+      const std::vector<double>* lo = &r0;
+      double span = 0;
+      if (plus[j] >= 0) {
+        residual(plus[j], &ra);
+        hi = &ra;
+        span += step[j];
+      }
+      if (minus[j] >= 0) {
+        residual(minus[j], &rb);
+        lo = &rb;
+        span += step[j];
+      }
+      TD_CHECK(span > 0, "a difference step inside the bounds");
+      for (size_t i = 0; i < residuals_; ++i) col[i * n] = ((*hi)[i] - (*lo)[i]) / span * scale_[j];
+    }
+    return true;
+  }
+
+  void SetFree(std::vector<bool> free) { free_ = std::move(free); }
+
+ private:
+  // The simulated fitted channels of drop d at parameter values v, null if the run failed
+  // (cached; thread-safe).
+  std::shared_ptr<const Columns> Run(const std::vector<double>& v, size_t d) const {
+    std::vector<double> key = v;
+    key.push_back(static_cast<double>(d));
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = cache_.find(key);
+      if (it != cache_.end()) return it->second.ok ? it->second.columns : nullptr;
+    }
+    CacheEntry e;
+    const PreparedDrop& drop = drops_[d];
+    sim::ProblemSpec problem;
+    try {
+      problem = internal::WithValues(spec_.problem, drop.overrides, paths_, v);
+    } catch (const InputError&) {
+      e.ok = false;  // a value the problem rejects (outside its physical range)
+    }
+    if (e.ok) {
+      const internal::SampledRun run = internal::SimulateAt(problem, drop.time, channels_);
+      ++simulations_;
+      e.ok = run.summary.IsSuccess() && run.time.size() == drop.time.size();
+      e.columns = std::make_shared<const Columns>(run.columns);
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (cache_.size() > 256) cache_.clear();  // bounded: old points are not asked again
+    cache_.emplace(key, e);
+    return e.ok ? e.columns : nullptr;
+  }
+
+  struct CacheEntry {
+    bool ok = true;
+    std::shared_ptr<const Columns> columns;
+  };
+  const IdentificationSpec& spec_;
+  std::vector<PreparedDrop> drops_;
+  int threads_;
+  std::vector<std::string> paths_, channels_;
+  std::vector<double> scale_, sigma_;
+  std::vector<bool> free_;
+  size_t residuals_ = 0;
+  mutable std::mutex mutex_;
+  mutable std::map<std::vector<double>, CacheEntry> cache_;
+  mutable std::atomic<long> simulations_{0};
+};
+
+// All residuals of the model at one point, shared by the per-residual Ceres blocks (so a robust
+// loss acts on each residual): the first block asked at a new point evaluates the model.
+class SharedEvaluation {
+ public:
+  explicit SharedEvaluation(OutputErrorModel* model) : model_(model) {}
+  // Residual i (and its gradient row) at scaled x; false if the model could not be evaluated.
+  bool Get(const std::vector<double>& x, bool with_jacobian, size_t i, double* r, double* row) {
+    if (x != x_ || (with_jacobian && !has_jacobian_)) {
+      x_ = x;
+      r_.assign(model_->residuals(), 0.0);
+      has_jacobian_ = with_jacobian;
+      if (with_jacobian) j_.assign(r_.size() * x.size(), 0.0);
+      ok_ = model_->Evaluate(x, r_.data(), with_jacobian ? j_.data() : nullptr);
+    }
+    if (!ok_) return false;
+    *r = r_[i];
+    if (row)
+      for (size_t j = 0; j < x.size(); ++j) row[j] = j_[i * x.size() + j];
+    return true;
+  }
+
+ private:
+  OutputErrorModel* model_;
+  std::vector<double> x_, r_, j_;
+  bool has_jacobian_ = false, ok_ = false;
+};
+
+class ResidualBlock : public ceres::CostFunction {
+ public:
+  ResidualBlock(SharedEvaluation* shared, size_t index, int n) : shared_(shared), index_(index) {
+    set_num_residuals(1);
+    for (int j = 0; j < n; ++j) mutable_parameter_block_sizes()->push_back(1);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const size_t n = parameter_block_sizes().size();
+    std::vector<double> x(n);
+    for (size_t j = 0; j < n; ++j) x[j] = parameters[j][0];
+    std::vector<double> row(n);
+    if (!shared_->Get(x, jacobians != nullptr, index_, residuals, jacobians ? row.data() : nullptr))
+      return false;
+    if (jacobians)
+      for (size_t j = 0; j < n; ++j)
+        if (jacobians[j]) jacobians[j][0] = row[j];
+    return true;
+  }
+
+ private:
+  SharedEvaluation* shared_;
+  size_t index_;
+};
+
+ceres::LossFunction* MakeLoss(const IdentificationOptions& o) {
+  switch (o.loss) {
+    case RobustLoss::kHuber:
+      return new ceres::HuberLoss(o.loss_scale);
+    case RobustLoss::kCauchy:
+      return new ceres::CauchyLoss(o.loss_scale);
+    case RobustLoss::kSoftLOne:
+      return new ceres::SoftLOneLoss(o.loss_scale);
+    case RobustLoss::kNone:
+      break;
+  }
+  return nullptr;
+}
+
+// `axial_backup_bearings.<name>.<stiffness|damping|friction>` -> (name, 0|1|2), else ("", -1).
+std::pair<std::string, int> AbbLawPath(const std::string& path) {
+  const std::string prefix = "axial_backup_bearings.";
+  if (path.rfind(prefix, 0) != 0) return {"", -1};
+  const std::string rest = path.substr(prefix.size());
+  const size_t dot = rest.rfind('.');
+  if (dot == std::string::npos) return {"", -1};
+  const std::string key = rest.substr(dot + 1), name = rest.substr(0, dot);
+  if (key == "stiffness") return {name, 0};
+  if (key == "damping") return {name, 1};
+  if (key == "friction") return {name, 2};
+  return {"", -1};
+}
+
+FitResult EquationError(const IdentificationSpec& spec) {
+  std::string abb;
+  AbbEquationErrorOptions o;
+  o.max_condition = spec.options.max_condition;
+  o.max_relative_std_error = spec.options.max_relative_std_error;
+  LawParameter* law[3] = {&o.stiffness, &o.damping, &o.friction};
+  for (LawParameter* p : law) p->fit = false;
+  for (const ParameterSpec& p : spec.parameters) {
+    const auto [name, which] = AbbLawPath(p.path);
+    if (which < 0 || (!abb.empty() && name != abb))
+      throw InputError(p.where, "parameters." + p.path,
+                       "only axial_backup_bearings.<one ABB>.{stiffness, damping, friction} "
+                       "for the equation-error fit of the ABB law",
+                       p.path, "use method: output_error for other parameters");
+    abb = name;
+    *law[which] = {true, p.initial, p.lower, p.upper};
+  }
+  for (const FitChannel& c : spec.fit) {
+    if (c.name == abb + ".force") o.force_sigma = c.sigma;
+    if (c.name == "rotor.speed") o.speed_sigma = c.sigma;
+  }
+  std::vector<MeasuredData> data;
+  std::vector<AbbDropData> drops;
+  data.reserve(spec.data.size());
+  for (const DropTest& test : spec.data) {
+    const sim::ProblemSpec problem = internal::LoadDropProblem(spec.problem, test.overrides);
+    const auto it =
+        std::find_if(problem.axial_backup_bearings.begin(), problem.axial_backup_bearings.end(),
+                     [&](const sim::AxialBackupBearingSpec& b) { return b.name == abb; });
+    TD_CHECK(it != problem.axial_backup_bearings.end(), "ABB checked by the loader");
+    // Held law parameters stay at the problem's values.
+    if (!o.stiffness.fit) o.stiffness.initial = it->stiffness;
+    if (!o.damping.fit) o.damping.initial = it->damping;
+    if (!o.friction.fit) o.friction.initial = it->friction;
+    for (LawParameter* p : law)
+      if (!p->fit) {
+        p->lower = std::min(p->lower, p->initial);
+        p->upper = std::max(p->upper, p->initial);
+      }
+    data.push_back(LoadMeasuredData(test.file, internal::ChannelNames(problem)));
+    AbbDropData d;
+    d.data = &data.back();
+    d.windows = test.windows.empty() ? spec.windows : test.windows;
+    d.abb = *it;
+    d.polar_inertia = sim::AssembleModel(problem)->rotor.Ip;
+    drops.push_back(d);
+  }
+  FitResult r = FitAbbEquationError(drops, o, "axial_backup_bearings." + abb + ".");
+  // Report only the parameters of the file, in its order.
+  FitResult out = r;
+  out.parameters.clear();
+  std::vector<int> index;
+  for (const ParameterSpec& p : spec.parameters) {
+    index.push_back(AbbLawPath(p.path).second);
+    out.parameters.push_back(r.parameters[index.back()]);
+  }
+  out.correlation.assign(index.size(), std::vector<double>(index.size()));
+  for (size_t a = 0; a < index.size(); ++a)
+    for (size_t b = 0; b < index.size(); ++b)
+      out.correlation[a][b] = r.correlation[index[a]][index[b]];
+  return out;
+}
+
+}  // namespace
+
+bool IdentifyOptions::IsValid(std::string* why) const {
+  if (threads < -1) {
+    if (why) *why = "threads must be >= 0 (or -1: the file's)";
+    return false;
+  }
+  return true;
+}
+
+IdentificationOutput Identify(const IdentificationSpec& spec, const IdentifyOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string why;
+  TD_CHECK(options.IsValid(&why), why);
+  IdentificationOutput out;
+  std::vector<double> initial;
+  for (const ParameterSpec& p : spec.parameters) initial.push_back(p.initial);
+  if (spec.options.method == FitMethod::kEquationError || spec.options.start_from_equation_error) {
+    out.equation_error = EquationError(spec);
+    out.has_equation_error = true;
+    if (spec.options.method == FitMethod::kEquationError) {
+      out.result = out.equation_error;
+      return out;
+    }
+    for (size_t j = 0; j < spec.parameters.size(); ++j)
+      initial[j] = std::clamp(out.equation_error.parameters[j].value, spec.parameters[j].lower,
+                              spec.parameters[j].upper);
+  }
+  int threads = options.threads >= 0 ? options.threads : spec.options.threads;
+  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  OutputErrorModel model(spec, Prepare(spec), threads);
+  const size_t n = spec.parameters.size();
+  std::vector<double> x(n);
+  for (size_t j = 0; j < n; ++j) x[j] = initial[j] / model.scale()[j];
+  SharedEvaluation shared(&model);
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  std::vector<double*> blocks;
+  for (size_t j = 0; j < n; ++j) blocks.push_back(&x[j]);
+  for (int i = 0; i < model.residuals(); ++i)
+    problem.AddResidualBlock(new ResidualBlock(&shared, i, static_cast<int>(n)),
+                             MakeLoss(spec.options), blocks);
+  for (size_t j = 0; j < n; ++j) {
+    const ParameterSpec& p = spec.parameters[j];
+    if (std::isfinite(p.lower))
+      problem.SetParameterLowerBound(&x[j], 0, p.lower / model.scale()[j]);
+    if (std::isfinite(p.upper))
+      problem.SetParameterUpperBound(&x[j], 0, p.upper / model.scale()[j]);
+  }
+  ceres::Solver::Options so;
+  so.max_num_iterations = spec.options.max_iterations;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.function_tolerance = spec.options.function_tolerance;
+  so.parameter_tolerance = spec.options.parameter_tolerance;
+  so.gradient_tolerance = 1e-14;
+  so.num_threads = 1;  // residual blocks share one evaluation; the simulations run in parallel
+  so.logging_type = ceres::SILENT;
+  struct Progress : ceres::IterationCallback {
+    const IdentifyOptions* o;
+    const OutputErrorModel* m;
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+      if (o->log)
+        o->log("iteration " + std::to_string(s.iteration) + ": cost " + sim::FormatNumber(s.cost) +
+               ", " + std::to_string(m->simulations()) + " simulations");
+      return ceres::SOLVER_CONTINUE;
+    }
+  } progress;
+  progress.o = &options;
+  progress.m = &model;
+  so.callbacks.push_back(&progress);
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+
+  FitResult& r = out.result;
+  r.method = "output_error";
+  r.residuals = model.residuals();
+  for (size_t j = 0; j < n; ++j) {
+    const ParameterSpec& p = spec.parameters[j];
+    ParameterEstimate e;
+    e.path = p.path;
+    e.value = x[j] * model.scale()[j];
+    e.initial = p.initial;
+    e.lower = p.lower;
+    e.upper = p.upper;
+    r.parameters.push_back(e);
+  }
+  r.cost = summary.final_cost;
+  r.initial_cost = summary.initial_cost;
+  r.termination = internal::TerminationName(summary.termination_type);
+  r.message = summary.message;
+  r.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  internal::AnalyzeFit(&problem, blocks, model.scale(), spec.options.max_condition,
+                       spec.options.max_relative_std_error, &r);
+  r.reduced_chi2 = r.residuals > static_cast<int>(n) ? 2 * r.cost / (r.residuals - n) : 0;
+  // Series and RMS at the estimate (cached run).
+  std::vector<double> v(n);
+  for (size_t j = 0; j < n; ++j) v[j] = r.parameters[j].value;
+  std::vector<std::vector<std::vector<double>>> simulated;
+  if (model.Simulated(v, &simulated)) {
+    std::vector<double> sum(model.channels().size(), 0.0);
+    std::vector<long> count(model.channels().size(), 0);
+    for (size_t d = 0; d < model.drops().size(); ++d) {
+      const PreparedDrop& p = model.drops()[d];
+      FitSeries s;
+      s.file = p.file;
+      s.time = p.time;
+      s.channels = model.channels();
+      s.measured = p.measured;
+      s.simulated = simulated[d];
+      for (size_t c = 0; c < s.channels.size(); ++c)
+        for (size_t i = 0; i < s.time.size(); ++i) {
+          const double e = s.simulated[c][i] - s.measured[c][i];
+          sum[c] += e * e;
+          ++count[c];
+        }
+      out.series.push_back(std::move(s));
+    }
+    for (size_t c = 0; c < sum.size(); ++c)
+      r.rms[model.channels()[c]] = count[c] ? std::sqrt(sum[c] / count[c]) : 0.0;
+  }
+  r.simulations = model.simulations();
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+void WriteIdentificationOutput(const IdentificationOutput& out, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(out.result.ToJson());
+    if (out.has_equation_error && out.result.method != "equation_error")
+      j["equation_error"] = nlohmann::ordered_json::parse(out.equation_error.ToJson());
+    std::ofstream f(dir + "/result.json");
+    f << j.dump(2) << "\n";
+    if (!f) throw InputError("cannot write " + dir + "/result.json");
+  }
+  std::ofstream f(dir + "/fit.csv");
+  if (out.series.empty()) {
+    f << "time,drop\n";
+    return;
+  }
+  f << "time,drop";
+  for (const std::string& c : out.series.front().channels)
+    f << "," << c << ".measured," << c << ".simulated";
+  f << "\n";
+  for (size_t d = 0; d < out.series.size(); ++d) {
+    const FitSeries& s = out.series[d];
+    for (size_t i = 0; i < s.time.size(); ++i) {
+      f << sim::FormatNumber(s.time[i]) << "," << d;
+      for (size_t c = 0; c < s.channels.size(); ++c)
+        f << "," << sim::FormatNumber(s.measured[c][i]) << ","
+          << sim::FormatNumber(s.simulated[c][i]);
+      f << "\n";
+    }
+  }
+  if (!f) throw InputError("cannot write " + dir + "/fit.csv");
+}
+
+}  // namespace touchdown::identify
