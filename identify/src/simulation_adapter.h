@@ -11,7 +11,7 @@
 
 namespace touchdown::identify::internal {
 
-/// The channels a run of `spec` samples, in the simulator's order (names of docs/identify.md).
+/// The channels a run of `spec` samples, in the simulator's order (sim::ChannelNames).
 std::vector<std::string> ChannelNames(const sim::ProblemSpec& spec);
 
 /// A problem of one drop test: the problem file with `overrides` (the drop's, then the

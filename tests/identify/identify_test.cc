@@ -124,6 +124,61 @@ TEST(Identify, BitIdenticalForAnyThreadCount) {
   EXPECT_EQ(b.series[0].simulated, a.series[0].simulated);
 }
 
+TEST(Identify, NoisyDropsWithinTheStandardErrors) {
+  // Sensor noise as given by the sigmas (0.1 um, 20 N, 1e-3 rad/s), two seeds: every estimate
+  // within 4 standard errors of the truth (a false alarm has probability 6 x 6.3e-5 = 4e-4).
+  // The 1-sigma coverage over 40 seeds (120 intervals) is measured by
+  // scripts/identify_coverage.py and recorded in docs/validation.md.
+  const Scratch dir("identify_noisy");
+  WriteFile(dir.path + "/vertical.yaml", kVerticalProblem);
+  for (unsigned seed : {11u, 12u}) {
+    MakeDrop(dir, "d.csv", {}, 1e-7, 20, 1e-3, seed);
+    const IdentificationSpec spec = LoadIdentificationFromString(
+        IdFile("data: d.csv\n", "options: {max_iterations: 30}\n", {2.2e8, 5.5e3, 0.11}), "id.yaml",
+        dir.path);
+    const FitResult r = Identify(spec).result;
+    std::printf("seed %u: %s\n", seed, r.BriefReport().c_str());
+    EXPECT_TRUE(r.IsSuccess());
+    EXPECT_TRUE(r.identifiable) << r.identifiable_reason;
+    // Right sigmas and the right model: reduced chi2 = 1 within its spread sqrt(2 / 393).
+    EXPECT_NEAR(r.reduced_chi2, 1.0, 5 * std::sqrt(2.0 / r.residuals));
+    const std::array<double, 3> truth = {2e8, 5e3, 0.1};
+    for (size_t j = 0; j < 3; ++j) {
+      const ParameterEstimate& p = r.parameters[j];
+      EXPECT_LT(std::abs(p.value - truth[j]), 4 * p.std_error) << p.path;
+    }
+  }
+}
+
+TEST(Identify, DataFromTheSeedRingFittedWithPads) {
+  // Model error on purpose: the data come from the seed's concentrated ring (pads: 0), the fit
+  // uses the 3-pad bearing. The rotor lands nearly flat, so the two laws give nearly the same
+  // total force: the estimates move by the bias recorded here and in docs/identify.md.
+  const Scratch dir("identify_variant");
+  WriteFile(dir.path + "/vertical.yaml", kVerticalProblem);
+  MakeDrop(dir, "ring.csv", {"axial_backup_bearings.ABB.pads=0"});
+  const IdentificationSpec spec = LoadIdentificationFromString(
+      IdFile("data: ring.csv\n", "options: {max_iterations: 30}\n", {2.2e8, 5.5e3, 0.11}),
+      "id.yaml", dir.path);
+  const FitResult r = Identify(spec).result;
+  std::printf("%s\n", r.BriefReport().c_str());
+  EXPECT_TRUE(r.IsSuccess());
+  const double bk = r.Parameter("axial_backup_bearings.ABB.stiffness").value / 2e8 - 1;
+  const double bc = r.Parameter("axial_backup_bearings.ABB.damping").value / 5e3 - 1;
+  const double bm = r.Parameter("axial_backup_bearings.ABB.friction").value / 0.1 - 1;
+  RecordProperty("bias_K_C_mu",
+                 std::to_string(bk) + " " + std::to_string(bc) + " " + std::to_string(bm));
+  std::printf("bias K %+.3g, C %+.3g, mu %+.3g; reduced chi2 %.3g\n", bk, bc, bm, r.reduced_chi2);
+  // Measured: K +0.15 %, C -5 %, mu -0.007 % with reduced chi2 0.26 on noise-free data. The
+  // residuals stay below the sensor noise, so the fit cannot see the model error, yet the
+  // damping is off by about 10 of its standard errors: standard errors cover noise, not a wrong
+  // model.
+  const ParameterEstimate& c = r.Parameter("axial_backup_bearings.ABB.damping");
+  EXPECT_GT(std::abs(c.value - 5e3), 3 * c.std_error);
+  EXPECT_LT(r.reduced_chi2, 1.0);
+  EXPECT_LT(std::abs(bk), 0.02);
+}
+
 TEST(Identify, FrictionWithoutSpinIsFlagged) {
   const Scratch dir("identify_nospin");
   WriteFile(dir.path + "/vertical.yaml", kVerticalProblem);
