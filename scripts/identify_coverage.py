@@ -62,7 +62,7 @@ def main():
                       "  axial_backup_bearings.ABB.stiffness: {initial: 2.4e8, lower: 1e6, upper: 1e10}\n"
                       "  axial_backup_bearings.ABB.damping: {initial: 8e3, lower: 0, upper: 1e6}\n"
                       "  axial_backup_bearings.ABB.friction: {initial: 0.12, lower: 0, upper: 1}\n"
-                      "options: {max_iterations: 30}\n")
+                      "options: {max_iterations: 30, relative_step: 1e-3}\n")
         outdir = os.path.join(tmp, f"out{seed}")
         subprocess.run([a.bin, "identify", ident, "-o", outdir, "--threads", str(a.threads), "-q"],
                        check=True, stdout=subprocess.DEVNULL)

@@ -64,7 +64,7 @@ struct IdentificationOptions {
   int threads = 0;                      ///< parallel simulations per Jacobian; 0: all cores
   /// Central-difference step of parameter j: relative_step * max(|value_j|, scale_j), see
   /// docs/identify.md (scale_j = |initial_j|, or upper - lower when initial is 0).
-  double relative_step = 1e-5;
+  double relative_step = 1e-3;
   double function_tolerance = 1e-10;   ///< Ceres: relative cost decrease to stop
   double parameter_tolerance = 1e-10;  ///< Ceres: relative step size to stop
   /// Relative condition number of the scaled Jacobian above which the fit is not identifiable.
