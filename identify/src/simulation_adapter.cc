@@ -1,6 +1,7 @@
 #include "simulation_adapter.h"
 
 #include <algorithm>
+#include <mutex>
 
 #include "touchdown/sim/sample_sink.h"
 #include "touchdown/sim/yaml_reader.h"
@@ -8,7 +9,7 @@
 namespace touchdown::identify::internal {
 
 std::vector<std::string> ChannelNames(const sim::ProblemSpec& spec) {
-  return sim::ChannelNames(*sim::AssembleModel(spec));
+  return sim::ChannelNames(*sim::AssembleModel(spec));  // once per drop: no cache needed
 }
 
 sim::ProblemSpec LoadDropProblem(const std::string& problem_file,
@@ -27,9 +28,30 @@ sim::ProblemSpec WithValues(const std::string& problem_file,
 }
 
 namespace {
+// The rotor structures built so far (FE matrices, modes, reduction): an identification changes
+// bearing, load and speed values, which reuse the rotor (sim::RotorFits); the model built on a
+// reused rotor is bitwise the one AssembleModel(spec) builds.
+std::shared_ptr<const sim::Model> Assemble(const sim::ProblemSpec& spec) {
+  static std::mutex mutex;
+  static std::vector<std::shared_ptr<const sim::Rotor>> rotors;
+  std::shared_ptr<const sim::Rotor> rotor;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& r : rotors)
+      if (sim::RotorFits(*r, spec)) rotor = r;
+  }
+  if (!rotor) {
+    rotor = sim::AssembleRotor(spec);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (rotors.size() >= 8) rotors.erase(rotors.begin());  // bounded
+    rotors.push_back(rotor);
+  }
+  return sim::AssembleModel(spec, rotor);
+}
+
 SampledRun Run(const sim::ProblemSpec& spec, sim::SampleRecorder* recorder) {
   SampledRun run;
-  const std::shared_ptr<const sim::Model> model = sim::AssembleModel(spec);
+  const std::shared_ptr<const sim::Model> model = Assemble(spec);
   sim::SimulateOptions options;
   options.stop_when_rotor_stopped = false;  // the fit compares every requested sample
   run.summary = sim::Simulate(*model, options, recorder);

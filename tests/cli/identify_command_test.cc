@@ -1,0 +1,85 @@
+// `touchdown identify` and `touchdown synthesize` end to end: the shipped example
+// (problems/abb_identify.yaml) recovers its ABB parameters within the reported standard errors;
+// the data-making command of docs/identify.md reproduces the shipped file; bad input exits 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "util/test_util.h"
+
+namespace {
+
+using touchdown::testing::ReadTextFile;
+using touchdown::testing::RunTouchdown;
+using touchdown::testing::SourcePath;
+
+TEST(IdentifyCommand, AbbExampleRecoversTheParameters) {
+  const std::string dir = ::testing::TempDir() + "td_abb_identify";
+  std::filesystem::remove_all(dir);
+  const auto r =
+      RunTouchdown(TOUCHDOWN_BIN, "identify " + SourcePath("problems/abb_identify.yaml") +
+                                      " -q --threads 2 -o " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(ReadTextFile(dir + "/result.json"));
+  EXPECT_EQ(j["termination"], "CONVERGENCE");
+  EXPECT_TRUE(j["identifiable"].get<bool>());
+  // Truth of the synthetic data: K = 3e8, C = 1e4, mu = 0.1; every estimate within 4 standard
+  // errors (docs/identify.md: 0.16, 0.30 and 0.03 of them).
+  const std::pair<const char*, double> truth[] = {{"axial_backup_bearings.ABB.stiffness", 3e8},
+                                                  {"axial_backup_bearings.ABB.damping", 1e4},
+                                                  {"axial_backup_bearings.ABB.friction", 0.1}};
+  for (const auto& [path, value] : truth) {
+    const auto& p = j["parameters"][path];
+    EXPECT_LT(std::abs(p["value"].get<double>() - value), 4 * p["std_error"].get<double>()) << path;
+  }
+  EXPECT_TRUE(j.contains("equation_error"));
+  EXPECT_NEAR(j["reduced_chi2"].get<double>(), 1.0, 0.15);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/fit.csv"));
+}
+
+TEST(IdentifyCommand, SynthesizeReproducesTheShippedData) {
+  // The command of docs/identify.md for the second drop, run again: the same file (seeded).
+  const std::string out = ::testing::TempDir() + "td_synth_7500.csv";
+  const auto r = RunTouchdown(
+      TOUCHDOWN_BIN, "synthesize " + SourcePath("problems/vertical_flywheel.yaml") +
+                         " --set \"drop.fail=[AAMB]\" --set speed_rpm=7500"
+                         " --set simulation.duration=0.08 --set simulation.rtol=1e-10"
+                         " --rate 10000 --channels ABB.z,ABB.tilt,ABB.force,rotor.speed"
+                         " --noise ABB.z=2e-7 --noise ABB.force=50 --noise rotor.speed=0.01"
+                         " --seed 2 -o " +
+                         out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(ReadTextFile(out),
+            ReadTextFile(SourcePath("tests/data/abb_identify/drop_7500rpm.csv")));
+}
+
+TEST(IdentifyCommand, BadInputExits2) {
+  const std::string dir = ::testing::TempDir() + "td_identify_bad";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir + "/bad.csv") << "time,ABB.z\n0,1\n0.1,x\n0.2,3\n0.3,4\n";
+    std::ofstream(dir + "/id.yaml") << "problem: " << SourcePath("problems/vertical_flywheel.yaml")
+                                    << "\ndata: bad.csv\nfit: {ABB.z: {sigma: 1e-7}}\n"
+                                       "parameters: {axial_backup_bearings.ABB.stiffness: "
+                                       "{initial: 1e8}}\n";
+  }
+  auto r = RunTouchdown(TOUCHDOWN_BIN, "identify " + dir + "/id.yaml -q -o " + dir + "/out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("bad.csv:3:5: row 2, column 'ABB.z': expected a number, found text 'x'"),
+            std::string::npos)
+      << r.out;
+  r = RunTouchdown(TOUCHDOWN_BIN, "synthesize " + dir + "/bad.csv -o " + dir + "/x.csv");
+  EXPECT_EQ(r.status, 2) << r.out;
+  r = RunTouchdown(TOUCHDOWN_BIN, "synthesize " +
+                                      SourcePath("tests/data/abb_identify/drop_7500rpm.csv") +
+                                      " --noise ABB.zz=1 -o " + dir + "/y.csv");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("did you mean 'ABB.z'?"), std::string::npos) << r.out;
+}
+
+}  // namespace
