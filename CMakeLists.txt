@@ -13,6 +13,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(TOUCHDOWN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TOUCHDOWN_BUILD_BENCH "Build the benchmarks" ON)
+# `touchdown report` (HTML page with plotly.js from npm): OFF builds the library and the CLI
+# without Node.js or npm, and without the report command.
+option(TOUCHDOWN_BUILD_REPORT "Build `touchdown report` (needs Node.js and npm at build time)" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -22,6 +25,25 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.71 REQUIRED)
 find_package(CLI11 REQUIRED)
+
+# Reliability builds (Makefile targets `sanitize` and `fuzz`, docs/validation.md):
+# TOUCHDOWN_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer (with float-cast-overflow),
+# every finding fatal; TOUCHDOWN_FUZZ (clang): the same plus coverage for libFuzzer, and the
+# libFuzzer executables in fuzz/.
+option(TOUCHDOWN_SANITIZE "Build with ASan + UBSan (incl. float-cast-overflow)" OFF)
+option(TOUCHDOWN_FUZZ "Build the libFuzzer targets (clang), everything instrumented" OFF)
+if(TOUCHDOWN_SANITIZE OR TOUCHDOWN_FUZZ)
+  set(TOUCHDOWN_SAN_FLAGS -fsanitize=address,undefined,float-cast-overflow
+                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  if(TOUCHDOWN_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "TOUCHDOWN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+    endif()
+    list(APPEND TOUCHDOWN_SAN_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${TOUCHDOWN_SAN_FLAGS})
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
 
 # Warnings for our own targets only.
 add_library(touchdown_warnings INTERFACE)
@@ -33,6 +55,7 @@ add_subdirectory(cli)
 if(TOUCHDOWN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
 endif()
 if(TOUCHDOWN_BUILD_BENCH)
   add_subdirectory(bench)

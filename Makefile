@@ -16,7 +16,7 @@ CMAKE_FLAGS ?=
 # ccache hashes paths relative to the checkout, so several checkouts share one cache.
 export CCACHE_BASEDIR := $(CURDIR)
 
-.PHONY: all deps configure build test demo bench clean debug
+.PHONY: all deps configure build test demo bench clean debug sanitize fuzz
 
 all: build
 
@@ -50,5 +50,30 @@ bench: build
 debug:
 	$(MAKE) BUILD=build-debug TYPE=Debug build
 
+# ASan + UBSan (float-cast-overflow included, every finding fatal, leaks checked) over the whole
+# test suite, in its own build directory. Sanitized code runs several times slower: the hostile
+# table's time budgets are scaled by TOUCHDOWN_TEST_TIME_SCALE.
+SAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0 \
+           UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TOUCHDOWN_TEST_TIME_SCALE=4
+sanitize:
+	$(MAKE) BUILD=build-sanitize TYPE=RelWithDebInfo \
+	  CMAKE_FLAGS="-DTOUCHDOWN_SANITIZE=ON -DTOUCHDOWN_BUILD_BENCH=OFF" build
+	cd build-sanitize && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+
+# libFuzzer targets (clang, fuzz/README.md): builds them instrumented in build-fuzz, then fuzzes
+# each for FUZZ_SECONDS; the corpus grows in build-fuzz/fuzz-corpus, crashes land in
+# build-fuzz/fuzz-artifacts (copy each into fuzz/regressions/<target>/ with its fix).
+FUZZ_SECONDS ?= 120
+FUZZ_TARGETS := fuzz_problem_loader fuzz_set_override fuzz_report_csv fuzz_report_json
+fuzz: deps
+	[ -f build-fuzz/build.ninja ] || cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DTOUCHDOWN_FUZZ=ON \
+	  -DTOUCHDOWN_BUILD_BENCH=OFF
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_all
+	cd build-fuzz && for t in $(FUZZ_TARGETS); do \
+	  ./bin/$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2560 -print_final_stats=1 \
+	    -artifact_prefix=fuzz-artifacts/$$t- fuzz-corpus/$$t $$(ls -d ../fuzz/corpus/$${t#fuzz_} 2>/dev/null) \
+	    ../fuzz/regressions/$$t || exit 1; done
+
 clean:
-	rm -rf $(BUILD) build-debug out
+	rm -rf $(BUILD) build-debug build-sanitize build-fuzz out

@@ -25,5 +25,7 @@ void RegisterInfo(CLI::App& app);
 void RegisterModes(CLI::App& app);
 void RegisterSimulate(CLI::App& app);
 void RegisterReport(CLI::App& app);
+/// After every Register*: `report --help` names only the commands this executable has.
+void FinishReportHelp(CLI::App& app);
 
 }  // namespace touchdown::cli

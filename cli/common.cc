@@ -1,8 +1,10 @@
 #include "common.h"
 
-#include <filesystem>
-#include <fstream>
+#include <exception>
+#include <new>
 #include <stdexcept>
+
+#include "output.h"
 
 namespace touchdown::cli {
 
@@ -92,24 +94,81 @@ nlohmann::json ModelJson(const sim::Model& m) {
   return j;
 }
 
-void WriteTextFile(const std::string& dir, const std::string& name, const std::string& text) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  const std::string path = (std::filesystem::path(dir) / name).string();
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
+namespace {
+thread_local std::string g_stage;
+thread_local std::string g_failed_stage;  // innermost stage an exception left, for its message
+thread_local bool g_failed_stage_set = false;
+
+// A library's message without its "[json.exception.parse_error.101] " style prefix.
+std::string WithoutLibraryPrefix(std::string m) {
+  if (!m.empty() && m[0] == '[') {
+    const size_t e = m.find("] ");
+    if (e != std::string::npos) m = m.substr(e + 2);
+  }
+  return m;
 }
 
-void WriteJsonFile(const std::string& dir, const std::string& name, const nlohmann::json& j) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  const std::string path = (std::filesystem::path(dir) / name).string();
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
+const std::string& FailedStage() { return g_failed_stage_set ? g_failed_stage : g_stage; }
+std::string While() { return FailedStage().empty() ? std::string() : " while " + FailedStage(); }
+}  // namespace
+
+Stage::Stage(std::string what)
+    : previous_(std::move(g_stage)), uncaught_(std::uncaught_exceptions()) {
+  g_stage = std::move(what);
+}
+Stage::~Stage() {
+  if (std::uncaught_exceptions() > uncaught_ && !g_failed_stage_set) {
+    g_failed_stage = g_stage;  // unwinding: keep where it failed for ReportException
+    g_failed_stage_set = true;
+  }
+  g_stage = std::move(previous_);
+}
+const std::string& Stage::Current() { return g_stage; }
+
+int ReportException(std::exception_ptr e) {
+  struct Reset {
+    ~Reset() { g_failed_stage_set = false; }
+  } reset;
+  auto print = [](const std::string& m) { std::fprintf(stderr, "error: %s\n", m.c_str()); };
+  try {
+    std::rethrow_exception(e);
+  } catch (const sim::InputError& x) {
+    print(x.what());
+    return 2;
+  } catch (const OutputError& x) {
+    print(x.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    print("out of memory" + While() +
+          ": the problem is too large for this machine (expected a model and record that fit in "
+          "memory; found an allocation that failed). Reduce rotor.shaft[].elements, "
+          "simulation.duration or simulation.sample_rate.");
+    return 2;
+  } catch (const std::length_error&) {
+    print("a size limit was exceeded" + While() +
+          " (expected sizes that fit in memory; found a request beyond the largest possible "
+          "allocation). Reduce the mesh, duration or sample rate.");
+    return 2;
+  } catch (const nlohmann::json::parse_error& x) {
+    print("malformed JSON" + While() + ": " + WithoutLibraryPrefix(x.what()));
+    return 2;
+  } catch (const nlohmann::json::exception& x) {
+    print("unexpected JSON content" + While() + " (" + WithoutLibraryPrefix(x.what()) + ")");
+    return 2;
+  } catch (const std::invalid_argument&) {
+    print("a value is not a number" + While() + " (expected a number, found text that is none)");
+    return 2;
+  } catch (const std::out_of_range&) {
+    print("a number is out of range" + While() +
+          " (expected a value the program can represent, found a larger one)");
+    return 2;
+  } catch (const std::exception& x) {
+    print(FailedStage().empty() ? std::string(x.what()) : FailedStage() + ": " + x.what());
+    return 1;
+  } catch (...) {
+    print("unknown failure" + While());
+    return 1;
+  }
 }
 
 }  // namespace touchdown::cli

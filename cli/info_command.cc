@@ -26,16 +26,20 @@ void PrintText(const sim::Model& m) {
 }  // namespace
 
 void RegisterInfo(CLI::App& app) {
-  auto* opts = new CommonOptions;  // lives as long as the process
+  auto opts = std::make_shared<CommonOptions>();  // owned by the callback, freed with `app`
   CLI::App* cmd =
       app.add_subcommand("info", "model summary: nodes, DOFs, length, mass, inertias, components");
-  AddCommonOptions(cmd, opts, "problem file (YAML)");
+  AddCommonOptions(cmd, opts.get(), "problem file (YAML)");
   cmd->add_flag("--json", opts->json, "print JSON");
   cmd->callback([opts] {
-    RunCommand([opts] {
-      const auto model = LoadModel(*opts);
+    RunCommand([&opts] {
+      const auto model = [&] {
+        Stage stage("loading " + opts->problem);
+        return LoadModel(*opts);
+      }();
       if (opts->json)
-        std::cout << InfoJson(*model).dump(2) << "\n";
+        std::cout << InfoJson(*model).dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+                  << "\n";
       else
         PrintText(*model);
       return 0;

@@ -1,9 +1,15 @@
 // touchdown — command-line entry point. Thin: parses arguments, calls the libraries.
+//
+// Exit status: 0 success; 1 a failed run (status failed, interrupted, an output that could not
+// be written); 2 bad input (problem file, --set, CLI arguments, input files of `report`).
 #include <cstdio>
 #include <exception>
 
 #include "commands.h"
-#include "touchdown/sim/error.h"
+#include "common.h"
+#include "output.h"
+#include "provenance.h"
+#include "signals.h"
 
 namespace touchdown::cli {
 int g_exit_status = 0;
@@ -17,23 +23,34 @@ void AddCommonOptions(CLI::App* cmd, CommonOptions* options, const std::string& 
 
 int main(int argc, char** argv) {
   using namespace touchdown;
-  CLI::App app{"touchdown — backup-bearing design for magnetic-bearing rotors"};
-  app.require_subcommand(1);
-  cli::RegisterInfo(app);
-  cli::RegisterModes(app);
-  cli::RegisterSimulate(app);
-  cli::RegisterReport(app);
+  cli::IgnoreWriteSignals();
+  cli::SetCommandLine(argc, argv);
+  int status = 0;
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  } catch (const sim::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
+    CLI::App app{"touchdown — backup-bearing design for magnetic-bearing rotors"};
+    app.require_subcommand(1);
+    cli::RegisterInfo(app);
+    cli::RegisterModes(app);
+    cli::RegisterSimulate(app);
+#ifdef TOUCHDOWN_HAVE_REPORT
+    cli::RegisterReport(app);
+    cli::FinishReportHelp(app);
+#endif
+    try {
+      app.parse(argc, argv);
+      status = cli::g_exit_status;
+    } catch (const CLI::ParseError& e) {
+      const int rc = app.exit(e);
+      status = rc == 0 ? 0 : 2;
+    }
+  } catch (...) {
+    status = cli::ReportException(std::current_exception());
   }
-  return cli::g_exit_status;
+  try {
+    cli::CheckStdout();
+  } catch (const cli::OutputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    if (status == 0) status = 1;
+  }
+  return status;
 }

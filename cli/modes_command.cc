@@ -1,11 +1,14 @@
 // `touchdown modes PROBLEM [--speed-rpm S ...] [--json]`: damped modes, Campbell table,
 // critical speeds.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "common.h"
+#include "output.h"
 #include "progress.h"
+#include "provenance.h"
 #include "touchdown/sim/modal_analysis.h"
 
 namespace touchdown::cli {
@@ -19,8 +22,9 @@ struct ModesOptions {
   bool full = false;
   double max_rpm = 0;
   int grid = 41;
-  std::string output_dir;    ///< -o: also write DIR/modes.json with a Campbell grid
-  int campbell_points = 25;  ///< speeds of that grid, 0..max_rpm
+  std::string output_dir;     ///< -o: also write DIR/modes.json with a Campbell grid
+  bool output_given = false;  ///< -o was given (an empty DIR is then an error)
+  int campbell_points = 25;   ///< speeds of that grid, 0..max_rpm
 };
 
 nlohmann::json ModeJson(const sim::Mode& m) {
@@ -52,7 +56,19 @@ nlohmann::json CampbellJson(const sim::Model& model, const sim::ModalAnalyzer& a
 }
 
 int RunModes(const ModesOptions& o) {
-  const auto model = LoadModel(o.common);
+  std::unique_ptr<OutputDir> out;
+  if (o.output_given) {
+    out = std::make_unique<OutputDir>(o.output_dir);
+    out->RemoveStale({"modes.json"});
+  }
+  RunRecord record("modes", o.common.problem, o.common.sets);
+  const auto model = [&] {
+    Stage stage("loading " + o.common.problem);
+    const sim::ProblemSpec spec = LoadSpec(o.common);
+    record.SetProblem(spec);
+    Stage assembling("assembling the model of " + o.common.problem);
+    return sim::AssembleModel(spec);
+  }();
   sim::ModalOptions mo;
   mo.max_modes = o.count;
   mo.basis_modes = o.full ? 0 : o.basis;
@@ -63,8 +79,19 @@ int RunModes(const ModesOptions& o) {
   if (speeds.empty()) speeds = {0.0, model->spec.speed_rpm};
   speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
   for (double s : speeds)
-    if (s < 0)
-      throw sim::InputError("--speed-rpm: expected a speed >= 0, found " + std::to_string(s));
+    if (!std::isfinite(s) || s < 0)
+      throw sim::InputError("--speed-rpm: expected a finite speed >= 0 (rpm), found " +
+                            std::to_string(s));
+  if (!std::isfinite(o.max_rpm) || o.max_rpm < 0)
+    throw sim::InputError(
+        "--max-rpm: expected a finite speed >= 0 (rpm; 0 = 1.25 x the largest "
+        "speed), found " +
+        std::to_string(o.max_rpm));
+  if (o.grid < 2)
+    throw sim::InputError(
+        "--grid: expected at least 2 speeds for the critical-speed search, "
+        "found " +
+        std::to_string(o.grid));
   double max_rpm =
       o.max_rpm > 0 ? o.max_rpm : 1.25 * *std::max_element(speeds.begin(), speeds.end());
 
@@ -88,7 +115,7 @@ int RunModes(const ModesOptions& o) {
     j["critical_speeds"].push_back({{"speed_rpm", c.speed_rpm}, {"whirl", sim::ToString(c.whirl)}});
   }
   j["critical_speed_search_max_rpm"] = max_rpm;
-  if (!o.output_dir.empty()) {
+  if (out) {
     if (o.campbell_points < 2)
       throw sim::InputError("--campbell-points: expected at least 2, found " +
                             std::to_string(o.campbell_points));
@@ -96,10 +123,13 @@ int RunModes(const ModesOptions& o) {
     ProgressLine progress("modes", o.common.quiet);
     file["campbell"] = CampbellJson(*model, analyzer, max_rpm, o.campbell_points, &progress);
     progress.Done();
-    WriteJsonFile(o.output_dir, "modes.json", file);
+    file["provenance"] = record.Provenance();
+    file["run"] = record.RunJson("ok", 0, {"modes.json"});
+    file["resolved_problem"] = record.resolved_yaml();
+    out->WriteJson("modes.json", file);
   }
   if (o.common.json) {
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   // Campbell table: one column per speed.
@@ -124,14 +154,14 @@ int RunModes(const ModesOptions& o) {
   std::printf("critical speeds (1x crossings up to %.0f rpm):", max_rpm);
   for (const auto& c : crit) std::printf(" %.1f (%s)", c.speed_rpm, sim::ToString(c.whirl));
   std::printf("%s\n", crit.empty() ? " none" : "");
-  if (!o.output_dir.empty()) std::printf("wrote %s/modes.json\n", o.output_dir.c_str());
+  if (out) std::printf("wrote %s/modes.json\n", o.output_dir.c_str());
   return 0;
 }
 
 }  // namespace
 
 void RegisterModes(CLI::App& app) {
-  auto* o = new ModesOptions;
+  auto o = std::make_shared<ModesOptions>();  // owned by the callback, freed with `app`
   CLI::App* cmd = app.add_subcommand("modes", "damped modes, Campbell table and critical speeds");
   AddCommonOptions(cmd, &o->common, "problem file (YAML)");
   cmd->add_option("--speed-rpm", o->speeds_rpm, "spin speeds (rpm); default: 0 and speed_rpm")
@@ -147,11 +177,12 @@ void RegisterModes(CLI::App& app) {
   cmd->add_flag("--json", o->common.json, "print JSON");
   cmd->add_flag("-q,--quiet", o->common.quiet, "no progress line");
   cmd->add_option("-o,--output", o->output_dir,
-                  "also write DIR/modes.json (the --json content plus a Campbell grid)");
+                  "also write DIR/modes.json (the --json content plus a Campbell grid)")
+      ->each([o](const std::string&) { o->output_given = true; });
   cmd->add_option("--campbell-points", o->campbell_points,
                   "speeds of the Campbell grid in DIR/modes.json (0 .. max rpm)")
       ->capture_default_str();
-  cmd->callback([o] { RunCommand([o] { return RunModes(*o); }); });
+  cmd->callback([o] { RunCommand([&o] { return RunModes(*o); }); });
 }
 
 }  // namespace touchdown::cli

@@ -1,6 +1,6 @@
 #pragma once
-/// plotly.js, embedded at build time (report/embed.js turns the npm package
-/// plotly.js-dist-min, pinned in report/package-lock.json, into a generated .cc), so that
+/// plotly.js and the page code of report/, embedded at build time (report/embed.js turns the npm
+/// package plotly.js-dist-min, pinned in report/package-lock.json, into a generated .cc), so that
 /// `touchdown report` writes self-contained HTML with no file needed at run time.
 #include <cstddef>
 #include <string>
@@ -14,5 +14,12 @@ std::string_view PlotlyVersion();
 size_t PlotlyJsSize();
 /// Appends the whole plotly.min.js (with "</script" written "<\/script") to *out.
 void AppendPlotlyJs(std::string* out);
+
+/// The page's own code, report/report.css, report/error_capture.js (runs before plotly.js and
+/// collects every script error into #td-errors) and report/app.js (reads #td-data and draws
+/// every section), embedded at build time by cmake/embed_text.cmake.
+std::string_view ReportCss();
+std::string_view ReportErrorCaptureJs();
+std::string_view ReportAppJs();
 
 }  // namespace touchdown::cli::report

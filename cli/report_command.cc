@@ -1,11 +1,10 @@
-// `touchdown report DIR [-o FILE]`: a self-contained HTML report (DIR/report.html) of any
-// output directory: simulate, modes -o, sweep, optimize, identify (see docs/report.md).
+// `touchdown report DIR [-o FILE]`: a self-contained HTML report (DIR/report.html) of an output
+// directory (see docs/report.md).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
 #include "common.h"
+#include "output.h"
 #include "report_data.h"
 #include "report_html.h"
 
@@ -14,24 +13,40 @@ namespace {
 
 struct ReportCliOptions {
   std::string dir;
-  std::string output;        ///< default DIR/report.html
-  size_t max_points = 4000;  ///< points per displayed time trace
+  std::string output;         ///< default DIR/report.html
+  bool output_given = false;  ///< -o was given (an empty FILE is then an error)
+  size_t max_points = 4000;   ///< points per displayed time trace
+  bool allow_mixed = false;   ///< draw a directory whose files come from different problems
 };
 
 int RunReport(const ReportCliOptions& o) {
   if (o.max_points < 16)
     throw sim::InputError("--max-points: expected at least 16, found " +
                           std::to_string(o.max_points));
+  if (o.output_given && o.output.empty())
+    throw sim::InputError("-o/--output: expected an HTML file path, found an empty string");
   report::CollectOptions co;
   co.max_points = o.max_points;
-  const nlohmann::json data = report::CollectReportData(o.dir, co);
+  Stage stage("reading " + o.dir);
+  const nlohmann::ordered_json data = report::CollectReportData(o.dir, co);
+  const nlohmann::ordered_json& prov = data["provenance"];
+  if (prov.value("mixed", false)) {
+    const std::string m = prov.value("message", std::string("files from different problems"));
+    if (!o.allow_mixed)
+      throw sim::InputError("report: " + m +
+                            ". Expected the outputs of one problem in one directory; rerun into "
+                            "separate directories, or pass --allow-mixed to draw them anyway "
+                            "(the page then says so)");
+    std::fprintf(stderr, "warning: %s (drawn anyway: --allow-mixed)\n", m.c_str());
+  }
+  for (const auto& w : data["warnings"])
+    std::fprintf(stderr, "warning: %s\n", w.get<std::string>().c_str());
+  Stage rendering("rendering the report of " + o.dir);
   const std::string html = report::RenderReportHtml(data);
   const std::string path =
       o.output.empty() ? (std::filesystem::path(o.dir) / "report.html").string() : o.output;
-  std::ofstream out(path, std::ios::binary);
-  out.write(html.data(), static_cast<std::streamsize>(html.size()));
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
+  Stage writing("writing " + path);
+  WriteFileAtomically(path, html);
   std::printf("%s\n", path.c_str());
   return 0;
 }
@@ -39,17 +54,44 @@ int RunReport(const ReportCliOptions& o) {
 }  // namespace
 
 void RegisterReport(CLI::App& app) {
-  auto* o = new ReportCliOptions;  // lives as long as the process
+  auto o = std::make_shared<ReportCliOptions>();  // owned by the callback, freed with `app`
   CLI::App* cmd = app.add_subcommand(
       "report", "self-contained HTML report (DIR/report.html) of an output directory");
-  cmd->add_option("dir", o->dir,
-                  "output directory of simulate, modes -o, sweep, optimize or identify")
-      ->required();
-  cmd->add_option("-o,--output", o->output, "HTML file to write (default DIR/report.html)");
+  cmd->add_option("dir", o->dir, "output directory of a command")->required();
+  cmd->add_option("-o,--output", o->output, "HTML file to write (default DIR/report.html)")
+      ->each([o](const std::string&) { o->output_given = true; });
   cmd->add_option("--max-points", o->max_points,
                   "about this many points per displayed time trace (min/max decimation)")
       ->capture_default_str();
-  cmd->callback([o] { RunCommand([o] { return RunReport(*o); }); });
+  cmd->add_flag("--allow-mixed", o->allow_mixed,
+                "draw a directory whose files come from different problems (else refused)");
+  cmd->callback([o] { RunCommand([&o] { return RunReport(*o); }); });
+}
+
+void FinishReportHelp(CLI::App& app) {
+  // The commands whose output directories `report` reads, and what it reads from each; only
+  // commands this executable has are listed.
+  struct Producer {
+    const char* command;
+    const char* usage;
+  };
+  static const Producer kProducers[] = {
+      {"simulate", "simulate -o DIR"}, {"modes", "modes -o DIR"}, {"sweep", "sweep"},
+      {"sensitivity", "sensitivity"},  {"optimize", "optimize"},  {"identify", "identify"}};
+  auto find = [&app](const std::string& name) -> CLI::App* {
+    const std::vector<CLI::App*> found =
+        app.get_subcommands([&name](CLI::App* s) { return s->get_name() == name; });
+    return found.empty() ? nullptr : found.front();
+  };
+  std::string list;
+  for (const Producer& p : kProducers) {
+    if (find(p.command) == nullptr) continue;
+    list += (list.empty() ? "" : ", ") + std::string(p.usage);
+  }
+  CLI::App* report = find("report");
+  if (report == nullptr) return;
+  CLI::Option* dir = report->get_option_no_throw("dir");
+  if (dir) dir->description("output directory of " + list);
 }
 
 }  // namespace touchdown::cli

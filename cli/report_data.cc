@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -18,6 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kRadPerSecToRpm = 60.0 / (2.0 * std::numbers::pi);
+constexpr size_t kOrbitWindows = 6;  // orbit plots per bearing
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -94,13 +98,75 @@ void ForEachCsvRecord(const std::string& text, F&& on_record) {
   end_record();
 }
 
-nlohmann::ordered_json ReadJsonFile(const std::string& path) {
-  const std::string text = ReadFile(path);
+// Deepest nesting of arrays/objects in JSON text (strings skipped); stops counting past `limit`
+// and reports the 1-based line and column where it was exceeded.
+int JsonDepth(const std::string& text, int limit, int* line, int* col) {
+  int depth = 0, max_depth = 0, l = 1, c = 0;
+  bool in_string = false, escape = false;
+  for (char ch : text) {
+    ++c;
+    if (ch == '\n') {
+      ++l;
+      c = 0;
+    }
+    if (in_string) {
+      if (escape)
+        escape = false;
+      else if (ch == '\\')
+        escape = true;
+      else if (ch == '"')
+        in_string = false;
+      continue;
+    }
+    if (ch == '"') {
+      in_string = true;
+    } else if (ch == '[' || ch == '{') {
+      max_depth = std::max(max_depth, ++depth);
+      if (depth > limit) {
+        *line = l;
+        *col = c;
+        return depth;
+      }
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    }
+  }
+  return max_depth;
+}
+
+// A library's message without its "[json.exception.parse_error.101] " prefix.
+std::string LibraryMessage(const std::string& m) {
+  const size_t e = m.find("] ");
+  return !m.empty() && m[0] == '[' && e != std::string::npos ? m.substr(e + 2) : m;
+}
+
+}  // namespace
+
+nlohmann::ordered_json ParseJsonText(const std::string& text, const std::string& label) {
+  int line = 0, col = 0;
+  if (JsonDepth(text, kMaxJsonDepth, &line, &col) > kMaxJsonDepth)
+    throw sim::InputError("report: " + label + ":" + std::to_string(line) + ":" +
+                          std::to_string(col) + ": expected JSON nested at most " +
+                          std::to_string(kMaxJsonDepth) +
+                          " levels deep (as touchdown writes it), found deeper nesting");
   try {
     return nlohmann::ordered_json::parse(text);
-  } catch (const nlohmann::ordered_json::parse_error& e) {
-    throw sim::InputError("report: " + path + " is not valid JSON: " + e.what());
+  } catch (const nlohmann::ordered_json::exception& e) {
+    throw sim::InputError("report: " + label + ": expected a JSON file written by touchdown, " +
+                          "found malformed JSON (" + LibraryMessage(e.what()) + ")");
   }
+}
+
+namespace {
+
+// A JSON output file of a touchdown command: must hold a JSON object.
+nlohmann::ordered_json ReadJsonFile(const std::string& path) {
+  nlohmann::ordered_json j = ParseJsonText(ReadFile(path), path);
+  if (!j.is_object())
+    throw sim::InputError("report: " + path +
+                          ": expected a JSON object (as touchdown writes it), " + "found " +
+                          j.type_name());
+  return j;
 }
 
 nlohmann::ordered_json Rounded(const std::vector<double>& v, const std::vector<size_t>& idx) {
@@ -113,10 +179,17 @@ nlohmann::ordered_json Rounded(const std::vector<double>& v, const std::vector<s
 nlohmann::ordered_json DecimatedChannels(const Table& t, int time_col, size_t max_points) {
   nlohmann::ordered_json channels = nlohmann::ordered_json::object();
   const std::vector<double>& time = t.numbers[time_col];
+  const int speed =
+      t.Find("rotor.speed") >= 0 && t.IsNumeric(t.Find("rotor.speed")) ? t.Find("rotor.speed") : -1;
   for (size_t c = 0; c < t.names.size(); ++c) {
     if (static_cast<int>(c) == time_col || !t.IsNumeric(c)) continue;
     const std::vector<size_t> idx = DecimationIndices({&t.numbers[c]}, max_points);
     channels[t.names[c]] = {{"t", Rounded(time, idx)}, {"y", Rounded(t.numbers[c], idx)}};
+    if (speed >= 0) {
+      nlohmann::ordered_json rpm = nlohmann::ordered_json::array();
+      for (size_t i : idx) rpm.push_back(RoundForDisplay(t.numbers[speed][i] * kRadPerSecToRpm));
+      channels[t.names[c]]["rpm"] = rpm;
+    }
   }
   return channels;
 }
@@ -141,7 +214,8 @@ std::vector<std::string> BearingNames(const Table& t, const nlohmann::ordered_js
   auto has = [&t](const std::string& n) { return t.Find(n) >= 0; };
   if (model && model->contains("components") && (*model)["components"].is_object()) {
     for (const auto& [name, c] : (*model)["components"].items())
-      if (c.value("type", "") == "bb" && has(name + ".x") && has(name + ".y")) out.push_back(name);
+      if (c.is_object() && c.value("type", "") == "bb" && has(name + ".x") && has(name + ".y"))
+        out.push_back(name);
     return out;
   }
   for (const std::string& n : t.names)
@@ -153,30 +227,132 @@ std::vector<std::string> BearingNames(const Table& t, const nlohmann::ordered_js
 }
 
 nlohmann::ordered_json SimulationData(const std::string& dir, const nlohmann::ordered_json* model,
-                                      const CollectOptions& o, bool has_summary, bool has_series) {
+                                      const CollectOptions& o, bool has_summary, bool has_series,
+                                      nlohmann::ordered_json* warnings) {
   nlohmann::ordered_json sim = nlohmann::ordered_json::object();
-  if (has_summary) sim["summary"] = ReadJsonFile((fs::path(dir) / "summary.json").string());
+  if (has_summary) {
+    sim["summary"] = ReadJsonFile((fs::path(dir) / "summary.json").string());
+    const nlohmann::ordered_json& st = sim["summary"]["status"];
+    if (st.is_string() && st.get<std::string>() == "failed")
+      warnings->push_back("the run failed: " + sim["summary"].value("message", std::string("?")));
+  }
   if (!has_series) return sim;
-  const Table t = ReadCsv((fs::path(dir) / "timeseries.csv").string());
+  const Table t = ReadCsv((fs::path(dir) / "timeseries.csv").string(), true);
+  sim["truncated"] = t.truncated;
+  if (t.truncated)
+    warnings->push_back(
+        "timeseries.csv is truncated (it ends inside a line: the run was stopped while writing); "
+        "drawn up to its last complete line");
+  if (t.names.empty()) {
+    sim["samples"] = 0;
+    return sim;
+  }
   const int tc = t.Find("time");
   if (tc < 0 || !t.IsNumeric(tc))
-    throw sim::InputError("report: " + t.path + ": expected a numeric `time` column (SPEC sec. 3)");
+    throw sim::InputError("report: " + t.path +
+                          ": expected a numeric `time` column (docs/outputs.md), found " +
+                          (tc < 0 ? "none" : "text"));
   sim["samples"] = t.rows;
   sim["max_points"] = o.max_points;
   if (t.rows > 0) sim["time_range"] = {t.numbers[tc].front(), t.numbers[tc].back()};
   sim["channels"] = DecimatedChannels(t, tc, o.max_points);
+  // Orbits per time window after the drop; each window's samples are consecutive.
+  double drop_time = 0;
+  if (sim.contains("summary") && sim["summary"].contains("drop_time") &&
+      sim["summary"]["drop_time"].is_number())
+    drop_time = std::max(0.0, sim["summary"]["drop_time"].get<double>());
+  const std::vector<double>& time = t.numbers[tc];
+  size_t first = 0;
+  while (first < t.rows && time[first] < drop_time) ++first;
+  if (first >= t.rows) first = 0;
+  const size_t windows = std::min<size_t>(kOrbitWindows, std::max<size_t>(1, t.rows - first));
   nlohmann::ordered_json orbits = nlohmann::ordered_json::object();
   for (const std::string& bb : BearingNames(t, model)) {
     const std::vector<double>& x = t.numbers[t.Find(bb + ".x")];
     const std::vector<double>& y = t.numbers[t.Find(bb + ".y")];
-    std::vector<double> r(x.size());
-    for (size_t i = 0; i < r.size(); ++i) r[i] = std::hypot(x[i], y[i]);
-    const std::vector<size_t> idx = DecimationIndices({&x, &y, &r}, o.max_points);
-    orbits[bb] = {
-        {"t", Rounded(t.numbers[tc], idx)}, {"x", Rounded(x, idx)}, {"y", Rounded(y, idx)}};
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (size_t w = 0; w < windows; ++w) {
+      const auto [b, e] = OrbitWindow(first, t.rows, windows, w, o.max_points / windows);
+      if (b >= e) continue;
+      std::vector<size_t> idx(e - b);
+      for (size_t i = 0; i < idx.size(); ++i) idx[i] = b + i;
+      const size_t wend = first + (w + 1) * (t.rows - first) / windows;
+      list.push_back({{"t0", RoundForDisplay(time[b])},
+                      {"t1", RoundForDisplay(time[e - 1])},
+                      {"window_end", RoundForDisplay(time[std::min(wend, t.rows) - 1])},
+                      {"x", Rounded(x, idx)},
+                      {"y", Rounded(y, idx)}});
+    }
+    orbits[bb] = {{"windows", list}};
   }
   sim["orbits"] = orbits;
   return sim;
+}
+
+// The provenance stamps of the JSON files present (model, summary, modes, run, units, result)
+// and whether they name more than one problem (hash) or, for one command, more than one run.
+nlohmann::ordered_json ProvenanceCheck(const nlohmann::ordered_json& data,
+                                       const std::set<std::string>& present,
+                                       const std::string& dir) {
+  nlohmann::ordered_json files = nlohmann::ordered_json::object();
+  auto add = [&](const std::string& file, const nlohmann::ordered_json& j) {
+    if (j.is_object() && j.contains("provenance") && j["provenance"].is_object())
+      files[file] = j["provenance"];
+    else if (j.is_object() && file == "run.json" && j.contains("problem_hash"))
+      files[file] = j;
+  };
+  if (data.contains("model")) add("model.json", data["model"]);
+  if (data.contains("run")) add("run.json", data["run"]);
+  if (data.contains("simulation") && data["simulation"].contains("summary"))
+    add("summary.json", data["simulation"]["summary"]);
+  if (data.contains("modes")) add("modes.json", data["modes"]);
+  if (data.contains("result")) add("result.json", data["result"]);
+  if (present.count("timeseries.units.json")) {
+    try {
+      add("timeseries.units.json",
+          ReadJsonFile((fs::path(dir) / "timeseries.units.json").string()));
+    } catch (const sim::InputError&) {
+    }
+  }
+  // Distinct problems, and distinct runs of one command.
+  std::map<std::string, std::vector<std::string>> by_hash;
+  std::map<std::string, std::set<std::string>> runs_by_command;
+  std::map<std::string, std::string> name_of;
+  for (const auto& [file, p] : files.items()) {
+    const std::string h = p.value("problem_hash", std::string());
+    if (h.empty()) continue;
+    by_hash[h].push_back(file);
+    name_of[h] =
+        p.value("problem_name", std::string()) + " (" + p.value("problem", std::string()) + ")";
+    runs_by_command[p.value("command", std::string())].insert(p.value("run_id", std::string()));
+  }
+  nlohmann::ordered_json problems = nlohmann::ordered_json::array();
+  std::string message;
+  for (const auto& [h, list] : by_hash) {
+    problems.push_back({{"problem_hash", h}, {"problem", name_of[h]}, {"files", list}});
+    std::string files_text;
+    for (const std::string& f : list) files_text += (files_text.empty() ? "" : ", ") + f;
+    message +=
+        (message.empty() ? "" : "; ") + files_text + " from problem " + name_of[h] + " [" + h + "]";
+  }
+  bool mixed = by_hash.size() > 1;
+  std::string runs_message;
+  for (const auto& [command, ids] : runs_by_command)
+    if (ids.size() > 1) {
+      mixed = true;
+      runs_message += " the files of `" + command + "` come from " + std::to_string(ids.size()) +
+                      " different runs;";
+    }
+  nlohmann::ordered_json unstamped = nlohmann::ordered_json::array();
+  for (const char* f : {"model.json", "summary.json", "modes.json"})
+    if (present.count(f) && !files.contains(f)) unstamped.push_back(f);
+  return {{"files", files},
+          {"problems", problems},
+          {"unstamped", unstamped},
+          {"mixed", mixed},
+          {"message", mixed ? dir + " mixes outputs of different problems or runs: " + message +
+                                  (runs_message.empty() ? "" : ";" + runs_message)
+                            : std::string()}};
 }
 
 }  // namespace
@@ -187,10 +363,16 @@ int Table::Find(const std::string& name) const {
   return -1;
 }
 
-Table ReadCsv(const std::string& path) {
+Table ReadCsv(const std::string& path, bool allow_truncated_tail) {
   Table t;
   t.path = path;
-  const std::string text = ReadFile(path);
+  std::string text = ReadFile(path);
+  if (allow_truncated_tail && !text.empty() && text.back() != '\n') {
+    const size_t last = text.rfind('\n');
+    t.truncated = true;
+    if (last == std::string::npos) return t;  // not even a whole header line
+    text.resize(last + 1);
+  }
   // Pass 1: header, row count, field counts, which columns are numeric (nothing stored, so a
   // long timeseries.csv costs its numbers only, not a string per cell).
   bool header = true;
@@ -275,6 +457,14 @@ std::vector<size_t> DecimationIndices(const std::vector<const std::vector<double
   return idx;
 }
 
+std::pair<size_t, size_t> OrbitWindow(size_t first, size_t n, size_t windows, size_t w,
+                                      size_t max_points) {
+  if (first >= n || windows == 0 || w >= windows) return {n, n};
+  const size_t len = n - first;
+  const size_t b = first + w * len / windows, e = first + (w + 1) * len / windows;
+  return {b, std::min(e, b + std::max<size_t>(max_points, 2))};
+}
+
 double RoundForDisplay(double v) {
   if (!std::isfinite(v) || v == 0) return v;
   char buf[32];
@@ -294,9 +484,10 @@ nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOp
     throw sim::InputError("report: " + dir +
                           " is not a directory; expected an output directory with " +
                           ExpectedFilesMessage());
-  const std::vector<std::string> known = {"summary.json", "timeseries.csv", "model.json",
-                                          "modes.json",   "sweep.csv",      "history.csv",
-                                          "result.json",  "best.yaml",      "fit.csv"};
+  const std::vector<std::string> known = {
+      "summary.json", "timeseries.csv", "model.json",           "modes.json",
+      "sweep.csv",    "history.csv",    "result.json",          "best.yaml",
+      "fit.csv",      "run.json",       "timeseries.units.json"};
   std::set<std::string> present;
   for (const std::string& f : known)
     if (fs::is_regular_file(fs::path(dir) / f, ec)) present.insert(f);
@@ -312,13 +503,24 @@ nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOp
   for (const std::string& f : known)
     if (has(f)) data["files"].push_back(f);
   nlohmann::ordered_json kinds = nlohmann::ordered_json::array();
+  nlohmann::ordered_json warnings = nlohmann::ordered_json::array();
 
   if (has("model.json")) data["model"] = ReadJsonFile(path("model.json"));
+  if (has("run.json")) data["run"] = ReadJsonFile(path("run.json"));
   if (has("summary.json") || has("timeseries.csv")) {
     kinds.push_back("simulation");
     data["simulation"] = SimulationData(dir, data.contains("model") ? &data["model"] : nullptr, o,
-                                        has("summary.json"), has("timeseries.csv"));
+                                        has("summary.json"), has("timeseries.csv"), &warnings);
+    if (!has("summary.json"))
+      warnings.push_back(
+          "no summary.json beside timeseries.csv: the run did not finish (killed, "
+          "or still running)");
   }
+  if (data.contains("run") && data["run"].value("status", std::string()) == "running" &&
+      !has("summary.json"))
+    warnings.push_back(
+        "run.json says the run is still running: it was stopped before it could "
+        "write its summary (e.g. killed with SIGKILL or out of memory)");
   if (has("modes.json")) {
     kinds.push_back("modes");
     data["modes"] = ReadJsonFile(path("modes.json"));
@@ -358,6 +560,10 @@ nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOp
                           "expected " +
                           ExpectedFilesMessage());
   data["kinds"] = kinds;
+  data["provenance"] = ProvenanceCheck(data, present, dir);
+  if (data["provenance"]["mixed"].get<bool>())
+    warnings.push_back(data["provenance"]["message"].get<std::string>());
+  data["warnings"] = warnings;
   return data;
 }
 

@@ -2,8 +2,8 @@
 /// `touchdown report`: reading an output directory into the data of the HTML page, and the
 /// decimation of long time series for display.
 ///
-/// Units are those of the files read (SPEC sec. 3: time s, positions m, forces N, speeds rad/s);
-/// nothing is converted here (the page scales for display).
+/// Units are those of the files read (docs/outputs.md: time s, positions m, forces N, speeds
+/// rad/s); nothing is converted here except the speed axis of run-downs (rpm).
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -18,6 +18,7 @@ struct Table {
   std::vector<std::vector<double>> numbers;    ///< [column][row]; NaN where a cell is no number
   std::vector<std::vector<std::string>> text;  ///< [column][row] for text columns, else empty
   size_t rows = 0;                             ///< data rows
+  bool truncated = false;  ///< the file ended inside a line (allow_truncated_tail): line dropped
 
   /// Column index by exact name; -1 if absent.
   int Find(const std::string& name) const;
@@ -29,7 +30,25 @@ struct Table {
 /// "double-quoted" fields with "" escapes. A column is numeric when each of its non-empty cells
 /// parses as a number (empty cells are NaN). Throws sim::InputError naming the file (and line)
 /// for a missing file, a missing header or a row with a different number of fields.
-Table ReadCsv(const std::string& path);
+/// allow_truncated_tail: a file that does not end with a line break (a run killed while
+/// writing) is read up to its last complete line and marked `truncated` (an incomplete header
+/// gives a table with no columns) instead of being refused.
+Table ReadCsv(const std::string& path, bool allow_truncated_tail = false);
+
+/// Deepest nesting of JSON arrays/objects `report` reads (touchdown writes at most 6).
+constexpr int kMaxJsonDepth = 200;
+
+/// Parses JSON text; throws sim::InputError naming `label` (and line:column) for malformed JSON
+/// or nesting deeper than kMaxJsonDepth (checked before parsing, so no input can exhaust the
+/// stack).
+nlohmann::ordered_json ParseJsonText(const std::string& text, const std::string& label);
+
+/// The part of `n` samples (indices [begin, end)) shown as the orbit of time window w of
+/// `windows` equal windows of [first, n): the window's first min(max_points, window length)
+/// consecutive samples, so that every drawn segment joins two adjacent samples (no chord the
+/// rotor did not travel).
+std::pair<size_t, size_t> OrbitWindow(size_t first, size_t n, size_t windows, size_t w,
+                                      size_t max_points);
 
 /// Indices (ascending, unique) of the samples kept when showing `series` (each of the same
 /// length n) with about `max_points` points per series: the first and the last sample and, in
@@ -51,9 +70,13 @@ struct CollectOptions {
 
 /// Everything the page shows, read from `dir`:
 ///   files: [names found]; kinds: subset of [simulation, modes, sweep, optimization,
-///   identification]; model (model.json); simulation: {summary (summary.json),
-///   samples, time_range [s, s], channels {name: {t, y}} (decimated per channel),
-///   orbits {BB: {t, x, y}} (decimated jointly on x, y and |r|)}; modes (modes.json);
+///   identification]; model (model.json); run (run.json); simulation: {summary (summary.json),
+///   samples, truncated, time_range [s, s], channels {name: {t, y, rpm}} (min/max decimated
+///   per channel; rpm: rotor speed at the same samples when there is a rotor.speed channel),
+///   orbits {BB: {windows: [{t0, t1, x, y}]}} (consecutive samples of each time window)};
+///   modes (modes.json); provenance {files {file: provenance}, problems [...], mixed, message};
+///   warnings [text]: a killed run (truncated time series, no summary, run.json still
+///   "running"), a failed run, files without provenance;
 ///   sweep / history (tables: {rows, columns: [{name, numeric, values}]}); result (result.json);
 ///   fit (fit.csv, decimated like timeseries when it has a time column); best_yaml (text).
 /// Throws sim::InputError (exit status 2) when `dir` is not a directory or holds none of the

@@ -16,6 +16,9 @@ target_compile_definitions(sim_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOU
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cc)
+if(NOT TOUCHDOWN_BUILD_REPORT)
+  list(FILTER CLI_TESTS EXCLUDE REGEX "/report_[a-z_]*test\\.cc$")
+endif()
 if(CLI_TESTS)
   add_executable(cli_tests ${CLI_TESTS})
   target_link_libraries(cli_tests PRIVATE touchdown_test_util GTest::gtest_main touchdown_warnings
@@ -23,8 +26,19 @@ if(CLI_TESTS)
   target_compile_definitions(cli_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                TOUCHDOWN_BIN="$<TARGET_FILE:touchdown>")
   add_dependencies(cli_tests touchdown)
-  target_link_libraries(cli_tests PRIVATE touchdown_report)  # report_test.cc: decimation, CSV
+  if(TOUCHDOWN_BUILD_REPORT)
+    target_link_libraries(cli_tests PRIVATE touchdown_report)  # report_test.cc: decimation, CSV
+  endif()
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+# The report page's JavaScript parses (node --check; the page's behaviour is tested in a
+# browser by report_browser_test.cc).
+if(TOUCHDOWN_BUILD_REPORT)
+  foreach(js error_capture app)
+    add_test(NAME report_js_syntax_${js} COMMAND ${TOUCHDOWN_NODE} --check
+                                                 ${PROJECT_SOURCE_DIR}/report/${js}.js)
+  endforeach()
 endif()
 
 # The exported CMake package works for an outside project (find_package(touchdown)).

@@ -207,13 +207,106 @@ TEST(ReportData, TimeseriesIsDecimatedPerChannelWithPeaksKept) {
   double peak = 0;
   for (const auto& v : force["y"]) peak = std::max(peak, v.get<double>());
   EXPECT_EQ(peak, 12345.0);
-  // Without model.json, a BB is a name with .x, .y and .force channels.
+  // Without model.json, a BB is a name with .x, .y and .force channels. Its orbit is shown per
+  // time window after the drop (t >= 0.05 s, sample 500), each window as consecutive samples.
   ASSERT_TRUE(sim["orbits"].contains("BB1"));
-  EXPECT_EQ(sim["orbits"]["BB1"]["x"].size(), sim["orbits"]["BB1"]["y"].size());
+  const auto& windows = sim["orbits"]["BB1"]["windows"];
+  ASSERT_EQ(windows.size(), 6u);
+  size_t drawn = 0;
+  for (const auto& w : windows) {
+    EXPECT_EQ(w["x"].size(), w["y"].size());
+    drawn += w["x"].size();
+  }
+  EXPECT_LE(drawn, 4000u);
+  EXPECT_NEAR(windows[0]["t0"].get<double>(), 0.05, 1e-9);
+  // Consecutive: the first window's points are the samples 500, 501, ... (to the 1e-6 of the
+  // std::to_string text above).
+  for (size_t k = 0; k < 5; ++k) {
+    const double t = 1e-4 * static_cast<double>(500 + k);
+    EXPECT_NEAR(windows[0]["x"][k].get<double>(), 1e-4 * std::cos(t * 90), 5.1e-7) << k;
+  }
+  // Speed axis (rpm) at the same samples as each channel: 600 rad/s = 5729.58 rpm.
+  ASSERT_EQ(force["rpm"].size(), force["y"].size());
+  EXPECT_NEAR(force["rpm"][0].get<double>(), 600 * 60 / (2 * M_PI), 0.01);
   EXPECT_EQ(sim["summary"]["status"], "completed");
+  EXPECT_EQ(sim["truncated"], false);
 }
 
-// Synthetic outputs of the commands still to come (SPEC sec. 7-8), as small as will do.
+TEST(ReportData, OrbitWindowsAreConsecutiveAndCoverTheRecord) {
+  using touchdown::cli::report::OrbitWindow;
+  // 1000 samples after sample 100, 4 windows of 250, at most 60 shown of each.
+  size_t prev_end = 100;
+  for (size_t w = 0; w < 4; ++w) {
+    const auto [b, e] = OrbitWindow(100, 1100, 4, w, 60);
+    EXPECT_EQ(b, 100 + 250 * w);
+    EXPECT_EQ(e, b + 60);
+    EXPECT_GE(b, prev_end);
+    prev_end = e;
+  }
+  const auto [b, e] = OrbitWindow(0, 10, 2, 1, 100);  // short window: all of it
+  EXPECT_EQ(b, 5u);
+  EXPECT_EQ(e, 10u);
+}
+
+TEST(ReportData, TruncatedTimeseriesIsDrawnAndSaidTruncated) {
+  // A run killed while writing: the last line is cut inside a number, no summary.json.
+  const std::string dir = FreshDir("truncated");
+  WriteText(dir + "/timeseries.csv",
+            "time,BB1.x,BB1.y,BB1.force\n0,0,0,0\n0.1,1e-5,2e-5,3\n0.2,1e-");
+  const auto d = CollectReportData(dir);
+  EXPECT_EQ(d["simulation"]["truncated"], true);
+  EXPECT_EQ(d["simulation"]["samples"], 2);
+  const std::string warnings = d["warnings"].dump();
+  EXPECT_NE(warnings.find("truncated"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("no summary.json"), std::string::npos) << warnings;
+  // Not even a header line.
+  WriteText(dir + "/timeseries.csv", "time,BB1.x,BB");
+  const auto e = CollectReportData(dir);
+  EXPECT_EQ(e["simulation"]["truncated"], true);
+  EXPECT_EQ(e["simulation"]["samples"], 0);
+}
+
+TEST(ReportData, FailedRunIsAWarning) {
+  const std::string dir = FreshDir("failed");
+  WriteText(dir + "/summary.json", R"({"status": "failed", "message": "step size collapsed"})");
+  const auto d = CollectReportData(dir);
+  EXPECT_NE(d["warnings"].dump().find("step size collapsed"), std::string::npos);
+}
+
+TEST(ReportData, DeeplyNestedJsonIsAnInputErrorNotAStackOverflow) {
+  const std::string dir = FreshDir("nested");
+  WriteText(dir + "/summary.json", std::string(1000000, '[') + std::string(1000000, ']'));
+  TD_EXPECT_THROW_WITH(CollectReportData(dir), InputError, "summary.json:1:201",
+                       "nested at most 200");
+  WriteText(dir + "/summary.json", "{\"status\": [1, 2,");
+  TD_EXPECT_THROW_WITH(CollectReportData(dir), InputError, "summary.json", "malformed JSON");
+  WriteText(dir + "/summary.json", "[1, 2]");
+  TD_EXPECT_THROW_WITH(CollectReportData(dir), InputError, "expected a JSON object", "found array");
+}
+
+TEST(ReportData, MixedProblemsAreDetected) {
+  const std::string dir = FreshDir("mixed");
+  WriteText(
+      dir + "/summary.json",
+      R"({"status": "completed", "provenance": {"command": "simulate", "problem_name": "two_disk",
+                "problem_hash": "fnv1a64:1", "run_id": "a"}})");
+  WriteText(dir + "/modes.json",
+            R"({"speeds_rpm": [0], "modes": [[]], "provenance": {"command": "modes",
+                "problem_name": "turbo", "problem_hash": "fnv1a64:2", "run_id": "b"}})");
+  auto d = CollectReportData(dir);
+  EXPECT_EQ(d["provenance"]["mixed"], true);
+  const std::string m = d["provenance"]["message"].get<std::string>();
+  EXPECT_NE(m.find("two_disk"), std::string::npos) << m;
+  EXPECT_NE(m.find("turbo"), std::string::npos) << m;
+  // Same problem: not mixed.
+  WriteText(dir + "/modes.json",
+            R"({"speeds_rpm": [0], "modes": [[]], "provenance": {"command": "modes",
+                "problem_name": "two_disk", "problem_hash": "fnv1a64:1", "run_id": "b"}})");
+  d = CollectReportData(dir);
+  EXPECT_EQ(d["provenance"]["mixed"], false);
+}
+
+// Synthetic outputs of the study and identification commands, as small as will do.
 void WriteSweepDir(const std::string& dir) {
   std::string s = "scenario,axial_backup_bearings.ABB.radius,vval_max,peak_force.ABB\n";
   for (const char* sc : {"thrust_5kN", "thrust_15kN"})

@@ -1,0 +1,28 @@
+// Fuzz target: the CSV reader of `touchdown report` (timeseries.csv, sweep.csv, ...), strict and
+// with a truncated tail allowed, and the min/max decimation of what it read.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "report_data.h"
+#include "touchdown/sim/error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const std::string path = "/tmp/td_fuzz_report_" + std::to_string(::getpid()) + ".csv";
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) return 0;
+  std::fwrite(data, 1, size, f);
+  std::fclose(f);
+  for (bool truncated : {false, true}) {
+    try {
+      const touchdown::cli::report::Table t = touchdown::cli::report::ReadCsv(path, truncated);
+      for (size_t c = 0; c < t.names.size(); ++c)
+        if (t.IsNumeric(c)) (void)touchdown::cli::report::DecimationIndices({&t.numbers[c]}, 16);
+    } catch (const touchdown::sim::InputError&) {
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,329 @@
+#!/usr/bin/env python3
+"""Writes tests/hostile/cases.tsv, the hostile-input table run by hostile_test.cc.
+
+Run it after editing the rules below (python3 tests/hostile/make_cases.py); the table is
+committed so that a review sees every case. Columns (tab-separated):
+
+  id        unique test name ([A-Za-z0-9_])
+  class     numeric | yaml | cli | output | signal | report
+  setup     bash run first in the case's fresh directory {TMP} ("-": none)
+  command   bash command line; {TD} the touchdown executable, {P:name} problems/name,
+            {TMP} the case directory, {OUT} = {TMP}/out
+  exit      expected exit status: 0, 1, 2, "1|2", "!0" (non-zero) or "any"
+  fragment  text the combined stdout+stderr must contain ("-": none)
+  budget    wall-time budget, s
+  xfail     "-", or the reason the case is expected to fail until another fix lands
+
+Every case also checks, whatever its row says: no end by a signal, no overrun of the budget,
+no library text in the output (std::bad_alloc, a JSON library's exception, stoul, terminate),
+and a summary.json in {OUT} that agrees with the exit status (status completed/rotor_stopped
+if and only if exit 0).
+"""
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# Short drops of the turbo demo: the drop is at 0.05 s.
+SIM = "{TD} simulate {P:turbo_2400kg.yaml} --quiet -o {OUT} --set simulation.duration=0.056"
+
+# Numeric keys of problems/turbo_2400kg.yaml: (path, zero ok, negative ok, integer).
+NUMERIC = [
+    ("rotor.material.E", False, False, False),
+    ("rotor.material.G", False, False, False),
+    ("rotor.material.rho", False, False, False),
+    ("rotor.shaft[2].length", False, False, False),
+    ("rotor.shaft[2].od", False, False, False),
+    ("rotor.shaft[7].id", True, False, False),
+    ("rotor.shaft[2].elements", False, False, True),
+    ("rotor.disks.abb_runner.od", False, False, False),
+    ("rotor.disks.abb_runner.width", False, False, False),
+    ("rotor.disks.impeller2.mass", False, False, False),
+    ("rotor.disks.impeller2.Ip", True, False, False),
+    ("rotor.disks.impeller2.Id", True, False, False),
+    ("rotor.disks.impeller2.at", True, False, False),
+    ("rotor.damping.modal_ratio", True, False, False),
+    ("rotor.reduction.modes", True, False, True),
+    ("magnetic_bearings.AMB1.stiffness", False, False, False),
+    ("magnetic_bearings.AMB1.damping", True, False, False),
+    ("magnetic_bearings.AMB1.at", True, False, False),
+    ("magnetic_bearings.AAMB.stiffness", False, False, False),
+    ("backup_bearings.BB1.clearance", False, False, False),
+    ("backup_bearings.BB1.journal_radius", False, False, False),
+    ("backup_bearings.BB1.contact.stiffness", False, False, False),
+    ("backup_bearings.BB1.contact.damping", True, False, False),
+    ("backup_bearings.BB1.friction", True, False, False),
+    ("backup_bearings.BB1.housing.mass", False, False, False),
+    ("backup_bearings.BB1.housing.stiffness", False, False, False),
+    ("backup_bearings.BB1.housing.damping", True, False, False),
+    ("backup_bearings.BB1.at", True, False, False),
+    ("axial_backup_bearings.ABB.radius", False, False, False),
+    ("axial_backup_bearings.ABB.airgap", False, False, False),
+    ("axial_backup_bearings.ABB.stiffness", False, False, False),
+    ("axial_backup_bearings.ABB.damping", True, False, False),
+    ("axial_backup_bearings.ABB.friction", True, False, False),
+    ("loads.gravity[1]", True, True, False),
+    ("loads.axial_force", True, True, False),
+    ("loads.unbalance.U1.amount", True, False, False),
+    ("loads.unbalance.U1.phase_deg", True, True, False),
+    ("speed_rpm", True, False, False),
+    ("drop.time", True, False, False),
+    ("drop.decay", True, False, False),
+    ("simulation.duration", False, False, False),
+    ("simulation.sample_rate", False, False, False),
+    ("simulation.rtol", False, False, False),
+    ("simulation.atol", False, False, False),
+    ("metrics.window", False, False, False),
+]
+
+VALUES = [("zero", "0"), ("neg", "-1"), ("nan", ".nan"), ("inf", ".inf"), ("huge", "1e300"),
+          ("tiny", "1e-300")]
+
+# Cases that fail today and the fix they wait for (issue 13 classes 1, 2 and 5). Filled in
+# from the first run of the table; each reason names the owner of the fix.
+CORE_EIG = "core: an eigenproblem that fails on user values is a TD_CHECK abort (issue 13.1)"
+CORE_SEGV = "core: extreme geometry segfaults (issue 13.1)"
+CORE_DROP0 = "core: drop.time 0 reads odeint's dense output before its first step (issue 13.1)"
+XFAIL = {
+    "num_rotor_material_E_tiny": CORE_EIG,
+    "num_rotor_material_E_huge": CORE_EIG,
+    "num_rotor_material_G_huge": CORE_EIG,
+    "num_rotor_material_G_tiny": CORE_EIG,
+    "num_rotor_material_rho_tiny": CORE_EIG,
+    "num_rotor_shaft2_od_huge": CORE_EIG,
+    "num_rotor_shaft2_od_tiny": CORE_EIG,
+    "num_rotor_disks_abb_runner_od_huge": CORE_SEGV,
+    "num_rotor_disks_abb_runner_width_huge": CORE_SEGV,
+    "num_drop_time_zero": CORE_DROP0,
+    "num_drop_time_negzero": CORE_DROP0,
+    "num_metrics_window_zero": "schema: metrics.window 0 is accepted (expected > 0, issue 13.5)",
+    "num_simulation_duration_huge": "core/schema: a 1e300 s run never ends; needs a wall budget or "
+                                    "a size limit the code can meet (issue 13.2)",
+    "yaml_second_document": "schema: a second YAML document is ignored (issue 13.5)",
+    "yaml_custom_tag": "schema: custom YAML tags are ignored (issue 13.5)",
+    "cli_set_huge_list_index": "schema: a --set list index out of range must name the path "
+                               "(today: stoul's out_of_range, issue 13.3)",
+    "yaml_elements_1200_info": "core: 1200 elements in one section take minutes (dense matrices, "
+                               "issue 13.2)",
+}
+
+
+def key_name(path):
+    return path.split(".")[-1].split("[")[0]
+
+
+def numeric_cases():
+    rows = []
+    for path, zero_ok, neg_ok, integer in NUMERIC:
+        ident = path.replace(".", "_").replace("[", "").replace("]", "")
+        for vname, value in VALUES:
+            cmd = SIM + " --set '" + path + "=" + value + "'"
+            if vname in ("nan", "inf"):
+                exit_, frag = "2", key_name(path)
+            elif vname == "zero":
+                exit_, frag = ("any", "-") if zero_ok else ("2", key_name(path))
+            elif vname == "neg":
+                exit_, frag = ("any", "-") if neg_ok else ("2", key_name(path))
+            else:
+                exit_, frag = ("2", key_name(path)) if integer and vname == "huge" else ("any", "-")
+            if integer and vname == "tiny":
+                exit_, frag = "2", key_name(path)
+            budget = 30
+            rows.append([f"num_{ident}_{vname}", "numeric", "-", cmd, exit_, frag, str(budget)])
+    # -0.0 and a few more spellings of non-finite numbers on the crash site of issue 13.1.
+    for vname, value in [("negzero", "-0.0"), ("nan_word", "nan"), ("inf_word", "inf"),
+                         ("NaN", ".NaN"), ("minus_inf", "-.inf")]:
+        rows.append([f"num_drop_time_{vname}", "numeric", "-", SIM + f" --set 'drop.time={value}'",
+                     "any" if vname == "negzero" else "2", "-" if vname == "negzero" else "time",
+                     "30"])
+    return rows
+
+
+def yaml_cases():
+    T = "{TMP}/p.yaml"
+    base = "cp {P:turbo_2400kg.yaml} " + T
+    rows = [
+        ("empty_file", ": > " + T, "2"),
+        ("only_comment", "printf '# nothing\\n' > " + T, "2"),
+        ("top_level_list", "printf -- '- a\\n- b\\n' > " + T, "2"),
+        ("top_level_scalar", "printf '42\\n' > " + T, "2"),
+        ("invalid_utf8", "printf 'name: \\xff\\xfe\\n' > " + T + "; tail -n +2 {P:turbo_2400kg.yaml} >> " + T, "2"),
+        ("invalid_utf8_in_key", base + "; printf '\\xc3\\x28: 1\\n' >> " + T, "2"),
+        ("binary_garbage", "head -c 4096 /dev/urandom > " + T + " || true; printf '\\0\\1\\2' >> " + T, "2"),
+        ("duplicate_key", base + "; printf 'speed_rpm: 5000\\n' >> " + T, "2"),
+        ("unknown_top_key", base + "; printf 'spead_rpm: 5000\\n' >> " + T, "2"),
+        ("second_document", base + "; printf -- '---\\nname: other\\n' >> " + T, "2"),
+        ("custom_tag", "sed 's/speed_rpm: 6000/speed_rpm: !weird 6000/' {P:turbo_2400kg.yaml} > " + T, "2"),
+        ("unterminated_quote", base + "; printf 'name: \"abc\\n' >> " + T, "2"),
+        ("tab_indent", "sed 's/^  material/\\tmaterial/' {P:turbo_2400kg.yaml} > " + T, "2"),
+        ("missing_rotor", "grep -v '^rotor:' {P:turbo_2400kg.yaml} | sed '/^  [a-z]/d;/^    -/d;/^    [a-z]/d' > " + T, "2"),
+        ("rotor_null", "printf 'name: x\\nrotor: ~\\n' > " + T, "2"),
+        ("shaft_empty", "printf 'name: x\\nrotor:\\n  material: {E: 2e11, G: 8e10, rho: 7800}\\n  shaft: []\\n' > " + T, "2"),
+        ("number_as_bool", "sed 's/speed_rpm: 6000/speed_rpm: yes/' {P:turbo_2400kg.yaml} > " + T, "2"),
+        ("number_as_list", "sed 's/speed_rpm: 6000/speed_rpm: [1, 2]/' {P:turbo_2400kg.yaml} > " + T, "2"),
+        ("number_as_map", "sed 's/speed_rpm: 6000/speed_rpm: {a: 1}/' {P:turbo_2400kg.yaml} > " + T, "2"),
+        ("quoted_number", "sed 's/speed_rpm: 6000/speed_rpm: \"6000\"/' {P:turbo_2400kg.yaml} > " + T, "any"),
+        ("huge_integer_elements", "sed 's/elements: 12}/elements: 99999999999999999999}/' {P:turbo_2400kg.yaml} > " + T, "2"),
+        ("elements_float", "sed 's/elements: 12}/elements: 12.5}/' {P:turbo_2400kg.yaml} > " + T, "2"),
+        ("crlf_line_ends", "sed 's/$/\\r/' {P:turbo_2400kg.yaml} > " + T, "any"),
+        ("utf8_bom", "printf '\\xef\\xbb\\xbf' > " + T + "; cat {P:turbo_2400kg.yaml} >> " + T, "any"),
+        ("deep_flow_nesting", "python3 -c \"print('name: x\\nrotor: ' + '['*20000 + ']'*20000)\" > " + T, "2"),
+        ("deep_block_nesting", "python3 -c \"print('name: x\\nrotor:\\n' + ''.join(' '*i + 'a:\\n' for i in range(1, 3000)))\" > " + T, "2"),
+        ("alias_shared_components", "sed 's/^  BB1: {/  BB1: \\&bb {/; s/^  BB2: {type: sliding, at: 3.40,.*$/  BB2: *bb/' {P:turbo_2400kg.yaml} | sed '/^  BB2: \\*bb/{n;N;N;d}' > " + T, "any"),
+        ("very_long_line", "python3 -c \"print('name: ' + 'x'*2000000)\" > " + T, "2"),
+        ("many_unknown_keys", "python3 -c \"print('name: x\\n' + ''.join('k%d: 1\\n' % i for i in range(100000)))\" > " + T, "2"),
+        ("null_value", "sed 's/speed_rpm: 6000/speed_rpm:/' {P:turbo_2400kg.yaml} > " + T, "2"),
+        ("directory_as_problem", "mkdir -p " + T, "2"),
+        ("dev_null_problem", "ln -sf /dev/null " + T, "2"),
+        ("missing_problem", "rm -f " + T, "2"),
+        ("elements_1200_info", "sed 's/elements: 12}/elements: 1200}/' {P:turbo_2400kg.yaml} > " + T, "any"),
+    ]
+    out = []
+    for ident, setup, exit_ in rows:
+        cmd = "{TD} simulate " + T + " --quiet -o {OUT} --set simulation.duration=0.056"
+        budget = "30"
+        if ident == "elements_1200_info":
+            cmd = "{TD} info " + T
+        out.append([f"yaml_{ident}", "yaml", setup, cmd, exit_, "-", budget])
+    return out
+
+
+def cli_cases():
+    P = "{P:turbo_2400kg.yaml}"
+    two = "{P:two_disk.yaml}"
+    rows = [
+        ("no_subcommand", "{TD}", "2", "-"),
+        ("unknown_subcommand", "{TD} frobnicate", "2", "-"),
+        ("unknown_option", "{TD} info " + P + " --frob", "2", "-"),
+        ("help", "{TD} --help", "0", "simulate"),
+        ("info_help", "{TD} info --help", "0", "--set"),
+        ("simulate_help", "{TD} simulate --help", "0", "--set"),
+        ("modes_help", "{TD} modes --help", "0", "--set"),
+        ("report_help", "{TD} report --help", "0", "simulate -o DIR"),
+        ("info_no_problem", "{TD} info", "2", "-"),
+        ("info_two_problems", "{TD} info " + P + " " + P, "2", "-"),
+        ("set_without_equals", "{TD} info " + P + " --set speed_rpm", "2", "="),
+        ("set_empty_path", "{TD} info " + P + " --set =5", "2", "-"),
+        ("set_unknown_path", "{TD} info " + P + " --set rotor.materail.E=1", "2", "material"),
+        ("set_huge_list_index", "{TD} info " + P + " --set 'rotor.shaft[99999999999999999999].od=0.1'", "2", "shaft"),
+        ("set_big_list_index", "{TD} info " + P + " --set 'rotor.shaft[5000].od=0.1'", "2", "shaft"),
+        ("set_negative_index", "{TD} info " + P + " --set 'rotor.shaft[-1].od=0.1'", "2", "shaft"),
+        ("set_bad_yaml_value", "{TD} info " + P + " --set 'speed_rpm=[1,'", "2", "speed_rpm"),
+        ("set_text_for_number", "{TD} info " + P + " --set speed_rpm=fast", "2", "speed_rpm"),
+        ("set_missing_section", "{TD} info " + two + " --set simulation.duration=0.2", "any", "-"),
+        ("set_component_unknown", "{TD} info " + P + " --set backup_bearings.BB9.clearance=1e-3", "2", "BB9"),
+        ("set_invalid_utf8", "{TD} info " + P + " --set $'name=\\xff\\xfe'", "2", "-"),
+        ("modes_speed_nan", "{TD} modes " + P + " --speed-rpm nan", "2", "--speed-rpm"),
+        ("modes_speed_inf", "{TD} modes " + P + " --speed-rpm inf", "2", "--speed-rpm"),
+        ("modes_speed_negative", "{TD} modes " + P + " --speed-rpm -5", "2", "-"),
+        ("modes_max_rpm_inf", "{TD} modes " + P + " --max-rpm inf", "2", "--max-rpm"),
+        ("modes_max_rpm_nan", "{TD} modes " + P + " --max-rpm nan", "2", "--max-rpm"),
+        ("modes_grid_1", "{TD} modes " + P + " --grid 1", "2", "--grid"),
+        ("modes_grid_0", "{TD} modes " + P + " --grid 0", "2", "--grid"),
+        ("modes_count_0", "{TD} modes " + P + " --count 0", "2", "-"),
+        ("modes_basis_negative", "{TD} modes " + P + " --basis -1", "2", "-"),
+        ("modes_campbell_points_1", "{TD} modes " + P + " -o {OUT} --campbell-points 1", "2", "--campbell-points"),
+        ("modes_count_text", "{TD} modes " + P + " --count many", "2", "-"),
+        ("modes_count_huge", "{TD} modes " + P + " --count 99999999999999", "2", "-"),
+        ("report_missing_dir", "{TD} report {TMP}/nope", "2", "not a directory"),
+        ("report_on_file", "{TD} report " + P, "2", "not a directory"),
+        ("report_max_points_1", "{TD} report {TMP} --max-points 1", "2", "--max-points"),
+        ("report_max_points_negative", "{TD} report {TMP} --max-points -1", "2", "-"),
+        ("report_max_points_text", "{TD} report {TMP} --max-points abc", "2", "-"),
+        ("report_empty_dir", "{TD} report {TMP}", "2", "none of the files"),
+        ("simulate_quiet_twice", "{TD} simulate " + P + " -q -q -o {OUT} --set simulation.duration=0.056", "any", "-"),
+    ]
+    return [[f"cli_{i}", "cli", "-", c, e, f, "60"] for i, c, e, f in rows]
+
+
+def output_cases():
+    P = "{P:turbo_2400kg.yaml}"
+    SHORT = " --quiet --set simulation.duration=0.056"
+    rows = [
+        ("simulate_empty_o", "-", "{TD} simulate " + P + " -o ''" + SHORT, "2", "empty string"),
+        ("modes_empty_o", "-", "{TD} modes " + P + " -o ''", "2", "empty string"),
+        ("report_empty_o", "mkdir -p {OUT}; echo '{\"status\": \"completed\"}' > {OUT}/summary.json", "{TD} report {OUT} -o ''", "2", "empty string"),
+        ("simulate_o_is_file", "touch {TMP}/f", "{TD} simulate " + P + " -o {TMP}/f" + SHORT, "2", "found a file"),
+        ("summary_is_dir", "mkdir -p {OUT}/summary.json/x", "{TD} simulate " + P + " -o {OUT}" + SHORT, "1", "directory is in the way"),
+        ("timeseries_is_dir", "mkdir -p {OUT}/timeseries.csv/x", "{TD} simulate " + P + " -o {OUT}" + SHORT, "1", "directory is in the way"),
+        ("modes_json_is_dir", "mkdir -p {OUT}/modes.json/x", "{TD} modes " + P + " -o {OUT}", "1", "directory is in the way"),
+        ("info_stdout_full", "-", "{TD} info " + P + " > /dev/full", "1", "standard output"),
+        ("info_json_stdout_full", "-", "{TD} info " + P + " --json > /dev/full", "1", "standard output"),
+        ("modes_stdout_full", "-", "{TD} modes " + P + " > /dev/full", "1", "standard output"),
+        ("simulate_stdout_full", "-", "{TD} simulate " + P + " -o {OUT}" + SHORT + " > /dev/full", "1", "standard output"),
+        ("help_stdout_full", "-", "{TD} --help > /dev/full", "1", "standard output"),
+        ("report_stdout_full", "mkdir -p {OUT}; echo '{\"status\": \"completed\"}' > {OUT}/summary.json", "{TD} report {OUT} > /dev/full", "1", "standard output"),
+        ("info_closed_pipe", "-", "set -o pipefail; {TD} modes " + P + " --json | head -c 1 > /dev/null; s=${PIPESTATUS[0]}; [ $s -lt 128 ] || { echo signal $s; exit $s; }", "any", "-"),
+        ("file_size_limit", "-", "ulimit -f 400; {TD} simulate " + P + " -o {OUT} --quiet --set simulation.duration=0.3", "1", "too large"),
+        ("report_o_missing_dir", "mkdir -p {OUT}; echo '{\"status\": \"completed\"}' > {OUT}/summary.json", "{TD} report {OUT} -o {TMP}/no/such/dir/r.html", "1", "cannot write"),
+        ("report_o_is_dir", "mkdir -p {OUT} {TMP}/r.html; echo '{\"status\": \"completed\"}' > {OUT}/summary.json", "{TD} report {OUT} -o {TMP}/r.html", "1", "directory"),
+        ("rerun_bad_input_clears", "mkdir -p {OUT}; echo '{\"status\": \"completed\"}' > {OUT}/summary.json", "{TD} simulate " + P + " -o {OUT} --set backup_bearings.BB1.clearance=-1; s=$?; [ ! -e {OUT}/summary.json ] || { echo stale summary; exit 99; }; exit $s", "2", "clearance"),
+        ("summary_symlink_replaced", "mkdir -p {OUT}; ln -s /dev/full {OUT}/summary.json", "{TD} simulate " + P + " -o {OUT}" + SHORT + "; s=$?; [ -f {OUT}/summary.json ] && [ ! -L {OUT}/summary.json ] || { echo symlink kept; exit 99; }; exit $s", "0", "-"),
+    ]
+    return [[f"out_{i}", "output", s, c, e, f, "60"] for i, s, c, e, f in rows]
+
+
+def signal_cases():
+    P = "{P:turbo_2400kg.yaml}"
+    # Job control on (set -m): a background job of a non-interactive shell would otherwise
+    # start with SIGINT ignored, and an ignored signal stays ignored (by design).
+    start = ("set -m; {TD} simulate " + P + " --quiet -o {OUT} --set simulation.duration=100 "
+             "> {TMP}/log 2>&1 & pid=$!; for i in $(seq 600); do [ -s {OUT}/timeseries.csv ] "
+             "&& break; sleep 0.1; done; sleep 0.3; ")
+    rows = []
+    for sig in ("INT", "TERM", "HUP"):
+        rows.append((f"sig{sig}_during_run", start + f"kill -{sig} $pid; wait $pid; s=$?; cat {{TMP}}/log; exit $s", "1", "SIG" + sig))
+        rows.append((f"sig{sig}_at_start", "set -m; {TD} simulate " + P + " --quiet -o {OUT} > {TMP}/log 2>&1 & pid=$!; sleep 0.2; kill -" + sig + " $pid; wait $pid; s=$?; cat {TMP}/log; exit $s", "1", "-"))
+    rows.append(("sigTERM_twice", start + "kill -TERM $pid; kill -TERM $pid; wait $pid; s=$?; cat {TMP}/log; exit $s", "1", "-"))
+    rows.append(("sigINT_ignored_by_caller", "(trap '' INT; " + start.replace("set -m; ", "") + "kill -INT $pid; sleep 1; kill -TERM $pid; wait $pid; s=$?; cat {TMP}/log; exit $s)", "1", "SIGTERM"))
+    rows.append(("sigKILL_no_stale_summary", "mkdir -p {OUT}; echo '{\"status\": \"completed\"}' > {OUT}/summary.json; " + start + "kill -KILL $pid; wait $pid; [ ! -e {OUT}/summary.json ] || { echo stale summary; exit 99; }; {TD} report {OUT}", "0", "-"))
+    rows.append(("modes_sigTERM", "set -m; {TD} modes " + P + " -o {OUT} > {TMP}/log 2>&1 & pid=$!; sleep 0.3; kill -TERM $pid; wait $pid; s=$?; [ $s -eq 143 ] && exit 0; exit $s", "any", "-"))
+    return [[f"signal_{i}", "signal", "-", c, e, f, "60"] for i, c, e, f in rows]
+
+
+def report_cases():
+    D = "{OUT}"
+    mk = "mkdir -p " + D + "; "
+    ok_summary = "echo '{\"status\": \"completed\", \"drop_time\": 0.05}' > " + D + "/summary.json; "
+    rows = [
+        ("deep_json", mk + "python3 -c \"print('['*1000000 + ']'*1000000)\" > " + D + "/summary.json", "2", "nested"),
+        ("deep_json_objects", mk + "python3 -c \"print('{\\\"a\\\":'*100000 + '1' + '}'*100000)\" > " + D + "/model.json; " + ok_summary, "2", "nested"),
+        ("malformed_model", mk + ok_summary + "echo '{\"name\": ' > " + D + "/model.json", "2", "model.json"),
+        ("model_is_array", mk + ok_summary + "echo '[1,2]' > " + D + "/model.json", "2", "model.json"),
+        ("model_name_number", mk + ok_summary + "echo '{\"name\": 5, \"components\": 3}' > " + D + "/model.json", "any", "-"),
+        ("model_components_odd", mk + ok_summary + "echo '{\"components\": {\"BB1\": 7}}' > " + D + "/model.json", "any", "-"),
+        ("summary_invalid_utf8", mk + "printf '{\"status\": \"failed\", \"message\": \"\\xff\\xfe\"}' > " + D + "/summary.json", "2", "summary.json"),
+        ("summary_nan_literal", mk + "echo '{\"status\": NaN}' > " + D + "/summary.json", "2", "summary.json"),
+        ("summary_drop_time_text", mk + "echo '{\"status\": \"completed\", \"drop_time\": \"soon\"}' > " + D + "/summary.json; printf 'time,BB1.x,BB1.y,BB1.force\\n0,0,0,0\\n' > " + D + "/timeseries.csv", "any", "-"),
+        ("truncated_csv", mk + "printf 'time,BB1.x,BB1.y,BB1.force\\n0,0,0,0\\n0.1,1e-5,2e-5,3\\n0.2,1e-' > " + D + "/timeseries.csv", "0", "truncated"),
+        ("truncated_header", mk + "printf 'time,BB1.x,BB' > " + D + "/timeseries.csv", "0", "truncated"),
+        ("empty_csv", mk + ": > " + D + "/timeseries.csv", "any", "-"),
+        ("ragged_csv_middle", mk + "printf 'time,a\\n0,1\\n1\\n2,3\\n' > " + D + "/timeseries.csv", "2", "timeseries.csv:3"),
+        ("csv_text_time", mk + "printf 'time,a\\nx,1\\n' > " + D + "/timeseries.csv", "2", "time"),
+        ("csv_no_time", mk + "printf 'a,b\\n1,2\\n' > " + D + "/timeseries.csv", "2", "time"),
+        ("csv_huge_number", mk + "printf 'time,a\\n0,1e400\\n1,2\\n' > " + D + "/timeseries.csv", "any", "-"),
+        ("csv_binary", mk + "head -c 20000 /dev/urandom > " + D + "/timeseries.csv", "any", "-"),
+        ("modes_garbage", mk + "echo 'not json' > " + D + "/modes.json", "2", "modes.json"),
+        ("run_json_garbage", mk + ok_summary + "echo '{' > " + D + "/run.json", "2", "run.json"),
+        ("failed_run_banner", mk + "echo '{\"status\": \"failed\", \"message\": \"step size collapsed\"}' > " + D + "/summary.json", "0", "step size collapsed"),
+        ("sweep_ragged", mk + "printf 'a,b\\n1\\n' > " + D + "/sweep.csv", "2", "sweep.csv"),
+    ]
+    return [[f"report_{i}", "report", s, "{TD} report {OUT}", e, f, "60"] for i, s, e, f in rows]
+
+
+def main():
+    rows = numeric_cases() + yaml_cases() + cli_cases() + output_cases() + signal_cases() + report_cases()
+    ids = set()
+    with open(os.path.join(HERE, "cases.tsv"), "w") as f:
+        f.write("# Generated by tests/hostile/make_cases.py -- edit the rules there.\n")
+        f.write("id\tclass\tsetup\tcommand\texit\tfragment\tbudget\txfail\n")
+        for r in rows:
+            assert r[0] not in ids, r[0]
+            ids.add(r[0])
+            for c in r:
+                assert "\t" not in c and "\n" not in c, r
+            f.write("\t".join(r + [XFAIL.get(r[0], "-")]) + "\n")
+    print(len(rows), "cases")
+
+
+if __name__ == "__main__":
+    main()
