@@ -43,8 +43,11 @@ int WriteAll(int fd, const std::string& content) {
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   const fs::path target(path);
-  const fs::path tmp = target.parent_path() /
-                       ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  std::string tmp_name(1, '.');  // (not "." + string: GCC 12 warns falsely, -Wrestrict)
+  tmp_name += target.filename().string();
+  tmp_name += ".tmp.";
+  tmp_name += std::to_string(::getpid());
+  const fs::path tmp = target.parent_path() / tmp_name;
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw OutputError("cannot write " + path + ": " + Reason(errno));
   int err = WriteAll(fd, content);

@@ -73,6 +73,7 @@ void RunRecord::SetProblem(const sim::ProblemSpec& spec) {
   problem_name_ = spec.name;
   resolved_yaml_ = ResolvedProblemYaml(spec, problem_path_, overrides_);
   problem_hash_ = HashText(resolved_yaml_);
+  source_hash_ = HashText(ResolvedProblemYaml(spec, problem_path_, {}));
 }
 
 nlohmann::json RunRecord::Provenance() const {
@@ -80,6 +81,8 @@ nlohmann::json RunRecord::Provenance() const {
           {"problem", problem_path_},
           {"problem_name", problem_name_},
           {"problem_hash", problem_hash_},
+          {"source_hash", source_hash_},
+          {"overrides", overrides_},
           {"run_id", run_id_}};
 }
 
@@ -87,7 +90,6 @@ nlohmann::json RunRecord::RunJson(const std::string& status, int exit_status,
                                   const std::vector<std::string>& outputs) const {
   nlohmann::json j = Provenance();
   j["command_line"] = g_command_line;
-  j["overrides"] = overrides_;
   j["resolved_problem"] = "problem.yaml";
   j["version"] = ToolVersion();
   j["commit"] = ToolCommit();

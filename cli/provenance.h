@@ -4,8 +4,8 @@
 ///   - DIR/run.json: the run record (command line, problem path, overrides, tool version and git
 ///     commit, problem hash, start time, wall time, status and exit status),
 /// and stamps each JSON file it writes with a `provenance` object {command, problem,
-/// problem_name, problem_hash, run_id}, so that `report` can tell when the files of a directory
-/// come from different problems or runs. See docs/outputs.md.
+/// problem_name, problem_hash, source_hash, overrides, run_id}, so that `report` can tell when the
+/// files of a directory come from different problems, overrides or runs. See docs/outputs.md.
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -34,11 +34,14 @@ class RunRecord {
 
   /// The resolved problem as YAML (after SetProblem).
   const std::string& resolved_yaml() const { return resolved_yaml_; }
-  /// "fnv1a64:<16 hex>" of resolved_yaml() (after SetProblem).
+  /// "fnv1a64:<16 hex>" of resolved_yaml() (after SetProblem): the problem with its overrides.
   const std::string& problem_hash() const { return problem_hash_; }
+  /// The same of the problem file's text alone (no overrides): which problem it is.
+  const std::string& source_hash() const { return source_hash_; }
   const std::string& run_id() const { return run_id_; }
 
-  /// {command, problem, problem_name, problem_hash, run_id}: stamped into each JSON output.
+  /// {command, problem, problem_name, problem_hash, source_hash, overrides, run_id}: stamped
+  /// into each JSON output.
   nlohmann::json Provenance() const;
   /// The whole run.json: Provenance() plus command_line, overrides, version, commit,
   /// start_time (ISO 8601 UTC), wall_time (s, so far), status ("running", "completed",
@@ -49,7 +52,7 @@ class RunRecord {
  private:
   std::string command_, problem_path_, problem_name_;
   std::vector<std::string> overrides_;
-  std::string resolved_yaml_, problem_hash_, run_id_, start_time_;
+  std::string resolved_yaml_, problem_hash_, source_hash_, run_id_, start_time_;
   std::chrono::steady_clock::time_point start_;
 };
 

@@ -314,28 +314,40 @@ nlohmann::ordered_json ProvenanceCheck(const nlohmann::ordered_json& data,
     } catch (const sim::InputError&) {
     }
   }
-  // Distinct problems, and distinct runs of one command.
-  std::map<std::string, std::vector<std::string>> by_hash;
+  // Distinct problems (problem files), distinct overrides of one problem, distinct runs of one
+  // command. Files of a problem with other overrides are a warning; other problems, or other
+  // runs of one command, make the directory "mixed".
+  std::map<std::string, std::vector<std::string>> by_source, by_hash;
   std::map<std::string, std::set<std::string>> runs_by_command;
-  std::map<std::string, std::string> name_of;
+  std::map<std::string, std::string> name_of, overrides_of;
   for (const auto& [file, p] : files.items()) {
     const std::string h = p.value("problem_hash", std::string());
     if (h.empty()) continue;
+    const std::string src = p.value("source_hash", h);
+    by_source[src].push_back(file);
     by_hash[h].push_back(file);
-    name_of[h] =
+    name_of[src] =
         p.value("problem_name", std::string()) + " (" + p.value("problem", std::string()) + ")";
+    std::string ov;
+    if (p.contains("overrides") && p["overrides"].is_array())
+      for (const auto& o : p["overrides"])
+        if (o.is_string()) ov += " --set " + o.get<std::string>();
+    overrides_of[h] = ov.empty() ? " no overrides" : ov;
     runs_by_command[p.value("command", std::string())].insert(p.value("run_id", std::string()));
   }
+  auto list_files = [](const std::vector<std::string>& list) {
+    std::string text;
+    for (const std::string& f : list) text += (text.empty() ? "" : ", ") + f;
+    return text;
+  };
   nlohmann::ordered_json problems = nlohmann::ordered_json::array();
   std::string message;
-  for (const auto& [h, list] : by_hash) {
-    problems.push_back({{"problem_hash", h}, {"problem", name_of[h]}, {"files", list}});
-    std::string files_text;
-    for (const std::string& f : list) files_text += (files_text.empty() ? "" : ", ") + f;
-    message +=
-        (message.empty() ? "" : "; ") + files_text + " from problem " + name_of[h] + " [" + h + "]";
+  for (const auto& [src, list] : by_source) {
+    problems.push_back({{"source_hash", src}, {"problem", name_of[src]}, {"files", list}});
+    message += (message.empty() ? "" : "; ") + list_files(list) + " from problem " + name_of[src] +
+               " [" + src + "]";
   }
-  bool mixed = by_hash.size() > 1;
+  bool mixed = by_source.size() > 1;
   std::string runs_message;
   for (const auto& [command, ids] : runs_by_command)
     if (ids.size() > 1) {
@@ -343,6 +355,16 @@ nlohmann::ordered_json ProvenanceCheck(const nlohmann::ordered_json& data,
       runs_message += " the files of `" + command + "` come from " + std::to_string(ids.size()) +
                       " different runs;";
     }
+  std::string overrides_message;
+  if (!mixed && by_hash.size() > 1) {
+    for (const auto& [h, list] : by_hash)
+      overrides_message +=
+          (overrides_message.empty() ? "" : "; ") + list_files(list) + " with" + overrides_of[h];
+    overrides_message = "the files of " + dir +
+                        " come from one problem with different --set "
+                        "overrides: " +
+                        overrides_message;
+  }
   nlohmann::ordered_json unstamped = nlohmann::ordered_json::array();
   for (const char* f : {"model.json", "summary.json", "modes.json"})
     if (present.count(f) && !files.contains(f)) unstamped.push_back(f);
@@ -350,6 +372,7 @@ nlohmann::ordered_json ProvenanceCheck(const nlohmann::ordered_json& data,
           {"problems", problems},
           {"unstamped", unstamped},
           {"mixed", mixed},
+          {"overrides_differ", overrides_message},
           {"message", mixed ? dir + " mixes outputs of different problems or runs: " + message +
                                   (runs_message.empty() ? "" : ";" + runs_message)
                             : std::string()}};
@@ -563,6 +586,8 @@ nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOp
   data["provenance"] = ProvenanceCheck(data, present, dir);
   if (data["provenance"]["mixed"].get<bool>())
     warnings.push_back(data["provenance"]["message"].get<std::string>());
+  if (!data["provenance"]["overrides_differ"].get<std::string>().empty())
+    warnings.push_back(data["provenance"]["overrides_differ"].get<std::string>());
   data["warnings"] = warnings;
   return data;
 }

@@ -99,12 +99,12 @@ TEST_F(ReportBrowser, SimulationAndModesReportRendersEveryPlot) {
       "\"backup_bearings.BB2={type: rolling, at: 3.40, clearance: 0.25e-3, journal_radius: 0.09, "
       "contact: {law: linear, stiffness: 5e8, damping: 5e3}, friction: 0.15, "
       "inner_race: {inertia: 0.02, drag_torque: 0.1}}\"";
-  Result r = Shell(Bin() + " simulate " + problem + " -o " + dir +
-                   " --set simulation.duration=0.08 --set axial_backup_bearings.ABB.pads=4 --set " +
-                   bb2 + " --quiet 2>&1");
+  const std::string sets =
+      " --set simulation.duration=0.08 --set axial_backup_bearings.ABB.pads=4 --set " + bb2;
+  Result r = Shell(Bin() + " simulate " + problem + " -o " + dir + sets + " --quiet 2>&1");
   ASSERT_EQ(r.status, 0) << r.out;
   ASSERT_TRUE(fs::exists(dir + "/model.json"));
-  r = Shell(Bin() + " modes " + problem + " -o " + dir +
+  r = Shell(Bin() + " modes " + problem + " -o " + dir + sets +  // the same problem: no warning
             " --speed-rpm 0 6000 --campbell-points 6 --grid 11 2>&1");
   ASSERT_EQ(r.status, 0) << r.out;
   r = Shell(Bin() + " report " + dir + " 2>&1");
@@ -112,13 +112,13 @@ TEST_F(ReportBrowser, SimulationAndModesReportRendersEveryPlot) {
   EXPECT_EQ(r.out, dir + "/report.html\n") << "report prints only the path";
 
   const std::string dom = DumpDom(chromium_, dir + "/report.html");
-  // sketch, 2 orbits, BB displacement, contact forces, pad forces, AMB displacement,
-  // axial/tilt, speeds, Vval, Campbell.
-  ExpectRendered(dom, 11);
+  // sketch, 2 x 6 orbit windows, BB displacement, contact forces, pad forces, AMB displacement,
+  // axial/tilt, speeds, the first four again against speed, Vval, Campbell.
+  ExpectRendered(dom, 25);
   // Rendered SVG text (legend entries, titles), not the page's data or script source.
   for (const char* text : {">ABB.pad4.force</text>", ">BB2.inner_race_speed</text>",
-                           ">Campbell diagram (damped frequencies)</text>",
-                           ">BB1 \u2014 clearance 250 \u00b5m</text>", ">Rotor layout: "})
+                           ">Campbell diagram (damped frequencies)</text>", ">BB1, t = 0.05",
+                           ">Contact forces against speed</text>", ">Rotor layout: "})
     EXPECT_THAT(dom, ::testing::HasSubstr(text));
 }
 

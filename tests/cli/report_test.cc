@@ -304,6 +304,15 @@ TEST(ReportData, MixedProblemsAreDetected) {
                 "problem_name": "two_disk", "problem_hash": "fnv1a64:1", "run_id": "b"}})");
   d = CollectReportData(dir);
   EXPECT_EQ(d["provenance"]["mixed"], false);
+  EXPECT_EQ(d["provenance"]["overrides_differ"], "");
+  // The same problem file with other overrides: not mixed, but a warning naming them.
+  WriteText(dir + "/modes.json",
+            R"({"speeds_rpm": [0], "modes": [[]], "provenance": {"command": "modes",
+                "problem_name": "two_disk", "problem_hash": "fnv1a64:3", "source_hash": "fnv1a64:1",
+                "overrides": ["speed_rpm=100"], "run_id": "b"}})");
+  d = CollectReportData(dir);
+  EXPECT_EQ(d["provenance"]["mixed"], false);
+  EXPECT_NE(d["warnings"].dump().find("--set speed_rpm=100"), std::string::npos) << d["warnings"];
 }
 
 // Synthetic outputs of the study and identification commands, as small as will do.
