@@ -32,6 +32,15 @@ if(CLI_TESTS)
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
+# The hostile-input table (tests/hostile/cases.tsv): one ctest test per case, each with its own
+# time budget inside; ctest's TIMEOUT is only a backstop.
+add_executable(hostile_tests hostile/hostile_test.cc)
+target_link_libraries(hostile_tests PRIVATE GTest::gtest nlohmann_json::nlohmann_json)
+target_compile_definitions(hostile_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 TOUCHDOWN_BIN="$<TARGET_FILE:touchdown>")
+add_dependencies(hostile_tests touchdown)
+gtest_discover_tests(hostile_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS hostile)
+
 # The report page's JavaScript parses (node --check; the page's behaviour is tested in a
 # browser by report_browser_test.cc).
 if(TOUCHDOWN_BUILD_REPORT)

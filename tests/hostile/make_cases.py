@@ -80,21 +80,7 @@ VALUES = [("zero", "0"), ("neg", "-1"), ("nan", ".nan"), ("inf", ".inf"), ("huge
 
 # Cases that fail today and the fix they wait for (issue 13 classes 1, 2 and 5). Filled in
 # from the first run of the table; each reason names the owner of the fix.
-CORE_EIG = "core: an eigenproblem that fails on user values is a TD_CHECK abort (issue 13.1)"
-CORE_SEGV = "core: extreme geometry segfaults (issue 13.1)"
-CORE_DROP0 = "core: drop.time 0 reads odeint's dense output before its first step (issue 13.1)"
 XFAIL = {
-    "num_rotor_material_E_tiny": CORE_EIG,
-    "num_rotor_material_E_huge": CORE_EIG,
-    "num_rotor_material_G_huge": CORE_EIG,
-    "num_rotor_material_G_tiny": CORE_EIG,
-    "num_rotor_material_rho_tiny": CORE_EIG,
-    "num_rotor_shaft2_od_huge": CORE_EIG,
-    "num_rotor_shaft2_od_tiny": CORE_EIG,
-    "num_rotor_disks_abb_runner_od_huge": CORE_SEGV,
-    "num_rotor_disks_abb_runner_width_huge": CORE_SEGV,
-    "num_drop_time_zero": CORE_DROP0,
-    "num_drop_time_negzero": CORE_DROP0,
     "num_metrics_window_zero": "schema: metrics.window 0 is accepted (expected > 0, issue 13.5)",
     "num_simulation_duration_huge": "core/schema: a 1e300 s run never ends; needs a wall budget or "
                                     "a size limit the code can meet (issue 13.2)",
