@@ -13,6 +13,8 @@ add_executable(sim_tests ${SIM_TESTS})
 target_link_libraries(sim_tests PRIVATE touchdown_test_util GTest::gtest_main touchdown_warnings
                                         yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# yaml_reader_test.cc tests the private YAML reader (sim/src/yaml_reader.h).
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cc)

@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <numbers>
 
-#include "touchdown/sim/yaml_reader.h"
+#include "problem_validator.h"
+#include "touchdown/sim/problem_schema.h"
+#include "yaml_reader.h"
 
 namespace touchdown::sim {
 
@@ -28,6 +30,21 @@ std::string JoinNames(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
   return s.empty() ? "none defined" : s;
+}
+
+/// A choice key read through the schema's enum name table.
+template <class E>
+E ReadChoice(const YamlValue& value) {
+  E result{};
+  const bool ok = FromName(value.AsChoice(NameList<E>()), &result);
+  TD_CHECK(ok, "AsChoice accepted a name outside the table");
+  return result;
+}
+
+template <class E>
+E OptionalChoice(const YamlMap& m, const std::string& key, E fallback) {
+  auto value = m.Find(key);
+  return value ? ReadChoice<E>(*value) : fallback;
 }
 
 /// The node as a map whose keys must all be in `keys`.
@@ -139,7 +156,8 @@ double ReadInnerDiameter(const YamlMap& m, double od) {
   auto value = m.Find("id");
   if (!value) return 0.0;
   const double id = value->AsNumber(Bounds::NonNegative());
-  if (id >= od) value->Fail("an inner diameter below od = " + FormatNumber(od) + " m");
+  if (id >= od)
+    value->Fail("an inner diameter below od = " + FormatNumber(od) + " m", FormatNumber(id));
   return id;
 }
 
@@ -338,8 +356,7 @@ MagneticBearingSpec ReadMagneticBearing(const YamlMap::Entry& entry, double leng
   MagneticBearingSpec b;
   b.name = entry.key;
   b.where = entry.key_where;
-  b.type = m.Choice("type", {"radial", "axial"}) == "axial" ? MagneticBearingSpec::Type::kAxial
-                                                            : MagneticBearingSpec::Type::kRadial;
+  b.type = ReadChoice<MagneticBearingSpec::Type>(m.Get("type"));
   b.at = ReadAt(m, length);
   const std::string equivalent_key = FirstPresent(m, equivalent_keys);
   const std::string current_key = FirstPresent(m, current_keys);
@@ -366,8 +383,7 @@ MagneticBearingSpec ReadMagneticBearing(const YamlMap::Entry& entry, double leng
 ContactSpec ReadContact(const YamlValue& value) {
   const YamlMap m = StrictMap(value, {"law", "stiffness", "damping"});
   ContactSpec c;
-  c.law = m.Choice("law", {"linear", "hertz"}, "linear") == "hertz" ? ContactSpec::Law::kHertz
-                                                                    : ContactSpec::Law::kLinear;
+  c.law = OptionalChoice(m, "law", c.law);
   c.stiffness = m.Number("stiffness", Bounds::Positive());      // N/m or N/m^1.5
   c.damping = m.Number("damping", 0.0, Bounds::NonNegative());  // N s/m
   return c;
@@ -398,8 +414,8 @@ BackupBearingSpec ReadBackupBearing(const YamlMap::Entry& entry, double length) 
   BackupBearingSpec b;
   b.name = entry.key;
   b.where = entry.key_where;
-  const bool rolling = m.Choice("type", {"sliding", "rolling"}, "sliding") == "rolling";
-  b.type = rolling ? BackupBearingSpec::Type::kRolling : BackupBearingSpec::Type::kSliding;
+  b.type = OptionalChoice(m, "type", b.type);
+  const bool rolling = b.type == BackupBearingSpec::Type::kRolling;
   b.at = ReadAt(m, length);
   b.clearance = m.Number("clearance", Bounds::Positive());            // m
   b.journal_radius = m.Number("journal_radius", Bounds::Positive());  // m
@@ -425,10 +441,7 @@ AxialBackupBearingSpec ReadAxialBackupBearing(const YamlMap::Entry& entry, doubl
   b.name = entry.key;
   b.where = entry.key_where;
   b.at = ReadAt(m, length);
-  const std::string side = m.Choice("side", {"+z", "-z", "both"}, "+z");
-  b.side = side == "+z"   ? AxialBackupBearingSpec::Side::kPlus
-           : side == "-z" ? AxialBackupBearingSpec::Side::kMinus
-                          : AxialBackupBearingSpec::Side::kBoth;
+  b.side = OptionalChoice(m, "side", b.side);
   b.radius = m.Number("radius", Bounds::Positive());            // m
   b.airgap = m.Number("airgap", Bounds::Positive());            // m
   b.stiffness = m.Number("stiffness", Bounds::Positive());      // N/m
@@ -446,9 +459,7 @@ AxialBackupBearingSpec ReadAxialBackupBearing(const YamlMap::Entry& entry, doubl
       v->Fail(std::string("pads: 0 for '") + key + "' (it applies to the continuous ring only)",
               "pads: " + FormatNumber(b.pads));
   }
-  b.ring_model = m.Choice("ring_model", {"seed", "distributed"}, "seed") == "distributed"
-                     ? AxialBackupBearingSpec::RingModel::kDistributed
-                     : AxialBackupBearingSpec::RingModel::kSeed;
+  b.ring_model = OptionalChoice(m, "ring_model", b.ring_model);
   if (auto v = m.Find("ring_points")) {
     if (b.ring_model != AxialBackupBearingSpec::RingModel::kDistributed)
       v->Fail("ring_model: distributed for 'ring_points' (the seed ring has no quadrature)",
@@ -532,12 +543,12 @@ DropSpec::Drive ReadDrive(const YamlValue& value) {
   // YAML 1.1 reads `off` as a boolean; yaml-cpp keeps the text, a converted false means off too.
   if (value.IsScalar()) {
     const std::string& text = value.node().Scalar();
-    if (text == "off") return DropSpec::Drive::kOff;
-    if (text == "hold") return DropSpec::Drive::kHold;
+    DropSpec::Drive drive = DropSpec::Drive::kOff;
+    if (FromName(text, &drive)) return drive;
     bool b = true;
     if (YAML::convert<bool>::decode(value.node(), b) && !b) return DropSpec::Drive::kOff;
   }
-  value.AsChoice({"off", "hold"});  // throws with the allowed values and a hint
+  value.AsChoice(NameList<DropSpec::Drive>());  // throws with the allowed values and a hint
   return DropSpec::Drive::kOff;
 }
 
@@ -583,10 +594,7 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
       m->Number("max_penetration", sim.max_penetration, Bounds::NonNegative());  // x clearance
   sim.max_abb_tilt =
       m->Number("max_abb_tilt", sim.max_abb_tilt, Bounds::NonNegative());  // R phi, x airgap
-  if (auto v = m->Find("rate_tolerance"))
-    sim.rate_tolerance = v->AsChoice({"modal", "uniform"}) == "modal"
-                             ? SimulationSpec::RateTolerance::kModal
-                             : SimulationSpec::RateTolerance::kUniform;
+  sim.rate_tolerance = OptionalChoice(*m, "rate_tolerance", sim.rate_tolerance);
   return sim;
 }
 
@@ -603,7 +611,8 @@ MetricsSpec ReadMetrics(const YamlMap& root, const std::vector<std::string>& bb_
       metrics.window = window->AsNumber(Bounds::NonNegative());
       if (metrics.window > 0 && metrics.window * sample_rate < 1.0) {
         window->Fail("0, all, or a window of at least one sample (>= " +
-                     FormatNumber(1.0 / sample_rate) + " s)");
+                         FormatNumber(1.0 / sample_rate) + " s)",
+                     FormatNumber(metrics.window));
       }
     }
   }
@@ -625,6 +634,59 @@ void CheckDropInsideRun(const YamlMap& root, const DropSpec& drop, const Simulat
   if (auto s = root.Find("simulation"); s && s->IsMap() && s->AsMap().Has("duration"))
     s->AsMap().Get("duration").Fail(expected, FormatNumber(sim.duration));
   throw InputError(root.where(), "drop.time", expected, FormatNumber(drop.time));
+}
+
+/// Where the value at key path `path` ("rotor.shaft[1].id") is in the document: the deepest
+/// node of the path that is present (a default value is reported at its parent map), or
+/// `fallback` when not even the first key is.
+SourceLocation LocateInDocument(const YamlDocument& doc, const std::string& path,
+                                const SourceLocation& fallback) {
+  YAML::Node node = doc.tree();
+  YAML::Mark mark = YAML::Mark::null_mark();
+  std::string walked;
+  std::size_t pos = 0;
+  while (pos < path.size()) {
+    std::string key;
+    bool index = false;
+    if (path[pos] == '[') {
+      const std::size_t close = path.find(']', pos);
+      if (close == std::string::npos) break;
+      key = path.substr(pos + 1, close - pos - 1);
+      index = true;
+      pos = close + 1;
+    } else {
+      if (path[pos] == '.') ++pos;
+      const std::size_t end = path.find_first_of(".[", pos);
+      key = path.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+      pos = end == std::string::npos ? path.size() : end;
+    }
+    YAML::Node next;
+    if (index && node.IsSequence()) {
+      const std::size_t i = std::stoul(key);  // digits written by the validator
+      if (i >= node.size()) break;
+      const YAML::Node& seq = node;
+      next.reset(seq[i]);
+    } else if (!index && node.IsMap()) {
+      bool found = false;
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.IsScalar() && it->first.Scalar() == key) {
+          next.reset(it->second);
+          // An empty value has no useful mark: use its key's.
+          mark = it->second.IsNull() ? it->first.Mark() : it->second.Mark();
+          found = true;
+          break;
+        }
+      }
+      if (!found) break;
+    } else {
+      break;
+    }
+    if (index) mark = next.Mark();
+    walked = index ? walked + "[" + key + "]" : JoinKeyPath(walked, key);
+    node.reset(next);
+  }
+  if (walked.empty()) return fallback;
+  return doc.Root().source()->Locate(walked, mark);
 }
 
 template <class Spec>
@@ -661,6 +723,12 @@ ProblemSpec ReadProblem(const YamlDocument& doc, const std::string& source_file)
   p.simulation = ReadSimulation(root);
   p.metrics = ReadMetrics(root, Names(p.backup_bearings), p.simulation.sample_rate);
   CheckDropInsideRun(root, p.drop, p.simulation);
+  // The spec-level checks (the same ones ValidateProblem runs), located in the file.
+  if (const auto findings = CheckProblem(p); !findings.empty()) {
+    ProblemFinding f = findings.front();
+    f.where = LocateInDocument(doc, f.path, f.where);
+    throw f.ToError();
+  }
   return p;
 }
 

@@ -1,12 +1,15 @@
-#include "touchdown/sim/yaml_reader.h"
+#include "yaml_reader.h"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace touchdown::sim {
 
@@ -189,8 +192,12 @@ long YamlValue::AsInteger(long min, long max) const {
   double v = 0;
   if (!YAML::convert<double>::decode(node_, v) || !std::isfinite(v) || v != std::floor(v))
     Fail(expected(false));
-  if (v < static_cast<double>(min)) Fail(expected(false), FormatNumber(v));
-  if (v > static_cast<double>(max)) Fail(expected(true), FormatNumber(v));
+  // static_cast<double>(LONG_MAX) rounds up to 2^63, which does not fit a long: compare with
+  // >= there, so the cast below never overflows.
+  const bool above = max == kNoMax ? v >= 0x1p63 : v > static_cast<double>(max);
+  const bool below = min == kNoMin ? v < -0x1p63 : v < static_cast<double>(min);
+  if (below) Fail(expected(false), FormatNumber(v));
+  if (above) Fail(expected(true), FormatNumber(v));
   return static_cast<long>(v);
 }
 
@@ -262,20 +269,19 @@ YamlMap::YamlMap(const YamlValue& map) : map_(map), state_(std::make_shared<Stat
       throw InputError(key_where, path, "each key once", "key " + Quote(key) + " again",
                        "first given at " + first->key_where.ToString());
     }
+    state_->index.emplace(key, state_->entries.size());
     state_->entries.push_back(
         {key, key_where, YamlValue(it->second, path, source, key_node.Mark())});
   }
 }
 
 const YamlMap::Entry* YamlMap::FindEntry(const std::string& key) const {
-  for (const auto& e : state_->entries)
-    if (e.key == key) return &e;
-  return nullptr;
+  const auto it = state_->index.find(key);
+  return it == state_->index.end() ? nullptr : &state_->entries[it->second];
 }
 
 void YamlMap::Declare(const std::string& key) const {
-  auto& known = state_->known;
-  if (std::find(known.begin(), known.end(), key) == known.end()) known.push_back(key);
+  if (state_->known_set.insert(key).second) state_->known.push_back(key);
 }
 
 void YamlMap::Allow(const std::vector<std::string>& keys) const {
@@ -296,9 +302,8 @@ std::optional<YamlValue> YamlMap::Find(const std::string& key) const {
 YamlValue YamlMap::Get(const std::string& key, const std::string& what) const {
   if (auto v = Find(key)) return *v;
   // A present, not yet known key that looks like a typo of this one is the better message.
-  const auto& known = state_->known;
   for (const auto& e : state_->entries) {
-    const bool unknown = std::find(known.begin(), known.end(), e.key) == known.end();
+    const bool unknown = state_->known_set.count(e.key) == 0;
     if (unknown && !ClosestMatch(e.key, {key}).empty()) FailUnknown(e);
   }
   const std::string expected =
@@ -380,21 +385,159 @@ void YamlMap::FailUnknown(const Entry& entry) const {
 }
 
 void YamlMap::CheckNoUnknownKeys() const {
-  const auto& known = state_->known;
   for (const auto& e : state_->entries)
-    if (std::find(known.begin(), known.end(), e.key) == known.end()) FailUnknown(e);
+    if (state_->known_set.count(e.key) == 0) FailUnknown(e);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Parsing and overrides
 
-YAML::Node ParseYaml(const std::string& text, const std::string& file_label) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(ToLocation(file_label, e.mark), "", "valid YAML",
-                     "a syntax error (" + e.msg + ")");
+namespace {
+
+/// The 0-based line/column mark of byte `offset` of `text`.
+YAML::Mark MarkOfByte(const std::string& text, std::size_t offset) {
+  YAML::Mark mark;
+  mark.pos = static_cast<int>(offset);
+  mark.line =
+      static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+  const std::size_t line_start = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
+  mark.column = static_cast<int>(offset - (line_start == std::string::npos ? 0 : line_start + 1));
+  return mark;
+}
+
+/// Offset of the first byte that is not part of well-formed UTF-8 (RFC 3629: no overlong
+/// forms, no surrogates, nothing above U+10FFFF), or npos.
+std::size_t FirstInvalidUtf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = s[i];
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return i;
+    }
+    if (i + len > n) return i;
+    if (s[i + 1] < lo || s[i + 1] > hi) return i;
+    for (std::size_t k = 2; k < len; ++k)
+      if (s[i + k] < 0x80 || s[i + k] > 0xBF) return i;
+    i += len;
   }
+  return std::string::npos;
+}
+
+/// Collects the YAML features the strict reader does not accept: aliases (one node shared by
+/// several places, so an override of one would change all), explicit tags (ignored by the
+/// reader, so they would silently mean nothing).
+class FeatureScan : public YAML::EventHandler {
+ public:
+  struct Finding {
+    YAML::Mark mark;
+    std::string expected, found, hint;
+  };
+  std::vector<Finding> findings;
+  YAML::Mark document_start = YAML::Mark::null_mark();
+
+  void OnDocumentStart(const YAML::Mark& mark) override { document_start = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    findings.push_back({mark, "no YAML aliases (write every value out)", "an alias '*'",
+                        "an alias shares one node between several places, so a --set on one "
+                        "of them would change them all"});
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                const std::string&) override {
+    Tag(mark, tag);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Tag(mark, tag);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Tag(mark, tag);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Tag(const YAML::Mark& mark, const std::string& tag) {
+    if (tag.empty() || tag == "?" || tag == "!") return;  // no tag, or the non-specific ones
+    findings.push_back({mark, "no YAML tags", "the tag " + Quote(tag),
+                        "the reader does not interpret tags; remove it"});
+  }
+};
+
+/// Why a text is not accepted as YAML input.
+struct ParseFailure {
+  YAML::Mark mark;
+  std::string expected, found, hint;
+};
+
+/// Parses `text` into `root`; the first reason to refuse it otherwise.
+std::optional<ParseFailure> TryParse(const std::string& text, YAML::Node* root) {
+  if (const std::size_t bad = FirstInvalidUtf8(text); bad != std::string::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof(byte), "0x%02X", static_cast<unsigned char>(text[bad]));
+    return ParseFailure{MarkOfByte(text, bad), "UTF-8 text",
+                        std::string("the byte ") + byte + ", which is not valid UTF-8",
+                        "save the file as UTF-8"};
+  }
+  try {
+    *root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return ParseFailure{e.mark, "valid YAML", "a syntax error (" + e.msg + ")", ""};
+  }
+  // A second pass over the events: features the tree does not show, and a second document.
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  FeatureScan scan;
+  try {
+    parser.HandleNextDocument(scan);
+  } catch (const YAML::Exception& e) {
+    return ParseFailure{e.mark, "valid YAML", "a syntax error (" + e.msg + ")", ""};
+  }
+  if (!scan.findings.empty()) {
+    const auto& f = scan.findings.front();
+    return ParseFailure{f.mark, f.expected, f.found, f.hint};
+  }
+  FeatureScan second;
+  try {
+    if (parser.HandleNextDocument(second)) {
+      return ParseFailure{second.document_start, "one YAML document (one problem per file)",
+                          "a second document",
+                          "remove the '---' line and what follows, or split the file"};
+    }
+  } catch (const YAML::Exception& e) {
+    return ParseFailure{e.mark, "one YAML document",
+                        "a second document with a syntax error (" + e.msg + ")", ""};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+YAML::Node ParseYaml(const std::string& text, const std::string& file_label) {
+  YAML::Node root;
+  if (auto failure = TryParse(text, &root))
+    throw InputError(ToLocation(file_label, failure->mark), "", failure->expected, failure->found,
+                     failure->hint);
+  return root;
 }
 
 YamlDocument YamlDocument::FromString(const std::string& text, const std::string& file_label) {
@@ -483,9 +626,11 @@ void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& valu
     const bool last = i + 1 == steps.size();
     const std::string here = canonical.empty() ? "the file" : canonical;
     if (cur.IsSequence() && IsIndex(step.key)) {
-      const std::size_t index = std::stoul(step.key);
+      std::size_t index = 0;
+      const auto parsed =
+          std::from_chars(step.key.data(), step.key.data() + step.key.size(), index);
       canonical += "[" + step.key + "]";
-      if (index >= cur.size()) {
+      if (parsed.ec != std::errc() || index >= cur.size()) {
         throw InputError(where, canonical,
                          "an index of " + here + " below " + std::to_string(cur.size()), step.key);
       }
@@ -523,12 +668,13 @@ void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& valu
 void YamlDocument::ApplyOverride(const Override& override) {
   const std::string label = "--set " + override.path + "=" + override.value;
   YAML::Node value;
-  try {
-    value = YAML::Load(override.value);
-  } catch (const YAML::Exception& e) {
+  if (auto failure = TryParse(override.value, &value)) {
+    // The value's own line/column mean little on a command line: name the override.
     SourceLocation where;
     where.file = label;
-    throw InputError(where, override.path, "a YAML value", "a syntax error (" + e.msg + ")");
+    throw InputError(where, override.path,
+                     failure->expected == "valid YAML" ? "a YAML value" : failure->expected,
+                     failure->found, failure->hint);
   }
   ApplyOverride(override.path, value, label);
 }

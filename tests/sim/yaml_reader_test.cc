@@ -1,4 +1,4 @@
-#include "touchdown/sim/yaml_reader.h"
+#include "yaml_reader.h"
 
 #include <fstream>
 
@@ -216,6 +216,61 @@ TEST(YamlReaderOverride, IndexOutOfRangeIsError) {
   YamlDocument doc = YamlDocument::FromString("s: [1, 2]\n", "t.yaml");
   TD_EXPECT_THROW_WITH(doc.ApplyOverride({"s[2]", "3"}), InputError, "s[2]",
                        "an index of s below 2");
+}
+
+TEST(YamlReaderOverride, HugeIndexIsAnInputError) {
+  YamlDocument doc = YamlDocument::FromString("s: [1, 2]\n", "t.yaml");
+  TD_EXPECT_THROW_WITH(doc.ApplyOverride({"s[99999999999999999999999]", "3"}), InputError,
+                       "an index of s below 2");
+  TD_EXPECT_THROW_WITH(doc.ApplyOverride({"s.18446744073709551616", "3"}), InputError,
+                       "an index of s below 2");
+}
+
+TEST(YamlReaderNumbers, IntegersBeyondLongAreInputErrors) {
+  const YamlMap root = RootMap("a: 9.3e18\nb: -9.3e18\nc: 9223372036854775807\nd: 1e300\n");
+  for (const char* key : {"a", "b", "c", "d"}) {
+    TD_EXPECT_THROW_WITH(root.Get(key).AsInteger(), InputError, key, "expected an integer");
+  }
+  EXPECT_EQ(RootMap("a: 4611686018427387904\n").Get("a").AsInteger(), 4611686018427387904L);
+}
+
+TEST(YamlReaderDocument, InvalidUtf8IsReportedWithLineAndByte) {
+  TD_EXPECT_THROW_WITH(YamlDocument::FromString("a: 1\nname: caf\xE9\n", "u.yaml"), InputError,
+                       "u.yaml:2:10", "expected UTF-8 text", "the byte 0xE9");
+  // Overlong form, surrogate, truncated sequence.
+  for (const char* bad : {"a: \xC0\xAF\n", "a: \xED\xA0\x80\n", "a: \xE2\x82\n"}) {
+    TD_EXPECT_THROW_WITH(YamlDocument::FromString(bad, "u.yaml"), InputError, "u.yaml:1:4",
+                         "not valid UTF-8");
+  }
+  EXPECT_NO_THROW(
+      YamlDocument::FromString("name: caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80\n", "u.yaml"));
+  YamlDocument doc = YamlDocument::FromString("a: 1\n", "t.yaml");
+  TD_EXPECT_THROW_WITH(doc.ApplyOverride({"a", "\xFF"}), InputError, "--set a=", "0xFF");
+}
+
+TEST(YamlReaderDocument, AliasesTagsAndSecondDocumentsAreErrors) {
+  TD_EXPECT_THROW_WITH(YamlDocument::FromString("m: &steel {E: 1}\nn: *steel\n", "a.yaml"),
+                       InputError, "a.yaml:2:4", "expected no YAML aliases", "a --set on one");
+  TD_EXPECT_THROW_WITH(YamlDocument::FromString("a: !custom 5\n", "a.yaml"), InputError,
+                       "a.yaml:1:4", "expected no YAML tags", "'!custom'");
+  TD_EXPECT_THROW_WITH(YamlDocument::FromString("a: !!str 5\n", "a.yaml"), InputError,
+                       "no YAML tags");
+  TD_EXPECT_THROW_WITH(YamlDocument::FromString("a: 1\n---\nb: 2\n", "a.yaml"), InputError,
+                       "a.yaml:2:", "expected one YAML document", "a second document");
+  TD_EXPECT_THROW_WITH(YamlDocument::FromString("a: 1\n---\nb: [\n", "a.yaml"), InputError,
+                       "expected one YAML document");
+  // An anchor nobody refers to, quoted scalars and an explicit document start are fine.
+  EXPECT_NO_THROW(YamlDocument::FromString("---\na: &x 1\nb: 'q'\nc: \"d\"\n...\n", "a.yaml"));
+}
+
+TEST(YamlReaderMaps, ManyKeysLoadInLinearTime) {
+  // 30 000 distinct keys and one repeated: the duplicate check is a hash lookup (a linear
+  // search per key made 100 000 keys take 32 s; now about 1 s here, most of it yaml-cpp).
+  std::string text;
+  for (int i = 0; i < 30000; ++i) text += "k" + std::to_string(i) + ": 1\n";
+  text += "k17: 2\n";
+  TD_EXPECT_THROW_WITH(RootMap(text), InputError, "t.yaml:30001:1", "each key once",
+                       "first given at t.yaml:18:1");
 }
 
 }  // namespace

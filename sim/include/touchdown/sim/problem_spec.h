@@ -11,11 +11,20 @@
 
 namespace touchdown::sim {
 
+/// Where a part of the problem was read from. Provenance only: two specs that differ only in
+/// where they came from are equal (every `operator==` below ignores it).
+struct Origin : SourceLocation {
+  Origin() = default;
+  Origin(const SourceLocation& where) : SourceLocation(where) {}  // NOLINT: implicit on purpose
+  friend bool operator==(const Origin&, const Origin&) { return true; }
+};
+
 /// Linear elastic isotropic material.
 struct MaterialSpec {
   double E = 211e9;   ///< Young's modulus, Pa
   double G = 81.2e9;  ///< shear modulus, Pa
   double rho = 7810;  ///< density, kg/m^3
+  bool operator==(const MaterialSpec&) const = default;
 };
 
 /// One cylindrical (possibly hollow) shaft section, meshed into `elements` equal beam elements.
@@ -25,7 +34,8 @@ struct ShaftSectionSpec {
   double id = 0;          ///< inner diameter, m, 0 <= id < od
   int elements = 1;       ///< number of Timoshenko elements, >= 1
   MaterialSpec material;  ///< rotor material unless overridden per section
-  SourceLocation where;   ///< for error messages at assembly
+  Origin where;           ///< for error messages at assembly
+  bool operator==(const ShaftSectionSpec&) const = default;
 };
 
 /// Rigid disk, either by mass properties or geometry (converted at load time).
@@ -35,7 +45,8 @@ struct DiskSpec {
   double mass = 0;  ///< kg
   double Ip = 0;    ///< polar moment of inertia, kg m^2
   double Id = 0;    ///< diametral moment of inertia about the disk's own centre, kg m^2
-  SourceLocation where;
+  Origin where;
+  bool operator==(const DiskSpec&) const = default;
 };
 
 struct DampingSpec {
@@ -44,6 +55,7 @@ struct DampingSpec {
   double modal_ratio = 0;  ///< damping ratio of every free-free flexible mode, -
   double alpha = 0;        ///< Rayleigh mass coefficient, 1/s
   double beta = 0;         ///< Rayleigh stiffness coefficient, s
+  bool operator==(const DampingSpec&) const = default;
 };
 
 struct ReductionSpec {
@@ -55,6 +67,7 @@ struct ReductionSpec {
   /// Split the basis into the two bending planes where the rotor allows it (same model, fewer
   /// operations; docs/physics.md section 4); false keeps one block, for verification.
   bool split_planes = true;
+  bool operator==(const ReductionSpec&) const = default;
 };
 
 struct RotorSpec {
@@ -64,6 +77,7 @@ struct RotorSpec {
   DampingSpec damping;
   ReductionSpec reduction;
   double shear_factor = 0;  ///< Timoshenko shear coefficient; 0 = Cowper's formula per section
+  bool operator==(const RotorSpec&) const = default;
 };
 
 /// Linear bearing (support) between rotor node and ground: force = -K x - C xdot.
@@ -72,7 +86,8 @@ struct SupportSpec {
   double at = 0;                              ///< m
   double kxx = 0, kxy = 0, kyx = 0, kyy = 0;  ///< N/m
   double cxx = 0, cxy = 0, cyx = 0, cyy = 0;  ///< N s/m
-  SourceLocation where;
+  Origin where;
+  bool operator==(const SupportSpec&) const = default;
 };
 
 struct PidSpec {
@@ -80,6 +95,7 @@ struct PidSpec {
   double ki = 0;     ///< integral gain, A/(m s)
   double kd = 0;     ///< derivative gain, A s/m
   double tf = 1e-4;  ///< derivative filter time constant, s
+  bool operator==(const PidSpec&) const = default;
 };
 
 /// Active magnetic bearing, radial (x, y) or axial (z).
@@ -97,7 +113,8 @@ struct MagneticBearingSpec {
   double gap = 0;          ///< nominal air gap, m (kCurrentStiffness, informative/limit)
   PidSpec pid;             ///< controller (kCurrentStiffness)
   double current_max = 0;  ///< control current limit, A (0 = unlimited)
-  SourceLocation where;
+  Origin where;
+  bool operator==(const MagneticBearingSpec&) const = default;
 };
 
 struct ContactSpec {
@@ -105,6 +122,7 @@ struct ContactSpec {
   Law law = Law::kLinear;
   double stiffness = 0;  ///< N/m (linear) or N/m^1.5 (hertz)
   double damping = 0;    ///< N s/m
+  bool operator==(const ContactSpec&) const = default;
 };
 
 struct HousingSpec {
@@ -112,11 +130,13 @@ struct HousingSpec {
   double mass = 0;       ///< kg
   double stiffness = 0;  ///< N/m, isotropic
   double damping = 0;    ///< N s/m, isotropic
+  bool operator==(const HousingSpec&) const = default;
 };
 
 struct InnerRaceSpec {
   double inertia = 0;      ///< polar inertia of the inner race, kg m^2
   double drag_torque = 0;  ///< constant drag torque opposing race spin, N m
+  bool operator==(const InnerRaceSpec&) const = default;
 };
 
 /// Radial backup bearing.
@@ -132,7 +152,8 @@ struct BackupBearingSpec {
   double friction_velocity = 1e-3;  ///< regularisation slip velocity, m/s (tanh(v/v0))
   HousingSpec housing;
   InnerRaceSpec inner_race;  ///< kRolling only
-  SourceLocation where;
+  Origin where;
+  bool operator==(const BackupBearingSpec&) const = default;
 };
 
 /// Axial backup bearing (seed eqs. (1)-(5)).
@@ -154,7 +175,8 @@ struct AxialBackupBearingSpec {
   enum class RingModel { kSeed, kDistributed };
   RingModel ring_model = RingModel::kSeed;
   int ring_points = 16;  ///< Gauss-Legendre points over the seated arc (kDistributed)
-  SourceLocation where;
+  Origin where;
+  bool operator==(const AxialBackupBearingSpec&) const = default;
 };
 
 struct UnbalanceSpec {
@@ -162,7 +184,8 @@ struct UnbalanceSpec {
   double at = 0;         ///< m
   double amount = 0;     ///< kg m
   double phase_deg = 0;  ///< deg
-  SourceLocation where;
+  Origin where;
+  bool operator==(const UnbalanceSpec&) const = default;
 };
 
 struct LoadsSpec {
@@ -171,6 +194,7 @@ struct LoadsSpec {
   /// optional time table of the axial force (t, N), linear interpolation, held beyond the ends.
   std::vector<std::array<double, 2>> axial_force_table;
   std::vector<UnbalanceSpec> unbalance;
+  bool operator==(const LoadsSpec&) const = default;
 };
 
 struct DropSpec {
@@ -180,6 +204,7 @@ struct DropSpec {
   bool fail_all = true;           ///< `fail` absent: every AMB fails
   double decay = 0;               ///< force decay time constant, s (0 = instant)
   Drive drive = Drive::kOff;
+  bool operator==(const DropSpec&) const = default;
 };
 
 struct SimulationSpec {
@@ -206,11 +231,13 @@ struct SimulationSpec {
   /// Validity bound of the small-tilt ABB model: R_ABB phi above this multiple of the ABB's
   /// airgap fails the run (0 = no check), -.
   double max_abb_tilt = 1.0;
+  bool operator==(const SimulationSpec&) const = default;
 };
 
 struct MetricsSpec {
   double window = 0.1;                ///< Vval window, s (0 = whole record)
   std::vector<std::string> bearings;  ///< BB names; empty = all radial BBs
+  bool operator==(const MetricsSpec&) const = default;
 };
 
 struct ProblemSpec {
@@ -226,6 +253,9 @@ struct ProblemSpec {
   DropSpec drop;
   SimulationSpec simulation;
   MetricsSpec metrics;
+
+  /// Same problem: every member except source_file (provenance) is equal.
+  bool operator==(const ProblemSpec& other) const;
 };
 
 }  // namespace touchdown::sim

@@ -1,8 +1,8 @@
 #pragma once
 /// Strict reading of YAML input files (problems, later sweep/optimize/identify studies).
 ///
-/// Private helper of the touchdown libraries: it exposes yaml-cpp types, so a target including it
-/// must link `yaml-cpp` itself. Public headers (problem_spec.h, problem_loader.h) stay free of it.
+/// Private to the sim library (not installed): it exposes yaml-cpp types, so a target including it
+/// must link `yaml-cpp` itself and add sim/src to its include path. Public headers stay free of it.
 ///
 /// The reader knows, for every node, its dotted key path (`backup_bearings.BB1.contact.stiffness`,
 /// sequence elements as `rotor.shaft[2]`) and where it came from (file:line:column, or the
@@ -15,6 +15,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "touchdown/sim/error.h"
@@ -185,7 +187,9 @@ class YamlMap {
  private:
   struct State {
     std::vector<Entry> entries;
-    std::vector<std::string> known;  ///< in the order first asked for
+    std::unordered_map<std::string, std::size_t> index;  ///< key -> position in entries
+    std::vector<std::string> known;                      ///< in the order first asked for
+    std::unordered_set<std::string> known_set;           ///< the same, for lookup
   };
   const Entry* FindEntry(const std::string& key) const;
   void Declare(const std::string& key) const;
