@@ -1,6 +1,7 @@
 // `touchdown identify STUDY [-o DIR] [--threads N]`: fit problem parameters to measured drop
 // tests; `touchdown synthesize INPUT -o FILE`: measured-like data from a simulation.
 // docs/identify.md.
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -108,7 +109,7 @@ int RunSynthesize(const SynthesizeCliOptions& o) {
 }  // namespace
 
 void RegisterIdentify(CLI::App& app) {
-  auto* o = new IdentifyCliOptions;
+  auto o = std::make_shared<IdentifyCliOptions>();  // owned by the callback, freed with `app`
   CLI::App* cmd = app.add_subcommand("identify", "fit problem parameters to measured drop tests");
   AddCommonOptions(cmd, &o->common, "identification file (YAML)");
   cmd->add_option("-o,--output", o->output_dir, "output directory")->capture_default_str();
@@ -118,7 +119,7 @@ void RegisterIdentify(CLI::App& app) {
   cmd->add_flag("-q,--quiet", o->common.quiet, "no progress lines");
   cmd->callback([o] { RunCommand([o] { return RunIdentify(*o); }); });
 
-  auto* s = new SynthesizeCliOptions;
+  auto s = std::make_shared<SynthesizeCliOptions>();  // owned by the callback, freed with `app`
   CLI::App* syn = app.add_subcommand(
       "synthesize", "measured-like drop-test data (CSV) from a simulation, for identify");
   AddCommonOptions(syn, &s->common,

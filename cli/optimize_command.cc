@@ -1,5 +1,6 @@
 // `touchdown optimize STUDY [-o DIR] [--threads N] [--resume]`: NLopt design optimization with
 // an out-of-sample validation of the best design.
+#include <memory>
 #include <cstdio>
 
 #include "common.h"
@@ -9,10 +10,10 @@
 namespace touchdown::cli {
 
 void RegisterOptimize(CLI::App& app) {
-  auto* o = new StudyCliOptions;
+  auto o = std::make_shared<StudyCliOptions>();  // owned by the callback, freed with `app`
   CLI::App* cmd = app.add_subcommand(
       "optimize", "minimise an ensemble aggregate of a summary metric with NLopt");
-  AddStudyOptions(cmd, o, "out/optimize");
+  AddStudyOptions(cmd, o.get(), "out/optimize");
   cmd->callback([o] {
     RunCommand([o] {
       return RunStudyCommand(

@@ -1,5 +1,6 @@
 // `touchdown sensitivity STUDY [-o DIR] [--threads N] [--resume]`: OAT derivatives or Morris
 // elementary effects.
+#include <memory>
 #include <cstdio>
 
 #include "common.h"
@@ -9,10 +10,10 @@
 namespace touchdown::cli {
 
 void RegisterSensitivity(CLI::App& app) {
-  auto* o = new StudyCliOptions;
+  auto o = std::make_shared<StudyCliOptions>();  // owned by the callback, freed with `app`
   CLI::App* cmd = app.add_subcommand(
       "sensitivity", "one-at-a-time derivatives or Morris elementary effects of summary metrics");
-  AddStudyOptions(cmd, o, "out/sensitivity");
+  AddStudyOptions(cmd, o.get(), "out/sensitivity");
   cmd->callback([o] {
     RunCommand([o] {
       return RunStudyCommand(

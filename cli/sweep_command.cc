@@ -1,4 +1,5 @@
 // `touchdown sweep STUDY [-o DIR] [--threads N] [--resume]`: a 1-D or 2-D grid study.
+#include <memory>
 #include <cstdio>
 
 #include "common.h"
@@ -8,10 +9,10 @@
 namespace touchdown::cli {
 
 void RegisterSweep(CLI::App& app) {
-  auto* o = new StudyCliOptions;
+  auto o = std::make_shared<StudyCliOptions>();  // owned by the callback, freed with `app`
   CLI::App* cmd = app.add_subcommand(
       "sweep", "grid study: every grid point on every scenario and ensemble member");
-  AddStudyOptions(cmd, o, "out/sweep");
+  AddStudyOptions(cmd, o.get(), "out/sweep");
   cmd->callback([o] {
     RunCommand([o] {
       return RunStudyCommand(

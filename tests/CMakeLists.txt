@@ -13,7 +13,7 @@ add_executable(sim_tests ${SIM_TESTS})
 target_link_libraries(sim_tests PRIVATE touchdown_test_util GTest::gtest_main touchdown_warnings
                                         yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# yaml_reader_test.cc tests the private YAML reader (sim/src/yaml_reader.h).
+# yaml_reader_test.cc tests the YAML reader shared by the problem, study and identification loaders.
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

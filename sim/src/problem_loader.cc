@@ -12,7 +12,7 @@
 
 #include "problem_validator.h"
 #include "touchdown/sim/problem_schema.h"
-#include "yaml_reader.h"
+#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::sim {
 

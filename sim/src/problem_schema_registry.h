@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "touchdown/sim/problem_schema.h"
-#include "yaml_reader.h"  // Bounds
+#include "touchdown/sim/yaml_reader.h"  // Bounds
 
 namespace touchdown::sim::schema {
 

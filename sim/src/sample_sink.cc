@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "touchdown/sim/error.h"
-#include "yaml_reader.h"  // DidYouMeanHint
+#include "touchdown/sim/yaml_reader.h"  // DidYouMeanHint
 
 namespace touchdown::sim {
 namespace {

@@ -11,7 +11,7 @@
 #include <system_error>
 
 #include "touchdown/sim/error.h"
-#include "yaml_reader.h"  // DidYouMeanHint
+#include "touchdown/sim/yaml_reader.h"  // DidYouMeanHint
 
 namespace touchdown::sim {
 

@@ -1,4 +1,4 @@
-#include "yaml_reader.h"
+#include "touchdown/sim/yaml_reader.h"
 
 #include <fstream>
 

@@ -1,8 +1,9 @@
 #pragma once
-/// Strict reading of YAML input files (problems, later sweep/optimize/identify studies).
+/// Strict reading of YAML input files: problems, and the study (touchdown::optimize) and
+/// identification (touchdown::identify) files, so that all of them report errors alike.
 ///
-/// Private to the sim library (not installed): it exposes yaml-cpp types, so a target including it
-/// must link `yaml-cpp` itself and add sim/src to its include path. Public headers stay free of it.
+/// It exposes yaml-cpp types, so a target including it links `yaml-cpp` itself (as
+/// touchdown::optimize and touchdown::identify do); the other public headers stay free of it.
 ///
 /// The reader knows, for every node, its dotted key path (`backup_bearings.BB1.contact.stiffness`,
 /// sequence elements as `rotor.shaft[2]`) and where it came from (file:line:column, or the
