@@ -564,7 +564,14 @@ std::vector<Group> BuildGroups() {
     using S = SimulationSpec;
     std::vector<Field> f{
         Number<S>("duration", TD_REF(S, duration), kPositive, "s", "simulated time"),
-        Number<S>("sample_rate", TD_REF(S, sample_rate), kPositive, "Hz", "output sample rate"),
+        Number<S>("max_duration", TD_REF(S, max_duration), kPositive, "s",
+                  "the cap of duration: until_stop"),
+        Number<S>("sample_rate", TD_REF(S, sample_rate), kPositive, "Hz",
+                  "f_s of the metrics (Vval)"),
+        Number<S>("output_rate", TD_REF(S, output_rate), kNonNegative, "Hz",
+                  "rate of the sample sink, 0 = sample_rate"),
+        Number<S>("max_wall_time", TD_REF(S, max_wall_time), kNonNegative, "s",
+                  "wall-time budget of a run, 0 = no limit"),
         Number<S>("rtol", TD_REF(S, rtol), kPositive, "-", "relative tolerance"),
         Number<S>("atol", TD_REF(S, atol), kPositive, "m", "absolute tolerance"),
         Number<S>("max_step", TD_REF(S, max_step), kNonNegative, "s",

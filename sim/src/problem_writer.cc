@@ -162,6 +162,7 @@ std::string WriteProblemYaml(const ProblemSpec& spec) {
 
   YAML::Node simulation(YAML::NodeType::Map);
   PutFields(GroupOf("simulation"), spec, 0, simulation);
+  if (spec.simulation.until_stop) simulation["duration"] = Scalar("until_stop");
   root["simulation"] = simulation;
 
   YAML::Node metrics(YAML::NodeType::Map);
