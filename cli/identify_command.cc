@@ -1,10 +1,10 @@
 // `touchdown identify STUDY [-o DIR] [--threads N]`: fit problem parameters to measured drop
 // tests; `touchdown synthesize INPUT -o FILE`: measured-like data from a simulation.
 // docs/identify.md.
-#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "common.h"
 #include "touchdown/identify/identify.h"

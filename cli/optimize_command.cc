@@ -1,7 +1,7 @@
 // `touchdown optimize STUDY [-o DIR] [--threads N] [--resume]`: NLopt design optimization with
 // an out-of-sample validation of the best design.
-#include <memory>
 #include <cstdio>
+#include <memory>
 
 #include "common.h"
 #include "study_command.h"

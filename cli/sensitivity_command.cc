@@ -1,7 +1,7 @@
 // `touchdown sensitivity STUDY [-o DIR] [--threads N] [--resume]`: OAT derivatives or Morris
 // elementary effects.
-#include <memory>
 #include <cstdio>
+#include <memory>
 
 #include "common.h"
 #include "study_command.h"

@@ -1,6 +1,6 @@
 // `touchdown sweep STUDY [-o DIR] [--threads N] [--resume]`: a 1-D or 2-D grid study.
-#include <memory>
 #include <cstdio>
+#include <memory>
 
 #include "common.h"
 #include "study_command.h"

@@ -72,7 +72,7 @@ NUMERIC = [
     ("simulation.sample_rate", False, False, False),
     ("simulation.rtol", False, False, False),
     ("simulation.atol", False, False, False),
-    ("metrics.window", False, False, False),
+    ("metrics.window", True, False, False),  # 0 = one window over the whole record
 ]
 
 VALUES = [("zero", "0"), ("neg", "-1"), ("nan", ".nan"), ("inf", ".inf"), ("huge", "1e300"),
@@ -81,13 +81,6 @@ VALUES = [("zero", "0"), ("neg", "-1"), ("nan", ".nan"), ("inf", ".inf"), ("huge
 # Cases that fail today and the fix they wait for (issue 13 classes 1, 2 and 5). Filled in
 # from the first run of the table; each reason names the owner of the fix.
 XFAIL = {
-    "num_metrics_window_zero": "schema: metrics.window 0 is accepted (expected > 0, issue 13.5)",
-    "num_simulation_duration_huge": "core/schema: a 1e300 s run never ends; needs a wall budget or "
-                                    "a size limit the code can meet (issue 13.2)",
-    "yaml_second_document": "schema: a second YAML document is ignored (issue 13.5)",
-    "yaml_custom_tag": "schema: custom YAML tags are ignored (issue 13.5)",
-    "cli_set_huge_list_index": "schema: a --set list index out of range must name the path "
-                               "(today: stoul's out_of_range, issue 13.3)",
     "yaml_elements_1200_info": "core: 1200 elements in one section take minutes (dense matrices, "
                                "issue 13.2)",
 }
