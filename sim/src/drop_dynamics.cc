@@ -1,6 +1,7 @@
 #include "drop_dynamics.h"
 
 #include "touchdown/sim/abb_contact.h"
+#include "touchdown/sim/bb_contact.h"
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -351,27 +352,20 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
       h << x[bb.housing_state], x[bb.housing_state + 1];
       hd << x[bb.housing_state + 2], x[bb.housing_state + 3];
     }
+    BbKinematics k;
+    k.rel = u - h;
+    k.rel_rate = ud - hd;
+    k.spin = omega;
     const double race = bb.race_state >= 0 ? x[bb.race_state] : 0.0;
-    const double r_race = s.journal_radius + s.clearance;
-    const Eigen::Vector2d rel = u - h, vrel = ud - hd;
-    const double r = rel.norm(), delta = r - s.clearance;
-    Eigen::Vector2d f_rotor = Eigen::Vector2d::Zero();
-    double fn = 0, race_torque = 0;
-    if (delta > 0 && r > 0) {
-      const Eigen::Vector2d nv = rel / r, tv(-nv(1), nv(0));
-      const double delta_d = nv.dot(vrel);
-      const double f_el = s.contact.law == ContactSpec::Law::kLinear
-                              ? s.contact.stiffness * delta
-                              : s.contact.stiffness * delta * std::sqrt(delta);
-      fn = std::max(0.0, f_el + s.contact.damping * delta_d);
-      const double slip = tv.dot(vrel) + omega * s.journal_radius - race * r_race;
-      const double mu = s.friction * std::tanh(slip / s.friction_velocity);
-      f_rotor = -fn * nv - mu * fn * tv;
-      torque -= s.journal_radius * mu * fn;
-      race_torque = r_race * mu * fn;
-      p_friction += mu * fn * slip;
-      dxdt[i_energy_ + 4 + b] = mu * fn * slip;
-      p_contact += (fn - f_el) * delta_d;
+    k.race_speed = race;
+    const BbLoads l = EvaluateBb(s, k);
+    const Eigen::Vector2d f_rotor = l.force;
+    const double fn = l.normal_force, race_torque = l.race_torque;
+    if (l.in_contact) {
+      torque += l.spin_torque;
+      p_friction += l.friction_power;
+      dxdt[i_energy_ + 4 + b] = l.friction_power;
+      p_contact += l.damping_power;
     }
     add2(bb.port, f_rotor);
     if (bb.housing_state >= 0) {
@@ -390,7 +384,7 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
       dxdt[bb.race_state] = (race_torque - drag) / s.inner_race.inertia;
       p_other += drag * race;
     }
-    if (out) out->bb[b] = {fn, rel(0), rel(1), delta > 0};
+    if (out) out->bb[b] = {fn, k.rel(0), k.rel(1), l.in_contact};
   }
 
   // Axial backup bearings (seed eqs. (1)-(5)).
@@ -497,11 +491,7 @@ double DropDynamics::MechanicalEnergy(const double* x) const {
       e += 0.5 * s.housing.stiffness * h.squaredNorm();
     }
     if (bb.race_state >= 0) e += 0.5 * s.inner_race.inertia * x[bb.race_state] * x[bb.race_state];
-    const double delta = (bb.rows * q - h).norm() - s.clearance;
-    if (delta > 0)
-      e += s.contact.law == ContactSpec::Law::kLinear
-               ? 0.5 * s.contact.stiffness * delta * delta
-               : 0.4 * s.contact.stiffness * delta * delta * std::sqrt(delta);
+    e += BbElasticEnergy(s.contact, (bb.rows * q - h).norm() - s.clearance);
   }
   // ABB contact springs.
   for (const Abb& ab : abbs_) {
