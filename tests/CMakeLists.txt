@@ -78,3 +78,12 @@ find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   add_test(NAME clang_format_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
 endif()
+
+# Every example of README.md and docs/ runs as documented (tests/docs/doc_examples.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME doc_examples
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_examples.py
+                   ${PROJECT_SOURCE_DIR} --exe $<TARGET_FILE:touchdown>)
+  set_tests_properties(doc_examples PROPERTIES TIMEOUT 900)
+endif()
