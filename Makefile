@@ -64,7 +64,8 @@ sanitize:
 # each for FUZZ_SECONDS; the corpus grows in build-fuzz/fuzz-corpus, crashes land in
 # build-fuzz/fuzz-artifacts (copy each into fuzz/regressions/<target>/ with its fix).
 FUZZ_SECONDS ?= 120
-FUZZ_TARGETS := fuzz_problem_loader fuzz_set_override fuzz_report_csv fuzz_report_json
+FUZZ_TARGETS := fuzz_problem_loader fuzz_set_override fuzz_report_csv fuzz_report_json \
+                fuzz_study_loader fuzz_identification_loader fuzz_measured_data
 fuzz: deps
 	[ -f build-fuzz/build.ninja ] || cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DTOUCHDOWN_FUZZ=ON \

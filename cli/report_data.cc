@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "report_study.h"
 #include "touchdown/sim/error.h"
 
 namespace touchdown::cli::report {
@@ -157,7 +158,7 @@ nlohmann::ordered_json ParseJsonText(const std::string& text, const std::string&
   }
 }
 
-namespace {
+std::string ReadFileText(const std::string& path) { return ReadFile(path); }
 
 // A JSON output file of a touchdown command: must hold a JSON object.
 nlohmann::ordered_json ReadJsonFile(const std::string& path) {
@@ -174,6 +175,21 @@ nlohmann::ordered_json Rounded(const std::vector<double>& v, const std::vector<s
   for (size_t i : idx) a.push_back(RoundForDisplay(v[i]));
   return a;
 }
+
+nlohmann::ordered_json TableJson(const Table& t) {
+  nlohmann::ordered_json cols = nlohmann::ordered_json::array();
+  for (size_t c = 0; c < t.names.size(); ++c) {
+    nlohmann::ordered_json values = nlohmann::ordered_json::array();
+    if (t.IsNumeric(c))
+      for (double v : t.numbers[c]) values.push_back(v);
+    else
+      for (const std::string& s : t.text[c]) values.push_back(s);
+    cols.push_back({{"name", t.names[c]}, {"numeric", t.IsNumeric(c)}, {"values", values}});
+  }
+  return {{"rows", t.rows}, {"columns", cols}};
+}
+
+namespace {
 
 // {t, y} per numeric channel, each decimated on its own.
 nlohmann::ordered_json DecimatedChannels(const Table& t, int time_col, size_t max_points) {
@@ -192,19 +208,6 @@ nlohmann::ordered_json DecimatedChannels(const Table& t, int time_col, size_t ma
     }
   }
   return channels;
-}
-
-nlohmann::ordered_json TableJson(const Table& t) {
-  nlohmann::ordered_json cols = nlohmann::ordered_json::array();
-  for (size_t c = 0; c < t.names.size(); ++c) {
-    nlohmann::ordered_json values = nlohmann::ordered_json::array();
-    if (t.IsNumeric(c))
-      for (double v : t.numbers[c]) values.push_back(v);
-    else
-      for (const std::string& s : t.text[c]) values.push_back(s);
-    cols.push_back({{"name", t.names[c]}, {"numeric", t.IsNumeric(c)}, {"values", values}});
-  }
-  return {{"rows", t.rows}, {"columns", cols}};
 }
 
 // Radial BB names: components of type "bb" in model.json; without it, every <name> with
@@ -497,8 +500,10 @@ double RoundForDisplay(double v) {
 
 std::string ExpectedFilesMessage() {
   return "summary.json and/or timeseries.csv (+ model.json) from `simulate -o DIR`, modes.json "
-         "from `modes -o DIR`, sweep.csv from `sweep`, history.csv / result.json / best.yaml from "
-         "`optimize`, result.json / fit.csv from `identify`";
+         "from `modes -o DIR`, sweep.csv / history.csv / evaluations.csv from `sweep`, "
+         "sensitivity.json / history.csv / evaluations.csv from `sensitivity`, result.json / "
+         "history.csv / best.yaml / evaluations.csv from `optimize`, result.json / fit.csv from "
+         "`identify`";
 }
 
 nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOptions& o) {
@@ -508,9 +513,9 @@ nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOp
                           " is not a directory; expected an output directory with " +
                           ExpectedFilesMessage());
   const std::vector<std::string> known = {
-      "summary.json", "timeseries.csv", "model.json",           "modes.json",
-      "sweep.csv",    "history.csv",    "result.json",          "best.yaml",
-      "fit.csv",      "run.json",       "timeseries.units.json"};
+      "summary.json", "timeseries.csv",  "model.json",           "modes.json", "sweep.csv",
+      "history.csv",  "evaluations.csv", "result.json",          "best.yaml",  "sensitivity.json",
+      "fit.csv",      "run.json",        "timeseries.units.json"};
   std::set<std::string> present;
   for (const std::string& f : known)
     if (fs::is_regular_file(fs::path(dir) / f, ec)) present.insert(f);
@@ -548,33 +553,7 @@ nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOp
     kinds.push_back("modes");
     data["modes"] = ReadJsonFile(path("modes.json"));
   }
-  if (has("sweep.csv")) {
-    kinds.push_back("sweep");
-    data["sweep"] = TableJson(ReadCsv(path("sweep.csv")));
-  }
-  nlohmann::ordered_json result;
-  if (has("result.json")) data["result"] = result = ReadJsonFile(path("result.json"));
-  const bool result_opt = result.is_object() && result.contains("best");
-  const bool result_id = result.is_object() && result.contains("parameters");
-  if (has("history.csv") || result_opt) {
-    kinds.push_back("optimization");
-    if (has("history.csv")) data["history"] = TableJson(ReadCsv(path("history.csv")));
-  }
-  if (has("best.yaml")) data["best_yaml"] = ReadFile(path("best.yaml"));
-  if (has("fit.csv") || result_id) {
-    kinds.push_back("identification");
-    if (has("fit.csv")) {
-      const Table fit = ReadCsv(path("fit.csv"));
-      int tc = fit.Find("time");
-      if (tc < 0 && !fit.names.empty() && fit.IsNumeric(0)) tc = 0;
-      if (tc >= 0 && fit.IsNumeric(tc))
-        data["fit"] = {{"time", fit.names[tc]},
-                       {"rows", fit.rows},
-                       {"channels", DecimatedChannels(fit, tc, o.max_points)}};
-      else
-        data["fit"] = {{"table", TableJson(fit)}};
-    }
-  }
+  CollectStudyData(dir, present, o, &data, &kinds, &warnings);
   if (kinds.empty() && has("result.json")) kinds.push_back("result");
   if (kinds.empty() && has("model.json")) kinds.push_back("model");
   if (kinds.empty())

@@ -63,6 +63,19 @@ std::vector<size_t> DecimationIndices(const std::vector<const std::vector<double
 /// `v` rounded to 6 significant digits (display data; keeps the JSON short). NaN/inf unchanged.
 double RoundForDisplay(double v);
 
+/// The whole file as text; throws sim::InputError when it cannot be read.
+std::string ReadFileText(const std::string& path);
+
+/// Reads a JSON output file of a touchdown command (ParseJsonText); throws sim::InputError when
+/// it cannot be read, does not parse or is not a JSON object.
+nlohmann::ordered_json ReadJsonFile(const std::string& path);
+
+/// A table for the page: {rows, columns: [{name, numeric, values}]} (NaN as null).
+nlohmann::ordered_json TableJson(const Table& t);
+
+/// v[i] for i in idx, each RoundForDisplay'ed.
+nlohmann::ordered_json Rounded(const std::vector<double>& v, const std::vector<size_t>& idx);
+
 /// Options of CollectReportData.
 struct CollectOptions {
   size_t max_points = 4000;  ///< about this many points per displayed time trace

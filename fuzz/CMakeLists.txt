@@ -43,4 +43,13 @@ if(TOUCHDOWN_BUILD_REPORT)
   touchdown_add_fuzzer(fuzz_report_json SOURCES fuzz_report_json.cc LIBS touchdown_report
                        SEEDS ${SEEDS}/report_json)
 endif()
-# Study and identification loaders: add their targets here (fuzz/README.md shows how).
+# The study and identification loaders, and the measured-data reader of `identify`.
+touchdown_add_fuzzer(fuzz_study_loader SOURCES fuzz_study_loader.cc LIBS touchdown::optimize
+                     SEEDS ${PROJECT_SOURCE_DIR}/problems ${SEEDS}/study_loader
+                     DEFINES TOUCHDOWN_FUZZ_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+touchdown_add_fuzzer(fuzz_identification_loader SOURCES fuzz_identification_loader.cc
+                     LIBS touchdown::identify
+                     SEEDS ${PROJECT_SOURCE_DIR}/problems ${SEEDS}/identification_loader
+                     DEFINES TOUCHDOWN_FUZZ_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+touchdown_add_fuzzer(fuzz_measured_data SOURCES fuzz_measured_data.cc LIBS touchdown::identify
+                     SEEDS ${PROJECT_SOURCE_DIR}/tests/data/abb_identify ${SEEDS}/measured_data)

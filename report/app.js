@@ -6,8 +6,6 @@
   const plots = [];
   const UM = 1e6;  // m -> um
   const KN = 1e-3;  // N -> kN
-  const PROBLEM_SECTIONS = ['rotor.', 'supports.', 'magnetic_bearings.', 'backup_bearings.',
-    'axial_backup_bearings.', 'loads.', 'drop.', 'simulation.', 'metrics.', 'speed_rpm'];
   const WHIRL_COLORS = {forward: '#1f77b4', backward: '#d62728', mixed: '#7f7f7f'};
   const KIND_COLORS = {axial: '#2ca02c', torsional: '#9467bd'};
 
@@ -88,6 +86,13 @@
     if (opts.width) d.style.width = opts.width + 'px';
     parent.append(d);
     plots.push({div: d, traces: traces, layout: layout});
+    // For tests and tools: the plot's title and its series (name=number of finite values).
+    const title = typeof layout.title === 'string' ? layout.title : (layout.title || {}).text || '';
+    d.setAttribute('data-title', title);
+    d.setAttribute('data-series', traces.map((t) => {
+      const v = t.type === 'heatmap' ? [].concat(...(t.z || [])) : (t.y || []);
+      return (t.name || t.type) + '=' + v.filter(isNum).length;
+    }).join(';'));
     return d;
   }
   function baseLayout(layout) {
@@ -128,7 +133,8 @@
         '. Its metrics cover the record up to that time only.']);
   for (const w of D.warnings || []) {
     if (summary && summary.status === 'failed' && /^the run failed/.test(w)) continue;
-    banners.push([/truncated/.test(w) ? 'td-banner-truncated' : 'td-banner-warning', w]);
+    banners.push([/truncated|interrupted|did not finish|stopped before|FAILED/.test(w) ?
+      'td-banner-truncated' : 'td-banner-warning', w]);
   }
   if (banners.length) {
     const box = el('div', {id: 'td-banners'});
@@ -556,14 +562,15 @@
     }
   }
 
-  // ---------------------------------------------------------------- tables (sweep, history)
+  // ---------------------------------------------------------------- studies (docs/optimize.md)
+  // The files of `sweep`, `sensitivity` and `optimize`, read by their real column names:
+  // sweep.csv (<axis paths>, objective, objective.std_error, <metric>[<scenario>].mean,
+  // .std_error, failed), history.csv (point, ..., status, reason), sensitivity.json,
+  // result.json, evaluations.csv (point, scenario, member, key, status, reason, <metrics>).
   function columns(T) {
     const cols = {};
     for (const c of T.columns) cols[c.name] = c;
     return cols;
-  }
-  function isVariable(name) {
-    return PROBLEM_SECTIONS.some((p) => name === p || name.startsWith(p));
   }
   function tableDetails(parent, title, T) {
     const head = T.columns.map((c) => c.name);
@@ -574,183 +581,448 @@
     table(d, head, rows);
     parent.append(d);
   }
-  const INDEX_NAMES = /^(index|point|id|evaluation|eval|iteration|iter|run|n)$/i;
   function logAxis(values) {
     const v = values.filter(isNum);
-    return v.length > 1 && v.every((x) => x > 0) && Math.max(...v) / Math.min(...v) > 100;
+    return v.length > 1 && v.every((x) => x > 0) && Math.max(...v) / Math.min(...v) >= 50;
+  }
+  // Error bars from a standard-error column (missing -> none).
+  function errorBars(se) {
+    if (!se || !se.some(isNum)) return undefined;
+    return {type: 'data', array: se.map((v) => (isNum(v) ? v : 0)), visible: true, thickness: 1.2, width: 4};
+  }
+  const SCEN = /^(.*)\[([^\]]*)\]$/;
+  // Metric columns of a study table: objective (+ .std_error), <m>.mean (+ .std_error), and
+  // the plain columns given in `plain` (optimize constraints). Grouped by metric, then scenario.
+  function studyMetrics(T, plain) {
+    const cols = columns(T);
+    const groups = {};
+    const add = (label, mean, se) => {
+      const m = SCEN.exec(label);
+      const base = m ? m[1] : label, scen = m ? m[2] : null;
+      (groups[base] = groups[base] || []).push({scenario: scen, mean: mean, se: se});
+    };
+    if (cols.objective && cols.objective.numeric) add('objective', cols.objective, cols['objective.std_error']);
+    for (const c of T.columns)
+      if (c.numeric && /\.mean$/.test(c.name)) {
+        const b = c.name.slice(0, -5);
+        add(b, c, cols[b + '.std_error']);
+      }
+    for (const p of plain || []) if (cols[p] && cols[p].numeric) add(p, cols[p], cols[p + '.std_error']);
+    return groups;
+  }
+  const STUDY_RESERVED = new Set(['point', 'start', 'kind', 'objective', 'objective.std_error',
+    'failed', 'feasible', 'best_objective', 'status', 'reason']);
+  function studyAxes(T, exclude) {
+    return T.columns.filter((c) => c.numeric && !STUDY_RESERVED.has(c.name) &&
+        !/\.(mean|std_error)$/.test(c.name) && !(exclude || []).includes(c.name));
+  }
+  function evaluationsBlock(parent) {
+    const E = D.evaluations;
+    if (!E) return;
+    const s = sub(parent, 'Simulations (evaluations.csv)', 'One row per simulation (design point ' +
+        '\u00d7 scenario \u00d7 ensemble member), with its status; failed simulations are ' +
+        'recorded with the simulator\'s reason, never fatal to the study.');
+    table(s, ['status', 'simulations'], Object.entries(E.status || {}).map(([k, v]) => [k, fmt(v)])
+        .concat([['total', fmt(E.rows)]]));
+    if ((E.failures || []).length)
+      table(s, ['point', 'scenario', 'member', 'reason (first failures)'],
+          E.failures.map((f) => [fmt(f.point), fmt(f.scenario), fmt(f.member), fmt(f.reason)]));
+  }
+  function failedReasons(parent, H) {
+    if (!H) return;
+    const cols = columns(H);
+    if (!cols.status || !cols.reason) return;
+    const rows = [];
+    for (let i = 0; i < H.rows; ++i)
+      if (cols.status.values[i] === 'failed')
+        rows.push([fmt(cols.point ? cols.point.values[i] : i), String(cols.reason.values[i])]);
+    if (rows.length) table(sub(parent, 'Failed design points (history.csv)'), ['point', 'reason'], rows);
   }
 
-  if (D.sweep) {
-    const T = D.sweep;
+  // ---- sweep
+  if ((D.kinds || []).includes('sweep')) {
+    const T = D.sweep || D.history;
+    const src = D.sweep ? 'sweep.csv' : 'history.csv';
+    const s = section('sweep', 'Sweep', 'From ' + src + ': one row per grid point, the swept ' +
+        'values, then per metric the ensemble mean and its standard error (error bars: \u00b11 ' +
+        'standard error), and `failed` (failed simulations of the point, left out of its ' +
+        'statistics). With two swept variables: one curve per value of the second, and a heat map.');
     const cols = columns(T);
-    const s = section('sweep', 'Sweep', 'From sweep.csv: one row per grid point (variables, then ' +
-        'metrics); one curve per scenario and per value of the other variables.');
-    const numeric = T.columns.filter((c) => c.numeric && !INDEX_NAMES.test(c.name));
-    let vars = numeric.filter((c) => isVariable(c.name));
-    if (!vars.length && numeric.length) vars = [numeric[0]];
-    const metrics = numeric.filter((c) => !vars.includes(c));
-    const scen = cols.scenario && !cols.scenario.numeric ? cols.scenario : null;
-    if (!vars.length || !metrics.length) note(s, 'sweep.csv has no numeric variable and metric columns to plot.');
-    else {
-      const x = vars[0];
-      const groups = {};
-      for (let i = 0; i < T.rows; ++i) {
-        const key = [scen ? scen.values[i] : null].concat(vars.slice(1).map((v) => v.name + ' = ' + fmt(v.values[i])))
-            .filter((k) => k !== null && k !== '').join(', ') || 'all';
-        (groups[key] = groups[key] || []).push(i);
-      }
+    const axes = studyAxes(T);
+    const groups = studyMetrics(T);
+    const failed = cols.failed && cols.failed.numeric ? cols.failed.values : null;
+    if (!axes.length || !Object.keys(groups).length) {
+      note(s, src + ' has no swept variable and metric columns to plot.');
+    } else {
+      const x = axes[0], y = axes[1] || null;
+      const yVals = y ? [...new Set(y.values.filter(isNum))].sort((a, b) => a - b) : [null];
+      const xVals = [...new Set(x.values.filter(isNum))].sort((a, b) => a - b);
+      if (y && xVals.length * yVals.length > T.rows)
+        note(s, src + ' holds ' + T.rows + ' of the ' + xVals.length + ' \u00d7 ' + yVals.length +
+            ' grid points: the sweep did not finish (the missing points have no row).');
       const g = grid(s);
-      for (const m of metrics) {
-        const traces = Object.entries(groups).map(([key, idx]) => {
-          idx = idx.slice().sort((a, b) => x.values[a] - x.values[b]);
-          return {type: 'scatter', mode: 'lines+markers', name: key,
-            x: idx.map((i) => x.values[i]), y: idx.map((i) => m.values[i])};
-        });
-        plot(g, traces, baseLayout({title: m.name, hovermode: 'closest',
-          showlegend: traces.length > 1,
-          xaxis: Object.assign(axisTitle(x.name), logAxis(x.values) ? {type: 'log'} : {}),
-          yaxis: axisTitle(m.name)}), {height: 340});
+      const logX = logAxis(x.values);
+      for (const [metric, list] of Object.entries(groups)) {
+        const traces = [];
+        for (const m of list)
+          for (const yv of yVals) {
+            let idx = [];
+            for (let i = 0; i < T.rows; ++i) if (!y || y.values[i] === yv) idx.push(i);
+            idx = idx.sort((a, b) => x.values[a] - x.values[b]);
+            const label = [m.scenario, y ? y.name + ' = ' + fmt(yv) : null].filter((v) => v !== null).join(', ');
+            traces.push({type: 'scatter', mode: 'lines+markers', name: label || metric,
+              x: idx.map((i) => x.values[i]), y: idx.map((i) => m.mean.values[i]),
+              error_y: errorBars(m.se ? idx.map((i) => m.se.values[i]) : null)});
+          }
+        if (failed) {
+          const bad = [];
+          for (let i = 0; i < T.rows; ++i) if (failed[i] > 0) bad.push(i);
+          if (bad.length)
+            traces.push({type: 'scatter', mode: 'markers', name: 'failed simulations',
+              x: bad.map((i) => x.values[i]),
+              y: bad.map((i) => (isNum(list[0].mean.values[i]) ? list[0].mean.values[i] :
+                Math.min(...list[0].mean.values.filter(isNum).concat([0])))),
+              text: bad.map((i) => failed[i] + ' failed'), marker: {symbol: 'x', size: 10, color: '#ff7f0e'}});
+        }
+        plot(g, traces, baseLayout({title: metric + ' vs ' + x.name, hovermode: 'closest',
+          showlegend: traces.length > 1, legend: {orientation: 'h', y: -0.3, yanchor: 'top'},
+          xaxis: Object.assign(axisTitle(x.name), logX ? {type: 'log'} : {}),
+          yaxis: axisTitle(metric + ' (mean \u00b1 SE)')}), {height: 380 + 20 * traces.length});
+      }
+      if (y) {
+        const gh = grid(s);
+        const [metric, list] = Object.entries(groups)[0];
+        for (const m of list) {
+          const z = yVals.map((yv) => xVals.map((xv) => {
+            for (let i = 0; i < T.rows; ++i) if (x.values[i] === xv && y.values[i] === yv) return m.mean.values[i];
+            return null;
+          }));
+          plot(gh, [{type: 'heatmap', x: xVals.map((v) => fmt(v)), y: yVals.map((v) => fmt(v)), z: z,
+            colorscale: 'Viridis', colorbar: {title: {text: metric}}}],
+          baseLayout({title: 'Heat map: ' + metric + (m.scenario ? ' [' + m.scenario + ']' : ''),
+            xaxis: Object.assign(axisTitle(x.name), {type: 'category'}),
+            yaxis: Object.assign(axisTitle(y.name), {type: 'category'})}), {height: 420});
+        }
       }
     }
-    tableDetails(s, 'sweep.csv', T);
+    failedReasons(s, D.history_command === 'sweep' ? D.history : null);
+    evaluationsBlock(s);
+    tableDetails(s, src, T);
   }
 
-  // ---------------------------------------------------------------- optimization
+  // ---- sensitivity
+  if ((D.kinds || []).includes('sensitivity')) {
+    const J = D.sensitivity || null;
+    const s = section('sensitivity', 'Sensitivity', 'From sensitivity.json (method ' +
+        (J ? J.method : 'unknown') + ') and history.csv (the design points evaluated).');
+    if (J && J.method === 'oat') {
+      note(s, 'One at a time: central differences at the point, derivative df/dx with its ' +
+          'standard error from the members\' paired differences (error bars \u00b11 SE), and ' +
+          'the elasticity (x/f) df/dx, which is comparable across variables.');
+      if (J.point && Object.keys(J.point).length)
+        table(sub(s, 'Point'), ['variable', 'value'], Object.entries(J.point).map(([k, v]) => [k, fmt(v)]));
+      const g = grid(s);
+      for (const [metric, per] of Object.entries(J.metrics || {})) {
+        const vars = Object.keys(per);
+        const e = vars.map((v) => per[v]);
+        const elasticSe = e.map((r) => (isNum(r.derivative) && r.derivative !== 0 && isNum(r.derivative_std_error) &&
+            isNum(r.elasticity) ? Math.abs(r.elasticity * r.derivative_std_error / r.derivative) : 0));
+        plot(g, [{type: 'bar', name: 'elasticity', x: vars, y: e.map((r) => r.elasticity),
+          error_y: errorBars(elasticSe), marker: {color: '#4c78a8'}}],
+        baseLayout({title: 'Elasticity of ' + metric, showlegend: false,
+          xaxis: {automargin: true}, yaxis: axisTitle('(x/f) df/dx')}), {height: 380});
+        plot(g, [{type: 'bar', name: 'derivative', x: vars, y: e.map((r) => r.derivative),
+          error_y: errorBars(e.map((r) => r.derivative_std_error)), marker: {color: '#f58518'}}],
+        baseLayout({title: 'Derivative of ' + metric + ' (units of ' + metric + ' per unit of each variable)',
+          showlegend: false, xaxis: {automargin: true}, yaxis: axisTitle('df/dx')}), {height: 380});
+        table(s, ['metric', 'variable', 'derivative', 'std error', 'resolved (|d| > 2 SE)', 'elasticity', 'step (fraction of range)'],
+            vars.map((v, i) => [metric, v, fmt(e[i].derivative), fmt(e[i].derivative_std_error),
+              isNum(e[i].derivative) && isNum(e[i].derivative_std_error) ?
+                (Math.abs(e[i].derivative) > 2 * e[i].derivative_std_error ? 'yes' : 'no') : '',
+              fmt(e[i].elasticity), fmt(e[i].step)]));
+      }
+    } else if (J && J.method === 'morris') {
+      note(s, 'Morris elementary effects (' + fmt(J.trajectories) + ' trajectories, ' + fmt(J.levels) +
+          ' levels), per unit of each variable\'s scaled range: \u03bc* (mean absolute effect: ' +
+          'importance) against \u03c3 (standard deviation: non-linearity or interaction). Above ' +
+          'the dashed line \u03c3 = \u03bc* the effect depends strongly on the other variables.');
+      const g = grid(s);
+      for (const [metric, per] of Object.entries(J.metrics || {})) {
+        const vars = Object.keys(per);
+        const ms = vars.map((v) => per[v].mu_star), sg = vars.map((v) => per[v].sigma);
+        const top = Math.max(...ms.filter(isNum), ...sg.filter(isNum), 0) * 1.15 || 1;
+        plot(g, [{type: 'scatter', mode: 'markers+text', name: 'variables', x: ms, y: sg, text: vars,
+          textposition: 'top center', textfont: {size: 10}, marker: {size: 10, color: '#4c78a8'}},
+        {type: 'scatter', mode: 'lines', name: '\u03c3 = \u03bc*', x: [0, top], y: [0, top],
+          line: {dash: 'dash', color: '#999', width: 1}}],
+        baseLayout({title: 'Morris \u03bc*\u2013\u03c3: ' + metric, hovermode: 'closest', showlegend: false,
+          xaxis: Object.assign(axisTitle('\u03bc* (mean |elementary effect|)'), {range: [0, top]}),
+          yaxis: Object.assign(axisTitle('\u03c3 (std of the effects)'), {range: [0, top]})}), {height: 420});
+        table(s, ['metric', 'variable', '\u03bc*', '\u03bc', '\u03c3'],
+            vars.map((v) => [metric, v, fmt(per[v].mu_star), fmt(per[v].mu), fmt(per[v].sigma)]));
+      }
+    }
+    if (J) {
+      const rows = [];
+      for (const k of ['method', 'termination', 'evaluations', 'simulations', 'failed_evaluations'])
+        if (k in J) rows.push([k, fmt(J[k])]);
+      table(sub(s, 'Run'), ['', 'value'], rows);
+    }
+    const H = D.history_command === 'sensitivity' ? D.history : null;
+    if (H) {
+      // The design points evaluated (the only results of a study killed before sensitivity.json).
+      const cols = columns(H);
+      const groups = studyMetrics(H);
+      const ev = cols.point ? cols.point.values : H.columns[0].values.map((_, i) => i);
+      const g = grid(sub(s, 'Design points (history.csv)', 'Each evaluated design point\'s ' +
+          'ensemble mean \u00b1 standard error, in evaluation order.'));
+      for (const [metric, list] of Object.entries(groups))
+        plot(g, list.map((m) => ({type: 'scatter', mode: 'markers', name: metric, x: ev, y: m.mean.values,
+          error_y: errorBars(m.se ? m.se.values : null)})),
+        baseLayout({title: metric + ' per design point', showlegend: false, hovermode: 'closest',
+          xaxis: axisTitle('point'), yaxis: axisTitle(metric)}), {height: 320});
+      failedReasons(s, H);
+      tableDetails(s, 'history.csv', H);
+    }
+    evaluationsBlock(s);
+  }
+
+  // ---- optimize
   const R = D.result || null;
   if ((D.kinds || []).includes('optimization')) {
-    const s = section('optimization', 'Optimization', 'From history.csv (one row per evaluation), ' +
-        'result.json and best.yaml.');
-    const H = D.history;
-    let best = null;
+    const RO = R && R.best ? R : null;
+    const s = section('optimization', 'Optimization', 'From history.csv (one row per design point ' +
+        'NLopt evaluated), result.json (best design, validation) and best.yaml.');
+    const H = D.history_command === 'optimize' ? D.history : null;
+    let bestRow = null;
     if (H) {
       const cols = columns(H);
-      const evalCol = H.columns.find((c) => c.numeric && INDEX_NAMES.test(c.name));
-      const ev = evalCol ? evalCol.values : H.columns[0].values.map((_, i) => i + 1);
-      const numeric = H.columns.filter((c) => c.numeric && c !== evalCol);
-      const vars = numeric.filter((c) => isVariable(c.name) ||
-          (R && R.best && Object.prototype.hasOwnProperty.call(R.best, c.name)));
-      const obj = cols.objective || cols.cost || cols.f ||
-          (R && R.objective_metric && cols[R.objective_metric]) ||
-          numeric.find((c) => !vars.includes(c));
-      const status = H.columns.find((c) => !c.numeric && /^(status|result|state)$/i.test(c.name));
-      const feasible = cols.feasible;
-      const failed = (i) => status && !/^(ok|success|completed|converged|)$/i.test(String(status.values[i]));
-      const okRow = (i) => !failed(i) && isNum(obj.values[i]) &&
-          (!feasible || feasible.values[i] === 1 || feasible.values[i] === true || feasible.values[i] === 'true');
+      const ev = cols.point ? cols.point.values : H.columns[0].values.map((_, i) => i);
+      const obj = cols.objective, se = cols['objective.std_error'];
+      const status = cols.status, feasible = cols.feasible, kind = cols.kind, start = cols.start;
+      const bestCol = cols.best_objective;
+      const failedRow = (i) => status && status.values[i] === 'failed';
+      const infeasibleRow = (i) => feasible && feasible.values[i] === 0;
+      const constraintNames = RO && RO.constraints ? Object.keys(RO.constraints) :
+        H.columns.map((c) => c.name).filter((n) => !STUDY_RESERVED.has(n) && !/\.std_error$/.test(n) &&
+            cols[n + '.std_error'] && cols[n].numeric);
+      const vars = studyAxes(H, constraintNames);
+      if (obj && bestCol) {
+        const bv = bestCol.values;
+        for (let i = 0; i < H.rows; ++i)
+          if (isNum(bv[i]) && (i === 0 || bv[i] !== bv[i - 1]) && isNum(obj.values[i]) && obj.values[i] === bv[i]) bestRow = i;
+      }
       if (obj) {
-        const bx = [], by = [];
-        let b = Infinity;
-        for (let i = 0; i < H.rows; ++i) {
-          if (okRow(i) && obj.values[i] < b) { b = obj.values[i]; best = i; }
-          if (isFinite(b)) { bx.push(ev[i]); by.push(b); }
-        }
         const finite = obj.values.filter(isNum);
-        const floor = finite.length ? Math.min(...finite) : 0;  // where failed runs without a value show
-        const okIdx = [], badIdx = [];
-        for (let i = 0; i < H.rows; ++i) (okRow(i) ? okIdx : badIdx).push(i);
-        const traces = [{type: 'scatter', mode: 'markers', name: 'evaluation',
-          x: okIdx.map((i) => ev[i]), y: okIdx.map((i) => obj.values[i]), marker: {size: 5, color: '#1f77b4'}},
-        {type: 'scatter', mode: 'lines', name: 'best so far', x: bx, y: by, line: {shape: 'hv', color: '#d62728', width: 2}}];
-        if (badIdx.length)
-          traces.push({type: 'scatter', mode: 'markers', name: 'failed / infeasible',
-            x: badIdx.map((i) => ev[i]), y: badIdx.map((i) => (isNum(obj.values[i]) ? obj.values[i] : floor)),
-            text: badIdx.map((i) => (status ? String(status.values[i]) : 'infeasible')),
-            marker: {symbol: 'x', size: 7, color: '#ff7f0e'}});
-        plot(s, traces, baseLayout({title: 'Convergence: ' + obj.name, hovermode: 'closest',
-          xaxis: axisTitle(evalCol ? evalCol.name : 'evaluation'),
-          yaxis: Object.assign(axisTitle(obj.name), logAxis(obj.values) ? {type: 'log'} : {})}), {height: 400});
+        const floor = finite.length ? Math.min(...finite) : 0;
+        const starts = start ? [...new Set(start.values)] : [0];
+        const traces = [];
+        for (const st of starts) {
+          const idx = [];
+          for (let i = 0; i < H.rows; ++i)
+            if ((!start || start.values[i] === st) && !failedRow(i) && !infeasibleRow(i) &&
+                (!kind || kind.values[i] !== 'gradient')) idx.push(i);
+          traces.push({type: 'scatter', mode: 'markers', name: starts.length > 1 ? 'evaluation, start ' + st : 'evaluation',
+            x: idx.map((i) => ev[i]), y: idx.map((i) => obj.values[i]),
+            error_y: errorBars(se ? idx.map((i) => se.values[i]) : null), marker: {size: 6}});
+        }
+        if (kind) {
+          const gi = [];
+          for (let i = 0; i < H.rows; ++i) if (kind.values[i] === 'gradient' && !failedRow(i)) gi.push(i);
+          if (gi.length)
+            traces.push({type: 'scatter', mode: 'markers', name: 'gradient points', x: gi.map((i) => ev[i]),
+              y: gi.map((i) => obj.values[i]), marker: {size: 4, color: '#aaa'}});
+        }
+        if (bestCol)
+          traces.push({type: 'scatter', mode: 'lines', name: 'best so far (best_objective)', x: ev, y: bestCol.values,
+            line: {shape: 'hv', color: '#d62728', width: 2}, connectgaps: false});
+        const inf = [], bad = [];
+        for (let i = 0; i < H.rows; ++i) { if (failedRow(i)) bad.push(i); else if (infeasibleRow(i)) inf.push(i); }
+        if (inf.length)
+          traces.push({type: 'scatter', mode: 'markers', name: 'infeasible', x: inf.map((i) => ev[i]),
+            y: inf.map((i) => obj.values[i]), error_y: errorBars(se ? inf.map((i) => se.values[i]) : null),
+            marker: {symbol: 'circle-open', size: 8, color: '#ff7f0e'}});
+        if (bad.length)
+          traces.push({type: 'scatter', mode: 'markers', name: 'failed (no value)', x: bad.map((i) => ev[i]),
+            y: bad.map(() => floor), text: bad.map((i) => (cols.reason ? String(cols.reason.values[i]) : 'failed')),
+            marker: {symbol: 'x', size: 9, color: '#ff7f0e'}});
+        plot(s, traces, baseLayout({title: 'Convergence: objective per design point (mean \u00b1 SE) and best so far',
+          hovermode: 'closest', xaxis: axisTitle('point'),
+          yaxis: Object.assign(axisTitle('objective'), logAxis(obj.values) ? {type: 'log'} : {})}), {height: 420});
       }
-      const others = numeric.filter((c) => c !== obj);
+      const cg = constraintNames.filter((n) => cols[n]);
+      const others = cg.concat(vars.map((c) => c.name));
       if (others.length) {
-        const g = grid(sub(s, 'Variables and other metrics per evaluation'));
-        for (const c of others) {
-          const traces = [{type: 'scatter', mode: 'lines+markers', name: c.name, x: ev, y: c.values,
+        const g = grid(sub(s, 'Constraints and variables per design point',
+            'Constraint values (mean \u00b1 SE) with their bounds (dashed); variables, the best point starred.'));
+        for (const n of others) {
+          const c = cols[n];
+          const traces = [{type: 'scatter', mode: 'lines+markers', name: n, x: ev, y: c.values,
+            error_y: errorBars(cols[n + '.std_error'] ? cols[n + '.std_error'].values : null),
             marker: {size: 4}, line: {width: 1}}];
-          if (best !== null)
-            traces.push({type: 'scatter', mode: 'markers', name: 'best', x: [ev[best]], y: [c.values[best]],
-              marker: {size: 10, color: '#d62728', symbol: 'star'}});
-          plot(g, traces, baseLayout({title: c.name, showlegend: false, hovermode: 'closest',
-            xaxis: axisTitle(evalCol ? evalCol.name : 'evaluation'),
-            yaxis: Object.assign(axisTitle(c.name), logAxis(c.values) ? {type: 'log'} : {})}), {height: 300});
+          if (bestRow !== null)
+            traces.push({type: 'scatter', mode: 'markers', name: 'best', x: [ev[bestRow]], y: [c.values[bestRow]],
+              marker: {size: 12, color: '#d62728', symbol: 'star'}});
+          const shapes = [];
+          const con = RO && RO.constraints ? RO.constraints[n] : null;
+          for (const b of ['max', 'min'])
+            if (con && isNum(con[b]))
+              shapes.push({type: 'line', xref: 'paper', x0: 0, x1: 1, y0: con[b], y1: con[b],
+                line: {dash: 'dash', color: '#d62728', width: 1}});
+          plot(g, traces, baseLayout({title: n + (con ? ' (constraint)' : ''), showlegend: false, hovermode: 'closest',
+            shapes: shapes, xaxis: axisTitle('point'),
+            yaxis: Object.assign(axisTitle(n), logAxis(c.values) ? {type: 'log'} : {})}), {height: 300});
         }
       }
-      // Best design vs the start (first evaluation).
-      const names = R && R.best ? Object.keys(R.best) : vars.map((c) => c.name);
-      const rows = names.map((n) => {
-        const start = cols[n] && H.rows ? cols[n].values[0] : null;
-        const b = R && R.best && n in R.best ? R.best[n] : (best !== null && cols[n] ? cols[n].values[best] : null);
-        const ch = isNum(start) && isNum(b) && start !== 0 ? fmt(100 * (b - start) / Math.abs(start), 3) + ' %' : '';
-        return [n, fmt(start), fmt(b), ch];
-      });
-      if (obj) {
-        const b = R && isNum(R.objective) ? R.objective : (best !== null ? obj.values[best] : null);
-        const st = H.rows ? obj.values[0] : null;
-        rows.push(['objective (' + obj.name + ')', fmt(st), fmt(b),
-          isNum(st) && isNum(b) && st !== 0 ? fmt(100 * (b - st) / Math.abs(st), 3) + ' %' : '']);
+      failedReasons(s, H);
+    }
+    if (RO) {
+      const rows = [['termination', fmt(RO.termination)], ['algorithm', fmt(RO.algorithm)],
+        ['NLopt result', fmt(RO.nlopt_result)],
+        ['objective (best)', fmt(RO.objective) + (isNum(RO.objective_std_error) ? ' \u00b1 ' + fmt(RO.objective_std_error) : '')],
+        ['feasible', fmt(RO.feasible)], ['design points', fmt(RO.evaluations)],
+        ['failed design points', fmt(RO.failed_evaluations)], ['simulations', fmt(RO.simulations)],
+        ['failed simulations', fmt(RO.failed_simulations)],
+        ['active bounds', (RO.active_bounds || []).map((b) => b.path + ' at its ' + b.bound + ' bound').join('; ') || 'none']];
+      for (const [k, c] of Object.entries(RO.constraints || {}))
+        rows.push(['constraint ' + k, fmt(c.value) + ' \u00b1 ' + fmt(c.std_error) +
+          (isNum(c.max) ? ', max ' + fmt(c.max) : '') + (isNum(c.min) ? ', min ' + fmt(c.min) : '') +
+          ' (' + c.over_ensemble + ' over the ensemble, ' + c.over_scenarios + ' over the scenarios)']);
+      table(sub(s, 'Result (result.json)'), ['', 'value'], rows);
+      const names = Object.keys(RO.best || {});
+      table(sub(s, 'Best design vs the initial design'), ['variable', 'initial', 'best', 'change'],
+          names.map((n) => {
+            const a = (RO.initial || {})[n], b = RO.best[n];
+            return [n, fmt(a), fmt(b), isNum(a) && isNum(b) && a !== 0 ? fmt(100 * (b - a) / Math.abs(a), 3) + ' %' : ''];
+          }));
+      const V = RO.validation;
+      const vs = sub(s, 'Validation (out of sample)', 'The initial and the best design simulated again ' +
+          'on a fresh ensemble' + (V ? ' of ' + fmt(V.members) + ' members' : '') + '; the paired ' +
+          'difference best \u2212 initial uses the same draws for both, so its standard error is ' +
+          'the one that decides whether the improvement is real.');
+      if (V && V.initial && V.best && V.paired_difference) {
+        const d = V.paired_difference;
+        const k = isNum(d.mean) && isNum(d.std_error) && d.std_error > 0 ? Math.abs(d.mean) / d.std_error : null;
+        const verdict = !isNum(d.mean) ? 'no paired difference (a validation run failed)' :
+          k === null ? 'no standard error (one member)' :
+          (d.mean < 0 && k >= 2 ? 'improvement established: best \u2212 initial = ' + fmt(d.mean) +
+            ' \u00b1 ' + fmt(d.std_error) + ' (' + fmt(k, 3) + ' standard errors)' :
+            'improvement NOT established: best \u2212 initial = ' + fmt(d.mean) + ' \u00b1 ' +
+            fmt(d.std_error) + ' (' + fmt(k, 3) + ' standard errors; at least 2 are needed)');
+        vs.append(el('p', {class: 'td-banner ' + (d.mean < 0 && k !== null && k >= 2 ? 'td-banner-ok' : 'td-banner-warning'),
+          text: verdict}));
+        plot(vs, [{type: 'bar', name: 'objective on the validation ensemble', x: ['initial', 'best'],
+          y: [V.initial.mean, V.best.mean], error_y: errorBars([V.initial.std_error, V.best.std_error]),
+          marker: {color: ['#9aa5b1', '#2ca02c']}},
+        {type: 'bar', name: 'paired difference best \u2212 initial', x: ['best \u2212 initial'], y: [d.mean],
+          error_y: errorBars([d.std_error]), marker: {color: '#d62728'}}],
+        baseLayout({title: 'Validation: initial vs best (mean \u00b1 SE) and the paired difference',
+          xaxis: {automargin: true}, yaxis: axisTitle('objective')}), {height: 380});
+        table(vs, ['', 'mean', 'std error'], [['initial', fmt(V.initial.mean), fmt(V.initial.std_error)],
+          ['best', fmt(V.best.mean), fmt(V.best.std_error)],
+          ['paired difference best \u2212 initial', fmt(d.mean), fmt(d.std_error)]]);
+      } else {
+        note(vs, RO.termination === 'interrupted' ? 'No validation: the optimization was interrupted.' :
+          'No validation in result.json (validation: {members: 0}, or the study did not finish).');
       }
-      table(sub(s, 'Best design vs the start'), ['', 'start (first evaluation)', 'best', 'change'], rows);
-      tableDetails(s, 'history.csv', H);
-    } else if (R && R.best) {
-      table(sub(s, 'Best design'), ['variable', 'best'], Object.entries(R.best).map(([k, v]) => [k, fmt(v)]));
+    } else if (H && bestRow !== null) {
+      const cols = columns(H);
+      table(sub(s, 'Best design so far (history.csv; no result.json)'), ['variable', 'value'],
+          studyAxes(H, Object.keys(cols).filter((n) => cols[n + '.std_error'])).map((c) => [c.name, fmt(c.values[bestRow])])
+              .concat([['objective', fmt(cols.objective.values[bestRow])]]));
     }
-    if (R && R.best) {
-      const rows = [];
-      for (const k of ['objective', 'nlopt_result', 'evaluations', 'failed_evaluations'])
-        if (k in R) rows.push([k, fmt(R[k])]);
-      for (const [k, v] of Object.entries(R.constraints || {})) rows.push(['constraint ' + k, fmt(v)]);
-      if (rows.length) table(sub(s, 'Result'), ['', 'value'], rows);
-    }
+    evaluationsBlock(s);
+    if (H) tableDetails(s, 'history.csv', H);
     if (D.best_yaml) details(s, 'best.yaml', D.best_yaml);
   }
 
-  // ---------------------------------------------------------------- identification
-  function baseChannel(n) {
-    return n.replace(/(^|[._:])(measured|meas|fitted|fit|model|simulated|sim)(?=$|[._:])/gi, '')
-        .replace(/^[._:]+|[._:]+$/g, '') || n;
+  // ---- a study stopped before writing its own tables: evaluations.csv alone
+  if ((D.kinds || []).includes('study') && D.evaluations && D.evaluations.table) {
+    const T = D.evaluations.table;
+    const cols = columns(T);
+    const s = section('study', 'Study (evaluations.csv only)', 'The study stopped before it wrote ' +
+        'sweep.csv, history.csv or its result: the finished simulations, each metric per ' +
+        'simulation against its design point.');
+    const metrics = (D.evaluations.metrics || []).filter((m) => cols[m] && cols[m].values.some(isNum));
+    const pick = metrics.filter((m) => /^(vval_max|peak_force\.|speed_final|objective)/.test(m));
+    const g = grid(s);
+    for (const m of (pick.length ? pick : metrics).slice(0, 6))
+      plot(g, [{type: 'scatter', mode: 'markers', name: m, x: cols.point ? cols.point.values : [],
+        y: cols[m].values, text: cols.scenario ? cols.scenario.values.map(String) : undefined, marker: {size: 6}}],
+      baseLayout({title: m + ' per simulation', showlegend: false, hovermode: 'closest',
+        xaxis: axisTitle('point'), yaxis: axisTitle(m)}), {height: 320});
+    evaluationsBlock(s);
+    tableDetails(s, 'evaluations.csv', T);
   }
+
+  // ---------------------------------------------------------------- identification
+  // result.json of `identify` (parameters, correlation, rms, identifiable, ...) and fit.csv
+  // (time, drop, <channel>.measured, <channel>.simulated), docs/identify.md.
   if ((D.kinds || []).includes('identification')) {
-    const s = section('identification', 'Identification', 'From result.json (parameters with ' +
-        'standard errors from the covariance) and fit.csv (measured and fitted channels).');
-    if (R && R.parameters) {
-      const rows = Object.entries(R.parameters).map(([k, p]) => {
+    const I = R && R.parameters ? R : null;
+    const s = section('identification', 'Identification', 'From result.json (estimates with ' +
+        'standard errors and correlations from the covariance) and fit.csv (measured and ' +
+        'simulated channels at the fitted samples, per drop test).');
+    if (I) {
+      const ok = I.identifiable === true;
+      s.append(el('p', {class: 'td-banner ' + (ok ? 'td-banner-ok' : 'td-banner-warning'),
+        text: ok ? 'identifiable: true (full-rank, well-conditioned Jacobian; no parameter at a bound)' :
+          'identifiable: ' + fmt(I.identifiable) + ' \u2014 ' + (I.identifiable_reason || 'no reason given')}));
+      const rows = Object.entries(I.parameters).map(([k, p]) => {
         const rel = isNum(p.std_error) && isNum(p.value) && p.value !== 0 ?
           fmt(100 * p.std_error / Math.abs(p.value), 3) + ' %' : '';
         const ci = isNum(p.std_error) && isNum(p.value) ?
           fmt(p.value - 1.96 * p.std_error) + ' \u2026 ' + fmt(p.value + 1.96 * p.std_error) : '';
-        return [k, fmt(p.initial), fmt(p.value), fmt(p.std_error), rel, ci];
+        return [k, fmt(p.initial), fmt(p.lower), fmt(p.upper), fmt(p.value), fmt(p.std_error), rel, ci,
+          p.at_bound ? 'AT A BOUND' : ''];
       });
-      table(sub(s, 'Parameters'), ['parameter', 'initial', 'identified', 'std error',
-        'rel. std error', '95 % interval (\u00b11.96\u03c3)'], rows);
+      table(sub(s, 'Parameters (' + fmt(I.method) + ')'), ['parameter', 'initial', 'lower', 'upper',
+        'estimate', 'std error', 'rel. std error', '95 % interval (\u00b11.96\u03c3)', ''], rows);
       const info = [];
-      for (const k of ['cost', 'termination', 'message']) if (k in R) info.push([k, fmt(R[k])]);
-      for (const [k, v] of Object.entries(R.rms || {})) info.push(['rms ' + k, fmt(v)]);
-      if (info.length) table(s, ['', 'value'], info);
-      if (Array.isArray(R.correlation) && R.correlation.length) {
-        const names = Object.keys(R.parameters);
-        const labels = R.correlation.map((_, i) => names[i] || 'p' + (i + 1));
-        plot(s, [{type: 'heatmap', z: R.correlation, x: labels, y: labels, zmin: -1, zmax: 1,
+      for (const k of ['method', 'termination', 'message', 'cost', 'initial_cost', 'residuals',
+        'reduced_chi2', 'condition_number', 'iterations', 'simulations', 'wall_time'])
+        if (k in I) info.push([k, fmt(I[k])]);
+      for (const [k, v] of Object.entries(I.rms || {})) info.push(['rms ' + k + ' (simulated \u2212 measured)', fmt(v)]);
+      table(s, ['', 'value'], info);
+      if (I.equation_error && I.equation_error.parameters)
+        table(sub(s, 'Equation-error start'), ['parameter', 'estimate', 'std error'],
+            Object.entries(I.equation_error.parameters).map(([k, p]) => [k, fmt(p.value), fmt(p.std_error)]));
+      if (Array.isArray(I.correlation) && I.correlation.length) {
+        const names = Object.keys(I.parameters);
+        const labels = I.correlation.map((_, i) => names[i] || 'p' + (i + 1));
+        plot(s, [{type: 'heatmap', z: I.correlation, x: labels, y: labels, zmin: -1, zmax: 1,
           colorscale: 'RdBu', reversescale: true, texttemplate: '%{z:.2f}'}],
         baseLayout({title: 'Parameter correlation', xaxis: {automargin: true},
           yaxis: {automargin: true, autorange: 'reversed'}}), {height: 300 + 40 * labels.length});
       }
     }
-    if (D.fit && D.fit.channels) {
-      const ch = D.fit.channels;
-      const groups = {};
-      for (const n of Object.keys(ch)) (groups[baseChannel(n)] = groups[baseChannel(n)] || []).push(n);
-      const g = grid(sub(s, 'Measured vs fitted', 'fit.csv, decimated like the time histories.'));
-      for (const [base, names] of Object.entries(groups)) {
-        names.sort((a, b) => (/(measured|meas)/i.test(b) ? 1 : 0) - (/(measured|meas)/i.test(a) ? 1 : 0));
-        plot(g, names.map((n) => {
-          const measured = /(measured|meas)/i.test(n);
-          return {type: 'scatter', mode: 'lines', name: n, x: ch[n].t, y: ch[n].y,
-            line: {width: measured ? 1 : 1.8, color: measured ? '#888' : undefined,
-              dash: measured ? 'solid' : 'solid'}};
-        }), baseLayout({title: base, hovermode: 'x', xaxis: axisTitle(D.fit.time),
-          yaxis: axisTitle(base)}), {height: 320});
-      }
-    } else if (D.fit && D.fit.table) {
-      tableDetails(s, 'fit.csv', D.fit.table);
+    const F = D.fit || null;
+    if (F && F.drops) {
+      const g = grid(sub(s, 'Measured vs simulated', 'fit.csv per drop test: measured (grey) and ' +
+          'simulated at the estimate (colour), min/max decimated like the time histories.'));
+      for (const d of F.drops)
+        for (const c of F.channels) {
+          const ch = d.channels[c];
+          plot(g, [{type: 'scatter', mode: 'lines', name: 'measured', x: ch.t, y: ch.measured,
+            line: {width: 1, color: '#999'}},
+          {type: 'scatter', mode: 'lines', name: 'simulated', x: ch.t, y: ch.simulated,
+            line: {width: 1.8, color: '#1f77b4'}}],
+          baseLayout({title: c + ', drop ' + fmt(d.drop), hovermode: 'x', xaxis: axisTitle('time (s)'),
+            yaxis: axisTitle(c)}), {height: 320});
+        }
+      const gr = grid(sub(s, 'Residuals', 'simulated \u2212 measured per channel (channel unit), ' +
+          'one trace per drop; with right sigmas they look like the sensor noise.'));
+      for (const c of F.channels)
+        plot(gr, F.drops.map((d) => ({type: 'scatter', mode: 'lines', name: 'drop ' + fmt(d.drop),
+          x: d.channels[c].t, y: d.channels[c].residual, line: {width: 1}})),
+        baseLayout({title: 'Residual ' + c, hovermode: 'x', xaxis: axisTitle('time (s)'),
+          yaxis: axisTitle(c + ' simulated \u2212 measured'),
+          shapes: [{type: 'line', xref: 'paper', x0: 0, x1: 1, y0: 0, y1: 0, line: {color: '#444', width: 1}}]}),
+        {height: 300});
+    } else if (F && F.table) {
+      tableDetails(s, 'fit.csv', F.table);
+    } else if (F) {
+      note(s, 'fit.csv has no samples (an equation-error fit writes none).');
     }
   }
   if (R) details(main, 'result.json', JSON.stringify(R, null, 2));

@@ -316,66 +316,13 @@ TEST(ReportData, MixedProblemsAreDetected) {
 }
 
 // Synthetic outputs of the study and identification commands, as small as will do.
+// A sweep.csv as `sweep` writes it (docs/optimize.md); the study pages are tested on the real
+// commands' outputs in report_study_test.cc.
 void WriteSweepDir(const std::string& dir) {
-  std::string s = "scenario,axial_backup_bearings.ABB.radius,vval_max,peak_force.ABB\n";
-  for (const char* sc : {"thrust_5kN", "thrust_15kN"})
-    for (int i = 0; i < 6; ++i)
-      s += std::string(sc) + "," + std::to_string(0.02 + 0.03 * i) + "," +
-           std::to_string(150 - 200 * 0.03 * i) + "," + std::to_string(2e4 + 1e5 * 0.03 * i) + "\n";
+  std::string s = "axial_backup_bearings.ABB.radius,vval_max.mean,vval_max.std_error,failed\n";
+  for (int i = 0; i < 6; ++i)
+    s += std::to_string(0.02 + 0.03 * i) + "," + std::to_string(150 - 200 * 0.03 * i) + ",2.5,0\n";
   WriteText(dir + "/sweep.csv", s);
-}
-
-void WriteOptimizationDir(const std::string& dir) {
-  std::string h =
-      "evaluation,axial_backup_bearings.ABB.radius,axial_backup_bearings.ABB.stiffness,"
-      "objective,peak_force.ABB,status\n";
-  for (int i = 1; i <= 12; ++i)
-    h += std::to_string(i) + "," + std::to_string(0.1 + 0.02 * std::sin(i)) + "," +
-         std::to_string(1e8 * (1 + 0.3 * std::cos(i))) + "," +
-         (i == 5 ? std::string("") : std::to_string(120 - i + 3 * std::sin(3 * i))) + "," +
-         std::to_string(3e4 + 100 * i) + "," + (i == 5 ? "failed" : "ok") + "\n";
-  WriteText(dir + "/history.csv", h);
-  WriteText(dir + "/result.json", R"({"best": {"axial_backup_bearings.ABB.radius": 0.118,
-    "axial_backup_bearings.ABB.stiffness": 1.2e8}, "objective": 108.5,
-    "constraints": {"peak_force.ABB": 31000}, "nlopt_result": "XTOL_REACHED",
-    "evaluations": 12, "failed_evaluations": 1})");
-  WriteText(dir + "/best.yaml", "problem: ../problems/turbo_2400kg.yaml\n");
-}
-
-void WriteIdentificationDir(const std::string& dir) {
-  WriteText(dir + "/result.json", R"({"parameters": {
-    "axial_backup_bearings.ABB.stiffness": {"value": 2.1e8, "std_error": 3e6, "initial": 1e8},
-    "axial_backup_bearings.ABB.damping": {"value": 4.2e3, "std_error": 400, "initial": 1e3}},
-    "correlation": [[1, 0.4], [0.4, 1]], "cost": 12.5, "rms": {"ABB.z": 1.1e-6},
-    "termination": "CONVERGENCE", "message": "converged"})");
-  std::string f = "time,ABB.z.measured,ABB.z.fitted\n";
-  for (int i = 0; i < 9000; ++i) {
-    const double t = 1e-4 * i, z = 1e-4 * std::sin(30 * t);
-    f += std::to_string(t) + "," + std::to_string(z + (i % 7) * 1e-7) + "," + std::to_string(z) +
-         "\n";
-  }
-  WriteText(dir + "/fit.csv", f);
-}
-
-TEST(ReportData, DetectsStudyOutputsByTheirFiles) {
-  const std::string sw = FreshDir("kind_sweep"), opt = FreshDir("kind_opt"),
-                    id = FreshDir("kind_id");
-  WriteSweepDir(sw);
-  WriteOptimizationDir(opt);
-  WriteIdentificationDir(id);
-  const auto a = CollectReportData(sw);
-  EXPECT_EQ(a["kinds"], nlohmann::ordered_json::array({"sweep"}));
-  EXPECT_EQ(a["sweep"]["rows"], 12);
-  EXPECT_FALSE(a["sweep"]["columns"][0]["numeric"].get<bool>());
-  const auto b = CollectReportData(opt);
-  EXPECT_EQ(b["kinds"], nlohmann::ordered_json::array({"optimization"}));
-  EXPECT_EQ(b["history"]["rows"], 12);
-  EXPECT_EQ(b["best_yaml"], "problem: ../problems/turbo_2400kg.yaml\n");
-  const auto c = CollectReportData(id);
-  EXPECT_EQ(c["kinds"], nlohmann::ordered_json::array({"identification"}));
-  EXPECT_LE(c["fit"]["channels"]["ABB.z.measured"]["y"].size(), 4002u);
-  // Parameter order is the file's (the correlation matrix rows follow it).
-  EXPECT_EQ(c["result"]["parameters"].begin().key(), "axial_backup_bearings.ABB.stiffness");
 }
 
 TEST(ReportCommand, WritesSelfContainedHtmlForStudyOutputs) {

@@ -1,0 +1,298 @@
+#include "report_study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "touchdown/sim/error.h"
+
+namespace touchdown::cli::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A study table, read up to its last complete line (study rows are flushed one by one, so a
+// killed study leaves whole rows and at most one torn line).
+Table ReadStudyTable(const std::string& dir, const std::string& file,
+                     nlohmann::ordered_json* warnings) {
+  const Table t = ReadCsv((fs::path(dir) / file).string(), true);
+  if (t.truncated)
+    warnings->push_back(file +
+                        " is truncated (it ends inside a line: the study was stopped while "
+                        "writing it); drawn up to its last complete line");
+  return t;
+}
+
+// Rows of a table whose numeric column `name` is > 0 (e.g. sweep.csv's `failed`).
+size_t CountPositive(const Table& t, const std::string& name) {
+  const int c = t.Find(name);
+  if (c < 0 || !t.IsNumeric(c)) return 0;
+  size_t n = 0;
+  for (double v : t.numbers[c])
+    if (v > 0) ++n;
+  return n;
+}
+
+// Rows of a table whose text column `name` equals `value`.
+size_t CountText(const Table& t, const std::string& name, const std::string& value) {
+  const int c = t.Find(name);
+  if (c < 0 || t.IsNumeric(c)) return 0;
+  return static_cast<size_t>(std::count(t.text[c].begin(), t.text[c].end(), value));
+}
+
+std::string Plural(size_t n, const std::string& what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// evaluations.csv: status counts and the first failures (the whole table only when it is all
+// there is, i.e. the study was killed before writing any of its own tables).
+nlohmann::ordered_json EvaluationsData(const Table& t, bool with_table,
+                                       nlohmann::ordered_json* warnings) {
+  nlohmann::ordered_json e = {{"rows", t.rows}, {"truncated", t.truncated}};
+  std::map<std::string, size_t> status;
+  nlohmann::ordered_json failures = nlohmann::ordered_json::array();
+  const int sc = t.Find("status");
+  auto text = [&t](const std::string& col, size_t r) -> nlohmann::ordered_json {
+    const int c = t.Find(col);
+    if (c < 0) return nullptr;
+    if (t.IsNumeric(c)) return t.numbers[c][r];
+    return t.text[c][r];
+  };
+  if (sc >= 0 && !t.IsNumeric(sc)) {
+    for (size_t r = 0; r < t.rows; ++r) {
+      const std::string& s = t.text[sc][r];
+      ++status[s];
+      if (s == "failed" && failures.size() < 20)
+        failures.push_back({{"point", text("point", r)},
+                            {"scenario", text("scenario", r)},
+                            {"member", text("member", r)},
+                            {"reason", text("reason", r)}});
+    }
+  }
+  nlohmann::ordered_json st = nlohmann::ordered_json::object();
+  for (const auto& [k, n] : status) st[k] = n;
+  e["status"] = st;
+  e["failures"] = failures;
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::array();
+  static const std::set<std::string> kFixed = {"point", "scenario", "member",
+                                               "key",   "status",   "reason"};
+  for (size_t c = 0; c < t.names.size(); ++c)
+    if (!kFixed.count(t.names[c]) && t.IsNumeric(c)) metrics.push_back(t.names[c]);
+  e["metrics"] = metrics;
+  if (with_table) e["table"] = TableJson(t);
+  const size_t failed = status.count("failed") ? status["failed"] : 0;
+  if (failed > 0) {
+    std::string w = Plural(failed, "simulation") + " of " + std::to_string(t.rows) +
+                    " failed (evaluations.csv, status failed)";
+    if (!failures.empty() && failures[0]["reason"].is_string())
+      w += "; the first: " + failures[0]["reason"].get<std::string>();
+    warnings->push_back(w);
+  }
+  return e;
+}
+
+// Message for a result/sensitivity JSON's termination.
+void TerminationWarning(const nlohmann::ordered_json& j, const std::string& file,
+                        const std::string& command, nlohmann::ordered_json* warnings) {
+  const std::string term = j.value("termination", std::string());
+  if (term == "interrupted")
+    warnings->push_back(file + ": the " + command +
+                        " study was interrupted (termination: interrupted, e.g. Ctrl-C or "
+                        "SIGTERM); it shows what was finished. Continue it with --resume");
+  else if (term == "no_feasible_point")
+    warnings->push_back(file +
+                        ": no design point met the constraints (termination: "
+                        "no_feasible_point); `best` is the least infeasible one");
+}
+
+// fit.csv (`time,drop,<channel>.measured,<channel>.simulated,...`), per drop and channel:
+// measured, simulated and simulated - measured at the same decimated samples.
+nlohmann::ordered_json FitData(const Table& t, size_t max_points) {
+  nlohmann::ordered_json fit = {{"rows", t.rows}};
+  const int tc = t.Find("time");
+  const int dc = t.Find("drop");
+  std::vector<std::string> channels;
+  for (const std::string& n : t.names)
+    if (EndsWith(n, ".measured")) {
+      const std::string base = n.substr(0, n.size() - 9);
+      const int m = t.Find(n), s = t.Find(base + ".simulated");
+      if (s >= 0 && t.IsNumeric(m) && t.IsNumeric(s)) channels.push_back(base);
+    }
+  if (tc < 0 || !t.IsNumeric(tc) || (dc >= 0 && !t.IsNumeric(dc)) || channels.empty()) {
+    fit["table"] = TableJson(t);  // not the identify layout: shown as a table
+    return fit;
+  }
+  fit["channels"] = channels;
+  // Rows of each drop, in file order (time restarts per drop).
+  std::map<double, std::vector<size_t>> rows_of;
+  std::vector<double> order;
+  for (size_t r = 0; r < t.rows; ++r) {
+    const double d = dc >= 0 ? t.numbers[dc][r] : 0;
+    if (std::isnan(d)) continue;
+    if (!rows_of.count(d)) order.push_back(d);
+    rows_of[d].push_back(r);
+  }
+  nlohmann::ordered_json drops = nlohmann::ordered_json::array();
+  const size_t per_channel = std::max<size_t>(16, max_points / std::max<size_t>(1, order.size()));
+  for (double d : order) {
+    const std::vector<size_t>& rows = rows_of[d];
+    auto take = [&rows](const std::vector<double>& col) {
+      std::vector<double> v(rows.size());
+      for (size_t i = 0; i < rows.size(); ++i) v[i] = col[rows[i]];
+      return v;
+    };
+    const std::vector<double> time = take(t.numbers[tc]);
+    nlohmann::ordered_json ch = nlohmann::ordered_json::object();
+    for (const std::string& c : channels) {
+      const std::vector<double> m = take(t.numbers[t.Find(c + ".measured")]);
+      const std::vector<double> s = take(t.numbers[t.Find(c + ".simulated")]);
+      std::vector<double> res(m.size());
+      for (size_t i = 0; i < m.size(); ++i) res[i] = s[i] - m[i];
+      const std::vector<size_t> idx = DecimationIndices({&m, &s, &res}, per_channel);
+      ch[c] = {{"t", Rounded(time, idx)},
+               {"measured", Rounded(m, idx)},
+               {"simulated", Rounded(s, idx)},
+               {"residual", Rounded(res, idx)}};
+    }
+    drops.push_back({{"drop", d}, {"samples", rows.size()}, {"channels", ch}});
+  }
+  fit["drops"] = drops;
+  return fit;
+}
+
+void IdentificationData(const std::string& dir, const std::set<std::string>& present,
+                        const CollectOptions& o, const nlohmann::ordered_json& result,
+                        nlohmann::ordered_json* data, nlohmann::ordered_json* warnings) {
+  if (present.count("fit.csv"))
+    (*data)["fit"] = FitData(ReadStudyTable(dir, "fit.csv", warnings), o.max_points);
+  if (!result.is_object() || !result.contains("parameters")) {
+    warnings->push_back(
+        "fit.csv without an identification result.json: the fit did not finish (or "
+        "result.json was removed); only the measured and simulated series are shown");
+    return;
+  }
+  const std::string term = result.value("termination", std::string());
+  if (term == "FAILURE")
+    warnings->push_back("the identification FAILED (Ceres termination FAILURE): " +
+                        result.value("message", std::string()));
+  else if (term == "NO_CONVERGENCE")
+    warnings->push_back(
+        "the identification did not converge (Ceres termination NO_CONVERGENCE, "
+        "options.max_iterations reached): the estimates are where it stopped");
+  const nlohmann::ordered_json& idf =
+      result.contains("identifiable") ? result["identifiable"] : nlohmann::ordered_json(nullptr);
+  if (idf.is_boolean() && !idf.get<bool>())
+    warnings->push_back("not identifiable: " +
+                        result.value("identifiable_reason", std::string("no reason "
+                                                                        "given")));
+}
+
+}  // namespace
+
+std::string HistoryCommand(const Table& h) {
+  if (h.Find("kind") >= 0 && h.Find("best_objective") >= 0) return "optimize";
+  if (h.Find("failed") >= 0) return "sweep";
+  for (const std::string& n : h.names)
+    if (EndsWith(n, ".mean") && h.Find("status") >= 0) return "sensitivity";
+  return "";
+}
+
+void CollectStudyData(const std::string& dir, const std::set<std::string>& present,
+                      const CollectOptions& o, nlohmann::ordered_json* data,
+                      nlohmann::ordered_json* kinds, nlohmann::ordered_json* warnings) {
+  auto has = [&present](const std::string& f) { return present.count(f) > 0; };
+  auto path = [&dir](const std::string& f) { return (fs::path(dir) / f).string(); };
+  nlohmann::ordered_json& d = *data;
+
+  nlohmann::ordered_json result;
+  if (has("result.json")) d["result"] = result = ReadJsonFile(path("result.json"));
+  const bool result_opt = result.is_object() && result.contains("best");
+  const bool result_id = result.is_object() && result.contains("parameters");
+
+  std::string history_command;
+  Table history;
+  if (has("history.csv")) {
+    history = ReadStudyTable(dir, "history.csv", warnings);
+    history_command = HistoryCommand(history);
+    d["history"] = TableJson(history);
+    d["history_command"] = history_command;
+  }
+  bool study_table = has("history.csv");
+
+  if (has("sweep.csv")) {
+    kinds->push_back("sweep");
+    const Table sweep = ReadStudyTable(dir, "sweep.csv", warnings);
+    d["sweep"] = TableJson(sweep);
+    study_table = true;
+    const size_t failed = CountPositive(sweep, "failed");
+    if (failed > 0)
+      warnings->push_back("sweep.csv: " + Plural(failed, "grid point") + " of " +
+                          std::to_string(sweep.rows) +
+                          " had failed simulations (column `failed`); their means and "
+                          "standard errors use the members that succeeded (none: no value)");
+  } else if (history_command == "sweep") {
+    kinds->push_back("sweep");
+  }
+
+  if (has("sensitivity.json")) {
+    kinds->push_back("sensitivity");
+    d["sensitivity"] = ReadJsonFile(path("sensitivity.json"));
+    TerminationWarning(d["sensitivity"], "sensitivity.json", "sensitivity", warnings);
+    const nlohmann::ordered_json& f = d["sensitivity"]["failed_evaluations"];
+    if (f.is_number() && f.get<double>() > 0)
+      warnings->push_back("sensitivity.json: " + std::to_string(f.get<long>()) +
+                          " design points had failed simulations; effects touching them are "
+                          "left out");
+  } else if (history_command == "sensitivity") {
+    kinds->push_back("sensitivity");
+    warnings->push_back(
+        "history.csv of a sensitivity study without sensitivity.json: the study did not finish "
+        "(killed before writing its result); the design points evaluated so far are shown");
+  }
+
+  if (result_opt || history_command == "optimize") {
+    kinds->push_back("optimization");
+    if (result_opt)
+      TerminationWarning(result, "result.json", "optimize", warnings);
+    else
+      warnings->push_back(
+          "history.csv of an optimization without result.json: the optimization did not finish "
+          "(killed before writing its result); history.csv and best.yaml hold the design points "
+          "evaluated so far, and there is no validation");
+    if (has("history.csv")) {
+      const size_t failed = CountText(history, "status", "failed");
+      if (failed > 0)
+        warnings->push_back("history.csv: " + Plural(failed, "design point") + " of " +
+                            std::to_string(history.rows) +
+                            " failed (a simulation failed: penalised, never the best)");
+    }
+  }
+  if (has("best.yaml")) d["best_yaml"] = ReadFileText(path("best.yaml"));
+
+  if (has("evaluations.csv")) {
+    const Table ev = ReadStudyTable(dir, "evaluations.csv", warnings);
+    d["evaluations"] = EvaluationsData(ev, !study_table && !has("sensitivity.json"), warnings);
+    if (!study_table && !has("sensitivity.json") && !result_opt) {
+      kinds->push_back("study");
+      warnings->push_back(
+          "evaluations.csv alone: the study was stopped before it wrote its own tables "
+          "(sweep.csv, history.csv, result.json); the " +
+          Plural(ev.rows, "finished simulation") + " are shown");
+    }
+  }
+
+  if (has("fit.csv") || result_id) {
+    kinds->push_back("identification");
+    IdentificationData(dir, present, o, result, &d, warnings);
+  }
+}
+
+}  // namespace touchdown::cli::report

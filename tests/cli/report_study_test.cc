@@ -1,0 +1,397 @@
+// The study and identification pages of `touchdown report` on real outputs: each test runs the
+// real command (sweep, sensitivity, optimize, identify) on a tiny vertical rotor settling on its
+// ABB (about 10 ms per simulation), then reads the directory (CollectReportData: the column
+// names and JSON keys the writers use) and opens the page in headless Chromium: every plot is
+// drawn with its series (the plot's data-series attribute counts the finite values of each
+// trace), error bars are drawn, the banners say what failed or stopped, and no script error.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "report_browser_util.h"
+#include "report_data.h"
+#include "util/test_util.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using touchdown::testing::report::Count;
+using touchdown::testing::report::DumpDom;
+using touchdown::testing::report::ExpectRendered;
+using touchdown::testing::report::FindChromium;
+using touchdown::testing::report::FreshDir;
+using touchdown::testing::report::PlotSeries;
+using touchdown::testing::report::Result;
+using touchdown::testing::report::Shell;
+namespace report = touchdown::cli::report;
+
+std::string Bin() { return TOUCHDOWN_BIN; }
+
+// A 0.2 m shaft with a 5 kg disk, vertical; the axial AMB fails at 1 ms and the rotor lands on a
+// 3-pad ABB (K 1e6 N/m, C 2e3 N s/m, mu 0.2) and spins down; 0.05 s at 2 kHz.
+constexpr const char* kProblem = R"(name: spin-down
+rotor:
+  material: {E: 211e9, G: 81.2e9, rho: 7810}
+  shaft:
+    - {length: 0.2, od: 0.05, elements: 4}
+  disks:
+    disk: {at: 0.1, mass: 5, Ip: 0.01, Id: 0.006}
+  reduction: {modes: 1, static_correction: false}
+magnetic_bearings:
+  AMB1: {type: radial, at: 0.05, stiffness: 1e6, damping: 1e3}
+  AMB2: {type: radial, at: 0.15, stiffness: 1e6, damping: 1e3}
+  AAMB: {type: axial, at: 0.2, stiffness: 1e6, damping: 2e3}
+axial_backup_bearings:
+  ABB: {at: 0.0, side: -z, radius: 0.03, airgap: 0.1e-3, stiffness: 1e6, damping: 2e3,
+        friction: 0.2, pads: 3}
+loads:
+  gravity: [0, 0, -9.81]
+speed_rpm: 150
+drop: {time: 0.001, fail: [AAMB], decay: 0, drive: off}
+simulation: {duration: 0.05, sample_rate: 2000, rtol: 1e-6, atol: 1e-9}
+metrics: {window: 0}
+)";
+
+constexpr const char* kEnsemble =
+    "ensemble: {members: 2, seed: 1, vary: {axial_backup_bearings.ABB.damping: "
+    "{uniform: [1500, 2500]}}}\n";
+
+// The directory of the study files (problem + study YAML), made once.
+const std::string& StudyFiles() {
+  static const std::string dir = [] {
+    const std::string d = FreshDir("study_files");
+    std::ofstream(d + "/spin.yaml") << kProblem;
+    return d;
+  }();
+  return dir;
+}
+
+std::string WriteStudy(const std::string& name, const std::string& body) {
+  const std::string path = StudyFiles() + "/" + name;
+  std::ofstream(path) << "problem: spin.yaml\n" << body;
+  return path;
+}
+
+// Runs `touchdown <args>`; expects exit status 0.
+void Run(const std::string& args) {
+  const Result r = Shell(Bin() + " " + args + " 2>&1");
+  ASSERT_EQ(r.status, 0) << args << "\n" << r.out;
+}
+
+// `touchdown report DIR`, its stderr (the warnings) returned.
+std::string Report(const std::string& dir) {
+  const Result r = Shell(Bin() + " report " + dir + " 2>&1 >/dev/null");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir + "/report.html"));
+  return r.out;
+}
+
+bool HasKind(const nlohmann::ordered_json& data, const std::string& kind) {
+  for (const auto& k : data["kinds"])
+    if (k == kind) return true;
+  return false;
+}
+
+std::vector<std::string> ColumnNames(const nlohmann::ordered_json& table) {
+  std::vector<std::string> names;
+  for (const auto& c : table["columns"]) names.push_back(c["name"]);
+  return names;
+}
+
+// Outputs of the real commands, made once per test program (about a second in all).
+struct Outputs {
+  std::string sweep1, sweep2, oat, morris, optimize, identify, unidentifiable, evaluations_only;
+};
+
+const Outputs& Made() {
+  static const Outputs o = [] {
+    Outputs x;
+    // 1-D sweep with a point the problem loader rejects (stiffness -1): two failed simulations.
+    const std::string sw1 = WriteStudy("sweep1.yaml", std::string(kEnsemble) +
+                                                          "metrics: [peak_force.ABB, speed_final]\n"
+                                                          "objective: {metric: peak_force.ABB}\n"
+                                                          "sweep: {axial_backup_bearings.ABB."
+                                                          "stiffness: {values: [1e5, 1e6, -1, "
+                                                          "1e7]}}\n");
+    x.sweep1 = FreshDir("sweep1");
+    Run("sweep " + sw1 + " -o " + x.sweep1 + " -q --threads 1");
+    // 2-D sweep over two scenarios.
+    const std::string sw2 = WriteStudy(
+        "sweep2.yaml", std::string(kEnsemble) +
+                           "scenarios: {light: {loads.axial_force: 0}, heavy: {loads.axial_force: "
+                           "-50}}\n"
+                           "metrics: [peak_force.ABB]\n"
+                           "sweep:\n"
+                           "  axial_backup_bearings.ABB.stiffness: {from: 1e5, to: 1e7, steps: 3, "
+                           "scale: log}\n"
+                           "  axial_backup_bearings.ABB.friction: {values: [0.1, 0.3]}\n");
+    x.sweep2 = FreshDir("sweep2");
+    Run("sweep " + sw2 + " -o " + x.sweep2 + " -q --threads 1");
+    const std::string vars =
+        "variables:\n"
+        "  axial_backup_bearings.ABB.stiffness: {lower: 1e5, upper: 1e7, initial: 1e6, scale: "
+        "log}\n"
+        "  axial_backup_bearings.ABB.friction: {lower: 0.1, upper: 0.3}\n";
+    const std::string oat = WriteStudy(
+        "oat.yaml", std::string(kEnsemble) + vars +
+                        "  axial_backup_bearings.ABB.airgap: {lower: 0.05e-3, upper: 0.2e-3}\n"
+                        "sensitivity: {method: oat, step: 0.05, metrics: [peak_force.ABB, "
+                        "speed_final]}\n");
+    x.oat = FreshDir("oat");
+    Run("sensitivity " + oat + " -o " + x.oat + " -q --threads 1");
+    const std::string morris = WriteStudy(
+        "morris.yaml", std::string(kEnsemble) + vars +
+                           "  axial_backup_bearings.ABB.airgap: {lower: 0.05e-3, upper: 0.2e-3}\n"
+                           "sensitivity: {method: morris, trajectories: 4, levels: 4, seed: 1, "
+                           "metrics: [peak_force.ABB]}\n");
+    x.morris = FreshDir("morris");
+    Run("sensitivity " + morris + " -o " + x.morris + " -q --threads 1");
+    const std::string opt =
+        WriteStudy("optimize.yaml", std::string(kEnsemble) + vars +
+                                        "objective: {metric: peak_force.ABB}\n"
+                                        "constraints: [{metric: speed_final, min: 13}]\n"
+                                        "algorithm: LN_COBYLA\nmax_evaluations: 12\n"
+                                        "validation: {members: 4, seed: 5}\n");
+    x.optimize = FreshDir("optimize");
+    Run("optimize " + opt + " -o " + x.optimize + " -q --threads 1");
+    // Two drop tests (150 and 100 rpm) made by `synthesize` with sensor noise, then identified.
+    const std::string& f = StudyFiles();
+    Run("synthesize " + f + "/spin.yaml -o " + f +
+        "/drop_a.csv --rate 2000 --channels ABB.z,ABB.force,rotor.speed --noise ABB.z=1e-7 "
+        "--noise ABB.force=2 --noise rotor.speed=0.001 --seed 1");
+    Run("synthesize " + f + "/spin.yaml -o " + f +
+        "/drop_b.csv --set speed_rpm=100 --rate 2000 --channels ABB.z,ABB.force,rotor.speed "
+        "--noise ABB.z=1e-7 --noise ABB.force=2 --noise rotor.speed=0.001 --seed 2");
+    const std::string id = WriteStudy(
+        "identify.yaml",
+        "data:\n  - file: drop_a.csv\n  - file: drop_b.csv\n    overrides: {speed_rpm: 100}\n"
+        "fit: {ABB.z: {sigma: 1e-7}, ABB.force: {sigma: 2}, rotor.speed: {sigma: 0.001}}\n"
+        "window: {from: 0.001, to: 0.05}\n"
+        "parameters:\n"
+        "  axial_backup_bearings.ABB.stiffness: {initial: 5e5, lower: 1e4, upper: 1e8}\n"
+        "  axial_backup_bearings.ABB.damping: {initial: 1e3, lower: 0, upper: 1e5}\n"
+        "  axial_backup_bearings.ABB.friction: {initial: 0.3, lower: 0, upper: 1}\n");
+    x.identify = FreshDir("identify");
+    Run("identify " + id + " -o " + x.identify + " --threads 1 -q");
+    // The friction from the gap alone: it has no effect on ABB.z (zero Jacobian column).
+    const std::string un = WriteStudy(
+        "unidentifiable.yaml",
+        "data: drop_a.csv\nfit: {ABB.z: {sigma: 1e-7}}\nwindow: {from: 0.001, to: 0.05}\n"
+        "parameters:\n"
+        "  axial_backup_bearings.ABB.stiffness: {initial: 5e5, lower: 1e4, upper: 1e8}\n"
+        "  axial_backup_bearings.ABB.friction: {initial: 0.3, lower: 0, upper: 1}\n");
+    x.unidentifiable = FreshDir("unidentifiable");
+    Run("identify " + un + " -o " + x.unidentifiable + " --threads 1 -q");
+    // A study stopped before it wrote its tables leaves evaluations.csv alone.
+    x.evaluations_only = FreshDir("evaluations_only");
+    fs::copy_file(x.sweep1 + "/evaluations.csv", x.evaluations_only + "/evaluations.csv");
+    return x;
+  }();
+  return o;
+}
+
+// ---------------------------------------------------------------- data (no browser)
+
+TEST(ReportStudyData, SweepReadsTheWritersColumns) {
+  const nlohmann::ordered_json d = report::CollectReportData(Made().sweep1);
+  EXPECT_TRUE(HasKind(d, "sweep"));
+  EXPECT_FALSE(HasKind(d, "optimization")) << "a sweep's history.csv is not an optimization";
+  EXPECT_EQ(d["history_command"], "sweep");
+  EXPECT_THAT(ColumnNames(d["sweep"]),
+              ::testing::ElementsAre("axial_backup_bearings.ABB.stiffness", "objective",
+                                     "objective.std_error", "peak_force.ABB.mean",
+                                     "peak_force.ABB.std_error", "speed_final.mean",
+                                     "speed_final.std_error", "failed"));
+  EXPECT_EQ(d["sweep"]["rows"], 4);
+  EXPECT_EQ(d["evaluations"]["rows"], 8);
+  EXPECT_EQ(d["evaluations"]["status"]["failed"], 2);
+  EXPECT_THAT(d["evaluations"]["failures"][0]["reason"].get<std::string>(),
+              HasSubstr("expected a number > 0, found -1"));
+  EXPECT_THAT(d["warnings"].dump(), HasSubstr("1 grid point of 4 had failed simulations"));
+  EXPECT_THAT(d["warnings"].dump(), HasSubstr("2 simulations of 8 failed"));
+}
+
+TEST(ReportStudyData, SensitivityOptimizeAndIdentifyKinds) {
+  const nlohmann::ordered_json oat = report::CollectReportData(Made().oat);
+  EXPECT_TRUE(HasKind(oat, "sensitivity"));
+  EXPECT_EQ(oat["history_command"], "sensitivity");
+  EXPECT_TRUE(oat["sensitivity"]["metrics"]["peak_force.ABB"]["axial_backup_bearings.ABB.stiffness"]
+                  .contains("derivative_std_error"));
+  const nlohmann::ordered_json opt = report::CollectReportData(Made().optimize);
+  EXPECT_TRUE(HasKind(opt, "optimization"));
+  EXPECT_EQ(opt["history_command"], "optimize");
+  EXPECT_TRUE(opt["result"]["validation"].contains("paired_difference"));
+  EXPECT_TRUE(opt.contains("best_yaml"));
+  EXPECT_EQ(opt["warnings"].size(), 0u) << opt["warnings"].dump();
+  const nlohmann::ordered_json id = report::CollectReportData(Made().identify);
+  EXPECT_TRUE(HasKind(id, "identification"));
+  ASSERT_EQ(id["fit"]["drops"].size(), 2u) << "fit.csv's drop column splits the drops";
+  EXPECT_THAT(id["fit"]["channels"], ::testing::ElementsAre("ABB.z", "ABB.force", "rotor.speed"));
+  const auto& force = id["fit"]["drops"][1]["channels"]["ABB.force"];
+  ASSERT_EQ(force["t"].size(), force["residual"].size());
+  ASSERT_GT(force["t"].size(), 10u);
+  for (size_t i = 0; i < force["t"].size(); ++i)  // residual = simulated - measured (rounded)
+    EXPECT_NEAR(force["residual"][i].get<double>(),
+                force["simulated"][i].get<double>() - force["measured"][i].get<double>(), 1e-3);
+  const nlohmann::ordered_json un = report::CollectReportData(Made().unidentifiable);
+  EXPECT_THAT(un["warnings"].dump(), HasSubstr("not identifiable: "));
+}
+
+TEST(ReportStudyData, EvaluationsAloneAreAStoppedStudy) {
+  const nlohmann::ordered_json d = report::CollectReportData(Made().evaluations_only);
+  EXPECT_TRUE(HasKind(d, "study"));
+  EXPECT_EQ(d["evaluations"]["table"]["rows"], 8);
+  EXPECT_THAT(d["warnings"].dump(), HasSubstr("stopped before it wrote its own tables"));
+}
+
+// ---------------------------------------------------------------- pages (headless Chromium)
+
+class ReportStudyPage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    chromium_ = FindChromium();
+    if (chromium_.empty())
+      GTEST_SKIP() << "chromium is not installed (Debian package `chromium`): the browser test "
+                      "of the report pages cannot run";
+  }
+  std::string Page(const std::string& dir) {
+    Report(dir);
+    return DumpDom(chromium_, dir + "/report.html");
+  }
+  std::string chromium_;
+};
+
+TEST_F(ReportStudyPage, SweepCurvesWithErrorBarsAndHeatMap) {
+  const std::string d1 = Page(Made().sweep1);
+  ExpectRendered(d1, 3);  // objective, peak_force.ABB, speed_final
+  const std::string x = "axial_backup_bearings.ABB.stiffness";
+  // 3 grid points with values (the -1 point failed), the failed point marked.
+  EXPECT_EQ(PlotSeries(d1, "peak_force.ABB vs " + x), "peak_force.ABB=3;failed simulations=1");
+  EXPECT_EQ(PlotSeries(d1, "speed_final vs " + x), "speed_final=3;failed simulations=1");
+  EXPECT_GE(Count(d1, "class=\"errorbar\""), 9u) << "error bars of 3 curves x 3 points";
+  EXPECT_THAT(d1, HasSubstr("had failed simulations"));              // the banner
+  EXPECT_THAT(d1, HasSubstr("expected a number &gt; 0, found -1"));  // the failure's reason
+  const std::string d2 = Page(Made().sweep2);
+  ExpectRendered(d2, 3);  // the curves and two heat maps (one per scenario)
+  EXPECT_EQ(PlotSeries(d2, "peak_force.ABB vs " + x),
+            "light, axial_backup_bearings.ABB.friction = 0.1=3;"
+            "light, axial_backup_bearings.ABB.friction = 0.3=3;"
+            "heavy, axial_backup_bearings.ABB.friction = 0.1=3;"
+            "heavy, axial_backup_bearings.ABB.friction = 0.3=3");
+  EXPECT_EQ(PlotSeries(d2, "Heat map: peak_force.ABB [light]"), "heatmap=6");
+  EXPECT_EQ(PlotSeries(d2, "Heat map: peak_force.ABB [heavy]"), "heatmap=6");
+}
+
+TEST_F(ReportStudyPage, SensitivityBarsAndMorrisPlot) {
+  const std::string d = Page(Made().oat);
+  ExpectRendered(d, 5);  // elasticity + derivative per metric, design points
+  EXPECT_EQ(PlotSeries(d, "Elasticity of peak_force.ABB"), "elasticity=3");
+  EXPECT_EQ(PlotSeries(d, "Elasticity of speed_final"), "elasticity=3");
+  EXPECT_THAT(PlotSeries(d,
+                         "Derivative of speed_final (units of speed_final per unit of each "
+                         "variable)"),
+              "derivative=3");
+  EXPECT_GE(Count(d, "class=\"errorbar\""), 2u);
+  const std::string m = Page(Made().morris);
+  ExpectRendered(m, 2);
+  EXPECT_EQ(PlotSeries(m, "Morris \u03bc*\u2013\u03c3: peak_force.ABB"),
+            "variables=3;\u03c3 = \u03bc*=2");
+}
+
+TEST_F(ReportStudyPage, OptimizeConvergenceAndValidation) {
+  const std::string d = Page(Made().optimize);
+  ExpectRendered(d, 5);  // convergence, constraint, 2 variables, validation
+  const std::string conv =
+      PlotSeries(d, "Convergence: objective per design point (mean \u00b1 SE) and best so far");
+  EXPECT_EQ(conv, "evaluation=12;best so far (best_objective)=12");
+  EXPECT_EQ(PlotSeries(d, "speed_final (constraint)"), "speed_final=12;best=1");
+  EXPECT_EQ(PlotSeries(d, "Validation: initial vs best (mean \u00b1 SE) and the paired difference"),
+            "objective on the validation ensemble=2;paired difference best \u2212 initial=1");
+  // Peak ABB force falls from about 161 N (K 1e6) to about 96 N at the lower stiffness bound,
+  // by far more than its standard error (result.json).
+  EXPECT_THAT(d, HasSubstr("improvement established: best \u2212 initial = "));
+  EXPECT_THAT(d, HasSubstr("axial_backup_bearings.ABB.stiffness at its lower bound"));
+  EXPECT_GE(Count(d, "class=\"errorbar\""), 3u);
+}
+
+// A study stopped by SIGTERM (result.json "interrupted") and one killed (no result.json) draw
+// what they have and say so.
+TEST_F(ReportStudyPage, InterruptedAndKilledOptimizationSaySo) {
+  const std::string study = WriteStudy(
+      "long_optimize.yaml",
+      std::string(kEnsemble) +
+          "variables: {axial_backup_bearings.ABB.stiffness: {lower: 1e5, upper: 1e7, scale: "
+          "log}}\nobjective: {metric: peak_force.ABB}\nalgorithm: LN_COBYLA\n"
+          "max_evaluations: 400\nxtol_rel: 0\nvalidation: {members: 0}\n");
+  for (const int sig : {SIGTERM, SIGKILL}) {
+    const std::string dir = FreshDir(sig == SIGTERM ? "opt_term" : "opt_kill");
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      // 0.5 s drops: about 0.1 s per simulation, so the study is still running below.
+      execl(Bin().c_str(), "touchdown", "optimize", study.c_str(), "-o", dir.c_str(), "-q",
+            "--threads", "1", "--set", "simulation.duration=0.5", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+      const std::string h = touchdown::testing::ReadTextFile(dir + "/history.csv");
+      if (std::count(h.begin(), h.end(), '\n') >= 4) break;  // header + 3 design points
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_EQ(fs::exists(dir + "/result.json"), sig == SIGTERM);
+    const std::string warnings = Report(dir);
+    const std::string dom = DumpDom(chromium_, dir + "/report.html");
+    ExpectRendered(dom, 2);  // convergence, the variable
+    EXPECT_THAT(PlotSeries(dom,
+                           "Convergence: objective per design point (mean \u00b1 SE) and "
+                           "best so far"),
+                HasSubstr("evaluation="));
+    if (sig == SIGTERM) {
+      EXPECT_THAT(warnings, HasSubstr("was interrupted (termination: interrupted"));
+      EXPECT_THAT(dom, HasSubstr("No validation: the optimization was interrupted."));
+    } else {
+      EXPECT_THAT(warnings, HasSubstr("without result.json: the optimization did not finish"));
+      EXPECT_THAT(dom, HasSubstr("Best design so far (history.csv; no result.json)"));
+    }
+    EXPECT_THAT(dom, HasSubstr("td-banner-truncated"));
+  }
+}
+
+TEST_F(ReportStudyPage, IdentificationOverlayResidualsCorrelation) {
+  const std::string d = Page(Made().identify);
+  ExpectRendered(d, 10);  // correlation, 3 channels x 2 drops overlays, 3 residual plots
+  EXPECT_EQ(PlotSeries(d, "Parameter correlation"), "heatmap=9");
+  for (const char* c : {"ABB.z", "ABB.force", "rotor.speed"}) {
+    for (const char* drop : {", drop 0", ", drop 1"}) {
+      const std::string s = PlotSeries(d, std::string(c) + drop);
+      EXPECT_THAT(s, ::testing::MatchesRegex("measured=[1-9][0-9]*;simulated=[1-9][0-9]*"))
+          << c << drop;
+    }
+    EXPECT_THAT(PlotSeries(d, std::string("Residual ") + c),
+                ::testing::MatchesRegex("drop 0=[1-9][0-9]*;drop 1=[1-9][0-9]*"));
+  }
+  EXPECT_THAT(d, HasSubstr("identifiable: true"));
+  const std::string u = Page(Made().unidentifiable);
+  ExpectRendered(u, 3);
+  EXPECT_THAT(u, HasSubstr("identifiable: false \u2014 "));
+}
+
+TEST_F(ReportStudyPage, EvaluationsAloneAreDrawn) {
+  const std::string d = Page(Made().evaluations_only);
+  ExpectRendered(d, 2);  // peak_force.ABB and speed_final per simulation
+  EXPECT_EQ(PlotSeries(d, "peak_force.ABB per simulation"), "peak_force.ABB=6");
+  EXPECT_THAT(d, HasSubstr("stopped before it wrote its own tables"));
+}
+
+}  // namespace
