@@ -733,7 +733,7 @@
           xaxis: {automargin: true}, yaxis: axisTitle('(x/f) df/dx')}), {height: 380});
         plot(g, [{type: 'bar', name: 'derivative', x: vars, y: e.map((r) => r.derivative),
           error_y: errorBars(e.map((r) => r.derivative_std_error)), marker: {color: '#f58518'}}],
-        baseLayout({title: 'Derivative of ' + metric + ' (units of ' + metric + ' per unit of each variable)',
+        baseLayout({title: 'Derivative of ' + metric + ' (per unit of each variable)',
           showlegend: false, xaxis: {automargin: true}, yaxis: axisTitle('df/dx')}), {height: 380});
         table(s, ['metric', 'variable', 'derivative', 'std error', 'resolved (|d| > 2 SE)', 'elasticity', 'step (fraction of range)'],
             vars.map((v, i) => [metric, v, fmt(e[i].derivative), fmt(e[i].derivative_std_error),

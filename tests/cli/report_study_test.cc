@@ -294,10 +294,7 @@ TEST_F(ReportStudyPage, SensitivityBarsAndMorrisPlot) {
   ExpectRendered(d, 5);  // elasticity + derivative per metric, design points
   EXPECT_EQ(PlotSeries(d, "Elasticity of peak_force.ABB"), "elasticity=3");
   EXPECT_EQ(PlotSeries(d, "Elasticity of speed_final"), "elasticity=3");
-  EXPECT_THAT(PlotSeries(d,
-                         "Derivative of speed_final (units of speed_final per unit of each "
-                         "variable)"),
-              "derivative=3");
+  EXPECT_EQ(PlotSeries(d, "Derivative of speed_final (per unit of each variable)"), "derivative=3");
   EXPECT_GE(Count(d, "class=\"errorbar\""), 2u);
   const std::string m = Page(Made().morris);
   ExpectRendered(m, 2);

@@ -358,3 +358,28 @@ TEST(ReportCommand, MalformedJsonIsExitTwoNamingTheFile) {
 }
 
 }  // namespace
+
+namespace {
+
+// `report --help` names the commands whose directories it reads: each must exist.
+TEST(ReportCommand, HelpNamesOnlyCommandsThatExist) {
+  const auto r = RunCli("report --help");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string key = "output directory of ";
+  const size_t p = r.out.find(key);
+  ASSERT_NE(p, std::string::npos) << r.out;
+  std::string list = r.out.substr(p + key.size());
+  list = list.substr(0, list.find('\n'));
+  int named = 0;
+  for (size_t b = 0; b < list.size();) {
+    const size_t e = std::min(list.find(", ", b), list.size());
+    const std::string item = list.substr(b, e - b);
+    const std::string command = item.substr(0, item.find(' '));
+    EXPECT_EQ(RunCli(command + " --help").status, 0) << "'" << command << "' named in: " << list;
+    ++named;
+    b = e + 2;
+  }
+  EXPECT_EQ(named, 6) << list;  // simulate, modes, sweep, sensitivity, optimize, identify
+}
+
+}  // namespace
