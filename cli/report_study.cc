@@ -48,6 +48,13 @@ size_t CountText(const Table& t, const std::string& name, const std::string& val
   return static_cast<size_t>(std::count(t.text[c].begin(), t.text[c].end(), value));
 }
 
+// j[key] when it is a string, else `fallback` (a hand-edited or foreign file may hold any type
+// there; nlohmann's value() would throw a type error).
+std::string Text(const nlohmann::ordered_json& j, const char* key, const std::string& fallback) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
 std::string Plural(size_t n, const std::string& what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
@@ -102,7 +109,7 @@ nlohmann::ordered_json EvaluationsData(const Table& t, bool with_table,
 // Message for a result/sensitivity JSON's termination.
 void TerminationWarning(const nlohmann::ordered_json& j, const std::string& file,
                         const std::string& command, nlohmann::ordered_json* warnings) {
-  const std::string term = j.value("termination", std::string());
+  const std::string term = Text(j, "termination", "");
   if (term == "interrupted")
     warnings->push_back(file + ": the " + command +
                         " study was interrupted (termination: interrupted, e.g. Ctrl-C or "
@@ -179,10 +186,10 @@ void IdentificationData(const std::string& dir, const std::set<std::string>& pre
         "result.json was removed); only the measured and simulated series are shown");
     return;
   }
-  const std::string term = result.value("termination", std::string());
+  const std::string term = Text(result, "termination", "");
   if (term == "FAILURE")
     warnings->push_back("the identification FAILED (Ceres termination FAILURE): " +
-                        result.value("message", std::string()));
+                        Text(result, "message", ""));
   else if (term == "NO_CONVERGENCE")
     warnings->push_back(
         "the identification did not converge (Ceres termination NO_CONVERGENCE, "
@@ -191,8 +198,7 @@ void IdentificationData(const std::string& dir, const std::set<std::string>& pre
       result.contains("identifiable") ? result["identifiable"] : nlohmann::ordered_json(nullptr);
   if (idf.is_boolean() && !idf.get<bool>())
     warnings->push_back("not identifiable: " +
-                        result.value("identifiable_reason", std::string("no reason "
-                                                                        "given")));
+                        Text(result, "identifiable_reason", "no reason given"));
 }
 
 }  // namespace

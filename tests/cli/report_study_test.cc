@@ -251,6 +251,21 @@ TEST(ReportStudyData, EvaluationsAloneAreAStoppedStudy) {
   EXPECT_THAT(d["warnings"].dump(), HasSubstr("stopped before it wrote its own tables"));
 }
 
+// Hand-edited or foreign files: keys of unexpected types are ignored, never a library error.
+TEST(ReportStudyData, OddTypesInStudyJsonAreTolerated) {
+  const std::string a = FreshDir("odd_optimize"), b = FreshDir("odd_sensitivity"),
+                    c = FreshDir("odd_identify");
+  std::ofstream(a + "/result.json") << R"({"best": 3, "termination": 5})";
+  std::ofstream(b + "/sensitivity.json")
+      << R"({"termination": [1], "metrics": 2, "failed_evaluations": "x"})";
+  std::ofstream(c + "/result.json") << R"({"parameters": {}, "termination": {"a": 1},
+      "message": 7, "identifiable": false, "identifiable_reason": null})";
+  EXPECT_TRUE(HasKind(report::CollectReportData(a), "optimization"));
+  EXPECT_TRUE(HasKind(report::CollectReportData(b), "sensitivity"));
+  const nlohmann::ordered_json d = report::CollectReportData(c);
+  EXPECT_THAT(d["warnings"].dump(), HasSubstr("not identifiable: no reason given"));
+}
+
 // ---------------------------------------------------------------- pages (headless Chromium)
 
 class ReportStudyPage : public ::testing::Test {
