@@ -124,6 +124,7 @@ void TerminationWarning(const nlohmann::ordered_json& j, const std::string& file
 // measured, simulated and simulated - measured at the same decimated samples.
 nlohmann::ordered_json FitData(const Table& t, size_t max_points) {
   nlohmann::ordered_json fit = {{"rows", t.rows}};
+  if (t.rows == 0) return fit;  // an equation-error fit writes the header only
   const int tc = t.Find("time");
   const int dc = t.Find("drop");
   std::vector<std::string> channels;
