@@ -1,6 +1,7 @@
 #include "drop_dynamics.h"
 
 #include "touchdown/sim/abb_contact.h"
+#include "touchdown/sim/amb_law.h"
 #include "touchdown/sim/bb_contact.h"
 
 #include <Eigen/LU>
@@ -17,10 +18,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kRaceDragSpeed = 1.0;  // rad/s: regularisation of the race drag torque
 
 enum Account { kFriction = 0, kContactDamping = 1, kOtherDamping = 2, kInputWork = 3 };
-
-bool Fails(const DropSpec& drop, const std::string& name) {
-  return drop.fail_all || std::find(drop.fail.begin(), drop.fail.end(), name) != drop.fail.end();
-}
 
 }  // namespace
 
@@ -43,7 +40,7 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   for (const MagneticBearingSpec& a : spec.magnetic_bearings) {
     Amb amb;
     amb.spec = &a;
-    amb.fails = Fails(spec.drop, a.name);
+    amb.fails = AmbFails(spec.drop, a.name);
     amb.bias.setZero();
     const bool radial = a.type == MagneticBearingSpec::Type::kRadial;
     if (radial) {
@@ -251,12 +248,6 @@ std::vector<double> DropDynamics::InitialState() const {
   return x;
 }
 
-double DropDynamics::FailFactor(double t, bool failed, bool fails) const {
-  if (!failed || !fails) return 1.0;
-  const double decay = model_.spec.drop.decay;
-  return decay > 0 ? std::exp(-(t - model_.spec.drop.time) / decay) : 0.0;
-}
-
 double DropDynamics::AxialForce(double t) const {
   const auto& table = model_.spec.loads.axial_force_table;
   if (table.empty()) return model_.spec.loads.axial_force;
@@ -315,20 +306,18 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
 
   // Magnetic bearings.
   auto amb_axis = [&](const Amb& a, int axis, double u, double ud, double bias, double s) {
-    const MagneticBearingSpec& m = *a.spec;
-    if (a.pid_state < 0) return s * (bias - m.stiffness * u - m.damping * ud);
+    AmbAxisState state;
     const int iI = a.pid_state + 2 * axis, iD = iI + 1;
-    const double tf = m.pid.tf;
-    const double ud_f = (u - x[iD]) / tf;
-    dxdt[iI] = u;
-    dxdt[iD] = ud_f;
-    double current = bias / m.ki - (m.pid.kp * u + m.pid.ki * x[iI] + m.pid.kd * ud_f);
-    if (m.current_max > 0) current = std::clamp(current, -m.current_max, m.current_max);
-    // ks is the (negative) displacement stiffness: F = ki i - ks u pushes away from centre.
-    return s * (m.ki * current - m.ks * u);
+    if (a.pid_state >= 0) state = {x[iI], x[iD]};
+    const AmbAxisLoads l = EvaluateAmbAxis(*a.spec, u, ud, bias, state, s);
+    if (a.pid_state >= 0) {
+      dxdt[iI] = l.integral_rate;
+      dxdt[iD] = l.filtered_rate;
+    }
+    return l.force;
   };
   for (const Amb& a : radial_ambs_) {
-    const double s = FailFactor(t, failed, a.fails);
+    const double s = AmbFailureFactor(spec.drop, t, failed, a.fails);
     const Eigen::Vector2d u = u2(a.port), ud = ud2(a.port);
     const Eigen::Vector2d fa(amb_axis(a, 0, u(0), ud(0), a.bias(0), s),
                              amb_axis(a, 1, u(1), ud(1), a.bias(1), s));
@@ -336,7 +325,8 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
     p_in += fa.dot(ud);
   }
   for (const Amb& a : axial_ambs_) {
-    const double fa = amb_axis(a, 0, z, zd, a.bias(0), FailFactor(t, failed, a.fails));
+    const double fa =
+        amb_axis(a, 0, z, zd, a.bias(0), AmbFailureFactor(spec.drop, t, failed, a.fails));
     fz += fa;
     p_in += fa * zd;
   }

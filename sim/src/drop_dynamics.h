@@ -124,7 +124,6 @@ class DropDynamics {
   };
 
   void BuildPorts();
-  double FailFactor(double t, bool failed, bool fails) const;
   double AxialForce(double t) const;
 
   const Model& model_;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "drop_dynamics.h"
+#include "touchdown/sim/amb_law.h"
 #include "touchdown/sim/timoshenko_element.h"
 
 namespace touchdown::sim {
@@ -365,12 +366,8 @@ void ExternalLinearMatrices(const Model& model, bool include_amb, Eigen::MatrixX
   if (!include_amb) return;
   for (const MagneticBearingSpec& a : model.spec.magnetic_bearings) {
     if (a.type != MagneticBearingSpec::Type::kRadial) continue;
-    double k = a.stiffness, c = a.damping;
-    if (a.model == MagneticBearingSpec::Model::kCurrentStiffness) {
-      k = a.ki * a.pid.kp + a.ks;
-      c = a.ki * a.pid.kd;
-    }
-    add(model.Find(a.name)->node, k, 0, 0, k, c, 0, 0, c);
+    const AmbLinear l = AmbEquivalentStiffness(a);
+    add(model.Find(a.name)->node, l.stiffness, 0, 0, l.stiffness, l.damping, 0, 0, l.damping);
   }
 }
 
@@ -379,13 +376,9 @@ void AxialLinearStiffness(const Model& model, double* k_axial, double* c_axial) 
   *c_axial = 0;
   for (const MagneticBearingSpec& a : model.spec.magnetic_bearings) {
     if (a.type != MagneticBearingSpec::Type::kAxial) continue;
-    if (a.model == MagneticBearingSpec::Model::kCurrentStiffness) {
-      *k_axial += a.ki * a.pid.kp + a.ks;
-      *c_axial += a.ki * a.pid.kd;
-    } else {
-      *k_axial += a.stiffness;
-      *c_axial += a.damping;
-    }
+    const AmbLinear l = AmbEquivalentStiffness(a);
+    *k_axial += l.stiffness;
+    *c_axial += l.damping;
   }
 }
 
