@@ -64,7 +64,7 @@ class DropDynamics {
   void Rhs(const double* x, double* dxdt, double t, bool failed, DropWorkspace& ws,
            DropOutputs* out = nullptr) const;
 
-  /// Output channel names (SPEC section 3) and their values for a state.
+  /// Output channel names (docs/outputs.md) and their values for a state.
   std::vector<std::string> ChannelNames() const;
   void Channels(const double* x, double t, bool failed, DropWorkspace& ws, double* values) const;
 

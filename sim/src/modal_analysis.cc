@@ -1,4 +1,5 @@
 #include "touchdown/sim/modal_analysis.h"
+#include "model_assembly.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

@@ -7,8 +7,9 @@
 #include <sstream>
 
 #include "drop_dynamics.h"
+#include "model_assembly.h"
+#include "timoshenko_element.h"
 #include "touchdown/sim/amb_law.h"
-#include "touchdown/sim/timoshenko_element.h"
 
 namespace touchdown::sim {
 namespace {

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "model_assembly.h"
 #include "touchdown/sim/model.h"
 
 namespace touchdown::sim {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "touchdown/sim/metrics.h"
+#include "metrics.h"
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/simulator.h"
 

@@ -1,4 +1,4 @@
-#include "touchdown/sim/timoshenko_element.h"
+#include "timoshenko_element.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "touchdown/sim/metrics.h"
+#include "metrics.h"
 
 #include <cmath>
 #include <cstdint>

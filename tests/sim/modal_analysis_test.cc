@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "touchdown/sim/timoshenko_element.h"
+#include "timoshenko_element.h"
 #include "util/spec_builders.h"
 #include "util/test_util.h"
 

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "model_assembly.h"  // ExternalLinearMatrices (private)
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/timeseries_writer.h"
 #include "util/spec_builders.h"

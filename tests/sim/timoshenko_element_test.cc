@@ -1,6 +1,6 @@
 // Element-level checks of the Timoshenko beam matrices: symmetry, rigid-body null space,
 // total mass, skew gyroscopic matrix, Euler-Bernoulli limit.
-#include "touchdown/sim/timoshenko_element.h"
+#include "timoshenko_element.h"
 
 #include <Eigen/Cholesky>
 #include <numbers>

@@ -1,5 +1,6 @@
 #pragma once
-/// Online (streaming) drop metrics: the Vval severity metric (SPEC sec. 6, seed eqs. (8)-(9)),
+// Private to touchdown_sim. Online (streaming) drop metrics: the Vval severity metric
+// (docs/physics.md section 12, seed eqs. (8)-(9)),
 /// contact fraction and signed whirl frequency at a radial backup bearing, and peak / first
 /// non-zero tracking. Each accumulator is fed one sample at a time and keeps O(1) state (plus one
 /// small record per completed Vval window); none stores the time history.
@@ -32,7 +33,7 @@ struct VvalWindow {
 
 /// Vval severity metric at one backup bearing, computed on the fly.
 ///
-/// Definition (SPEC sec. 6, seed eqs. (8)-(9)). The samples fed from the drop on are
+/// Definition (docs/physics.md section 12, seed eqs. (8)-(9)). The samples fed from the drop on are
 /// x_0..x_N, y_0..y_N (N+1 calls to Add; the first call only sets the previous point), giving N
 /// distance terms d_i = sqrt((x_i - x_{i-1})^2 + (y_i - y_{i-1})^2), i = 1..N.
 ///   window k of n terms covers i = (k-1)n+1 .. kn,  k = 1..floor(N/n),
