@@ -8,6 +8,8 @@
 #include <random>
 #include <sstream>
 
+#include "touchdown/sim/problem_schema.h"
+
 namespace touchdown::cli {
 namespace {
 
@@ -39,20 +41,16 @@ std::string HashText(const std::string& text) {
 
 std::string ResolvedProblemYaml(const sim::ProblemSpec& spec, const std::string& problem_path,
                                 const std::vector<std::string>& overrides) {
-  std::ifstream in(spec.source_file.empty() ? problem_path : spec.source_file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
   std::string header = "# Resolved problem \"" + spec.name + "\" (written by touchdown " +
-                       ToolVersion() + "): the text of " + problem_path;
+                       ToolVersion() + "): " + problem_path;
   if (overrides.empty()) {
     header += ", no --set overrides.\n";
   } else {
-    header += " with these --set overrides on top\n# (rerun: touchdown simulate problem.yaml";
-    for (const std::string& s : overrides) header += " --set '" + s + "'";
-    header += "):\n";
+    header += " with these --set overrides applied:\n";
     for (const std::string& s : overrides) header += "#   --set " + s + "\n";
   }
-  return header + text.str();
+  header += "# Every key written out; rerun with: touchdown simulate problem.yaml\n";
+  return header + sim::WriteProblemYaml(spec);
 }
 
 RunRecord::RunRecord(std::string command, std::string problem_path,
@@ -72,8 +70,11 @@ RunRecord::RunRecord(std::string command, std::string problem_path,
 void RunRecord::SetProblem(const sim::ProblemSpec& spec) {
   problem_name_ = spec.name;
   resolved_yaml_ = ResolvedProblemYaml(spec, problem_path_, overrides_);
-  problem_hash_ = HashText(resolved_yaml_);
-  source_hash_ = HashText(ResolvedProblemYaml(spec, problem_path_, {}));
+  problem_hash_ = HashText(sim::WriteProblemYaml(spec));
+  std::ifstream in(spec.source_file.empty() ? problem_path_ : spec.source_file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  source_hash_ = HashText(text.str());
 }
 
 nlohmann::json RunRecord::Provenance() const {

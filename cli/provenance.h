@@ -29,12 +29,13 @@ class RunRecord {
   /// Starts the clock. `problem_path` and `overrides` as given on the command line.
   RunRecord(std::string command, std::string problem_path, std::vector<std::string> overrides);
 
-  /// Records the loaded problem: its name, its resolved YAML text and the hash of that text.
+  /// Records the loaded problem: its name, its resolved YAML text and the hashes.
   void SetProblem(const sim::ProblemSpec& spec);
 
   /// The resolved problem as YAML (after SetProblem).
   const std::string& resolved_yaml() const { return resolved_yaml_; }
-  /// "fnv1a64:<16 hex>" of resolved_yaml() (after SetProblem): the problem with its overrides.
+  /// "fnv1a64:<16 hex>" of sim::WriteProblemYaml of the problem with its overrides (after
+  /// SetProblem): equal problems have equal hashes, whatever file and overrides gave them.
   const std::string& problem_hash() const { return problem_hash_; }
   /// The same of the problem file's text alone (no overrides): which problem it is.
   const std::string& source_hash() const { return source_hash_; }
@@ -59,9 +60,9 @@ class RunRecord {
 /// FNV-1a 64-bit hash of `text` as "fnv1a64:<16 hex digits>" (identity, not security).
 std::string HashText(const std::string& text);
 
-/// The resolved problem as YAML text. Until the problem writer is available this is the problem
-/// file's own text behind a header listing the --set overrides that apply on top of it (the
-/// overrides are also in run.json); the comment says how to rerun it.
+/// The resolved problem as YAML text: sim::WriteProblemYaml of `spec` (every key, the overrides
+/// already applied, numbers in shortest round-trip form; it reloads to a spec equal to `spec`)
+/// behind a comment naming the problem file and the --set overrides.
 std::string ResolvedProblemYaml(const sim::ProblemSpec& spec, const std::string& problem_path,
                                 const std::vector<std::string>& overrides);
 

@@ -34,6 +34,7 @@ using sim::InputError;
 struct PreparedDrop {
   std::string file;
   std::vector<sim::Override> overrides;  // the drop's, plus a shortened duration
+  sim::ProblemSpec problem;              // the problem file with `overrides` applied
   std::vector<double> time;
   std::vector<std::vector<double>> measured;  // [channel][sample]
 };
@@ -97,6 +98,7 @@ std::vector<PreparedDrop> Prepare(const IdentificationSpec& spec) {
     // The fit needs the drop only up to the last window: end the simulation there.
     const double end = std::min(problem.simulation.duration, t_end + 2 / fs);
     p.overrides.push_back({"simulation.duration", sim::FormatNumber(end)});
+    p.problem = internal::LoadDropProblem(spec.problem, p.overrides);  // once per drop
     drops.push_back(std::move(p));
   }
   return drops;
@@ -244,7 +246,7 @@ class OutputErrorModel {
     const PreparedDrop& drop = drops_[d];
     sim::ProblemSpec problem;
     try {
-      problem = internal::WithValues(spec_.problem, drop.overrides, paths_, v);
+      problem = internal::WithValues(drop.problem, spec_.problem, drop.overrides, paths_, v);
     } catch (const InputError&) {
       e.ok = false;  // a value the problem rejects (outside its physical range)
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <mutex>
 
+#include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/sample_sink.h"
 #include "touchdown/sim/yaml_reader.h"
 
@@ -25,6 +26,25 @@ sim::ProblemSpec WithValues(const std::string& problem_file,
   std::vector<sim::Override> o = drop_overrides;
   for (size_t i = 0; i < paths.size(); ++i) o.push_back({paths[i], sim::FormatNumber(values[i])});
   return sim::LoadProblem(problem_file, o);
+}
+
+sim::ProblemSpec WithValues(const sim::ProblemSpec& base, const std::string& problem_file,
+                            const std::vector<sim::Override>& drop_overrides,
+                            const std::vector<std::string>& paths,
+                            const std::vector<double>& values) {
+  TD_CHECK(paths.size() == values.size(), "one value per path");
+  sim::ProblemSpec spec = base;
+  try {
+    for (size_t i = 0; i < paths.size(); ++i) {
+      // Structural keys rebuild the rotor anyway; the loader derives values from some of them.
+      if (sim::DescribeField(spec, paths[i]).structural) throw sim::InputError("structural");
+      sim::SetNumber(&spec, paths[i], values[i]);
+    }
+    sim::ValidateProblem(spec);
+    return spec;
+  } catch (const sim::InputError&) {
+    return WithValues(problem_file, drop_overrides, paths, values);
+  }
 }
 
 namespace {

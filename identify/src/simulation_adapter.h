@@ -26,6 +26,15 @@ sim::ProblemSpec WithValues(const std::string& problem_file,
                             const std::vector<std::string>& paths,
                             const std::vector<double>& values);
 
+/// The same from the drop's problem already loaded (`base` = LoadDropProblem(problem_file,
+/// drop_overrides)): a copy with sim::SetNumber at each path, validated like a loaded file, no
+/// file read or YAML parse; a path the schema cannot set in place (a key absent from the
+/// problem) or a structural one (rotor.*, `at`) falls back to WithValues above.
+sim::ProblemSpec WithValues(const sim::ProblemSpec& base, const std::string& problem_file,
+                            const std::vector<sim::Override>& drop_overrides,
+                            const std::vector<std::string>& paths,
+                            const std::vector<double>& values);
+
 /// One simulated run sampled at chosen times.
 struct SampledRun {
   sim::SimulationSummary summary;

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "csv.h"
+#include "study_output.h"
 #include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::optimize {
@@ -147,6 +148,14 @@ Engine::Engine(const StudySpec& study, std::shared_ptr<const Evaluator> evaluato
   std::vector<std::string> header = kFixedColumns;
   header.insert(header.end(), metric_names_.begin(), metric_names_.end());
   impl_->evaluations.Open(evals, header);
+  // The study's base problem resolved (its file with the study's --set settings, every key
+  // written out): it reloads to the spec every simulation starts from.
+  try {
+    const std::string problem = evaluator_->ProblemYaml({});
+    if (!problem.empty()) WriteTextAtomically(options_.output_dir, "problem.yaml", problem);
+  } catch (const sim::InputError&) {
+    // The base problem does not load: every simulation reports why.
+  }
 }
 
 Engine::~Engine() = default;

@@ -15,6 +15,7 @@
 
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/simulator.h"
 #include "touchdown/sim/yaml_reader.h"
 
@@ -135,17 +136,46 @@ class SimulatorEvaluator final : public Evaluator {
     return names;
   }
 
+  // The effective problem's YAML (WriteProblemYaml: every key, numbers in shortest round-trip
+  // form) and the code version: settings that reach the same problem by different texts
+  // (0.1 and 1e-1, a scenario and a --set) share a key; the problem file's comments and layout
+  // do not enter it. Settings the problem rejects keep a text key (their failure is cached too).
   std::string Key(const std::vector<Setting>& settings) const override {
-    return ContentHash(CodeVersion() + "\nsimulate\n" + path_ + "\n" + text_ + "\n--set\n" +
-                       SettingsText(base_) + SettingsText(settings));
+    try {
+      return ContentHash(CodeVersion() + "\nsimulate\n" + sim::WriteProblemYaml(Resolve(settings)));
+    } catch (const InputError&) {
+      return ContentHash(CodeVersion() + "\nsimulate-rejected\n" + path_ + "\n" + text_ +
+                         "\n--set\n" + SettingsText(base_) + SettingsText(settings));
+    }
+  }
+
+  // The problem with `settings` applied: a copy of the base spec (loaded once, `base` settings
+  // applied) changed by typed SetText at each path, then validated as the loader validates. A
+  // setting the schema cannot apply in place (a key absent from the problem, a disk's geometry,
+  // a whole section) or a structural key (rotor.*, `at`: see sim::FieldInfo::structural) falls
+  // back to reloading the text with the settings as overrides, which also gives the loader's
+  // error for a bad value. Both give equal specs (tested for every numeric key).
+  sim::ProblemSpec Resolve(const std::vector<Setting>& settings) const {
+    sim::ProblemSpec spec = spec_;
+    try {
+      for (const Setting& s : settings) {
+        // A structural key rebuilds the rotor anyway (seconds): the reload costs nothing
+        // there, and the loader derives values from some of them (rotor.material.*).
+        if (sim::DescribeField(spec, s.path).structural) throw InputError("structural");
+        sim::SetText(&spec, s.path, s.value);
+      }
+      sim::ValidateProblem(spec);
+      return spec;
+    } catch (const InputError&) {
+      return sim::LoadProblemFromString(text_, path_, ToOverrides(base_, settings));
+    }
   }
 
   SimulationResult Run(const std::vector<Setting>& settings,
                        const std::atomic<bool>* interrupt) const override {
     SimulationResult r;
     try {
-      const sim::ProblemSpec spec =
-          sim::LoadProblemFromString(text_, path_, ToOverrides(base_, settings));
+      const sim::ProblemSpec spec = Resolve(settings);
       const auto model = rotor_ ? sim::AssembleModel(spec, rotor_) : sim::AssembleModel(spec);
       sim::SimulateOptions options;
       options.interrupt = interrupt;
@@ -200,14 +230,10 @@ class SimulatorEvaluator final : public Evaluator {
   }
 
   std::string ProblemYaml(const std::vector<Setting>& settings) const override {
-    sim::YamlDocument doc = sim::YamlDocument::FromString(text_, path_);
-    for (const sim::Override& o : ToOverrides(base_, settings)) doc.ApplyOverride(o);
-    YAML::Emitter out;
-    out << doc.tree();
     std::string head = "# " + path_ + " with\n";
     for (const Setting& s : base_) head += "#   " + s.path + " = " + s.value + "\n";
     for (const Setting& s : settings) head += "#   " + s.path + " = " + s.value + "\n";
-    return head + out.c_str() + "\n";
+    return head + sim::WriteProblemYaml(Resolve(settings));
   }
 
   // Scenario settings must load (checked by CheckStudy through this).

@@ -1,7 +1,10 @@
 // Study files: YAML -> StudySpec, strictly (unknown keys, types, bounds, names).
 #include <nlopt.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <set>
@@ -11,6 +14,36 @@
 
 namespace touchdown::optimize {
 namespace {
+
+// The shortest decimal within `tol` of x (x itself when there is none shorter): a grid point
+// computed in floating point is the decimal the user meant (0.3, not 0.30000000000000004) when
+// one lies within the round-off of its computation.
+double ShortestNear(double x, double tol) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    const double y = std::strtod(text, nullptr);
+    if (std::abs(y - x) <= tol) return y;
+  }
+  return x;
+}
+
+// Point i of n on [from, to]: linear from + i (to - from) / (n - 1), log from (to/from)^(i/(n-1));
+// both ends exact, inner points snapped to the shortest decimal within the round-off of their
+// computation: 2 eps max(|from|, |to|) (linear: the difference, the quotient and the sum round
+// once each) or 8 eps x (log: pow amplifies the exponent's rounding by ln(to/from)), many orders
+// below the grid spacing (n <= 100000).
+double GridPoint(double from, double to, long i, long n, bool log) {
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  if (i == 0 || n == 1) return from;
+  if (i == n - 1) return to;
+  if (log) {
+    const double x = from * std::pow(to / from, static_cast<double>(i) / (n - 1));
+    return ShortestNear(x, 8 * kEps * x);
+  }
+  const double x = from + static_cast<double>(i) * (to - from) / static_cast<double>(n - 1);
+  return ShortestNear(x, 2 * kEps * std::max(std::abs(from), std::abs(to)));
+}
 
 using sim::Bounds;
 using sim::FormatNumber;
@@ -167,12 +200,7 @@ std::vector<SweepAxis> ReadSweep(const YamlMap& m) {
         am.Get("steps").Fail(
             "at least 2 points (steps counts the grid points, both ends "
             "included)");
-      for (long i = 0; i < steps; ++i) {
-        const double t = steps == 1 ? 0.0 : static_cast<double>(i) / (steps - 1);
-        double x = log ? from * std::pow(to / from, t) : from + t * (to - from);
-        if (i == steps - 1) x = to;  // exact end point
-        a.values.push_back(x);
-      }
+      for (long i = 0; i < steps; ++i) a.values.push_back(GridPoint(from, to, i, steps, log));
     }
     am.CheckNoUnknownKeys();
     axes.push_back(std::move(a));

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/problem_spec.h"
 #include "util/test_util.h"
 
 namespace {
@@ -66,6 +68,36 @@ TEST(Provenance, SimulateWritesTheRunRecordAndTheResolvedProblem) {
           .status,
       0);
   EXPECT_NE(Json(dir2 + "/run.json")["problem_hash"], hash);
+}
+
+// problem.yaml is the resolved spec written out (sim::WriteProblemYaml): it reloads to a spec
+// equal to the problem file with the overrides, and a rerun from it gives the same summary.
+TEST(Provenance, ResolvedProblemReloadsToAnEqualSpecAndRerunsIdentically) {
+  const std::string dir = FreshDir("resolved");
+  const std::string sets =
+      " --set simulation.duration=0.06 --set loads.unbalance.U1.phase_deg=0.30000000000000004"
+      " --set backup_bearings.BB2.friction=1e-1";
+  ASSERT_EQ(RunCli("simulate " + Problem("turbo_2400kg.yaml") + " --quiet -o " + dir + sets).status,
+            0);
+  const touchdown::sim::ProblemSpec expected = touchdown::sim::LoadProblem(
+      Problem("turbo_2400kg.yaml"), {{"simulation.duration", "0.06"},
+                                     {"loads.unbalance.U1.phase_deg", "0.30000000000000004"},
+                                     {"backup_bearings.BB2.friction", "1e-1"}});
+  const touchdown::sim::ProblemSpec reloaded = touchdown::sim::LoadProblem(dir + "/problem.yaml");
+  EXPECT_TRUE(reloaded == expected);
+  const std::string yaml = ReadTextFile(dir + "/problem.yaml");
+  EXPECT_NE(yaml.find("friction: 0.1"), std::string::npos);  // numbers in shortest form
+
+  const std::string dir2 = FreshDir("resolved_rerun");
+  ASSERT_EQ(RunCli("simulate " + dir + "/problem.yaml --quiet -o " + dir2).status, 0);
+  auto a = Json(dir + "/summary.json"), b = Json(dir2 + "/summary.json");
+  EXPECT_EQ(a["provenance"]["problem_hash"], b["provenance"]["problem_hash"]);
+  for (auto* j : {&a, &b}) {
+    j->erase("provenance");
+    j->erase("wall_time");
+  }
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(ReadTextFile(dir + "/timeseries.csv"), ReadTextFile(dir2 + "/timeseries.csv"));
 }
 
 TEST(Provenance, TimeseriesUnitsSidecarNamesEveryColumn) {

@@ -4,6 +4,7 @@
 #include "optimize/fixtures.h"
 #include "touchdown/optimize/evaluator.h"
 #include "touchdown/optimize/study.h"
+#include "touchdown/sim/yaml_reader.h"
 #include "util/test_util.h"
 
 namespace touchdown::optimize {
@@ -93,6 +94,26 @@ TEST_F(StudyLoaderTest, LinearSweepCountsBothEnds) {
   const StudySpec e =
       Load("problem: rotor.yaml\nsweep: {speed_rpm: {values: [1, 5, 2]}}\n", StudyKind::kSweep);
   EXPECT_EQ(e.sweep[0].values, (std::vector<double>{1, 5, 2}));
+}
+
+// Grid points are the decimals the user means: 0.1 + 2 * 0.1 is 0.30000000000000004 in
+// floating point, the grid gives 0.3 (the double nearest to 0.3), and so prints "0.3" in
+// sweep.csv; log grids give the powers of ten exactly. Before the snap, point 2 of the linear
+// grid was 0.30000000000000004 and point 1 of the log grid 9999999.999999998.
+TEST_F(StudyLoaderTest, GridPointsAreTheShortestDecimals) {
+  const StudySpec s = Load(
+      "problem: rotor.yaml\nsweep: {axial_backup_bearings.ABB.friction: {from: 0.1, to: 0.5, "
+      "steps: 5}, axial_backup_bearings.ABB.stiffness: {from: 1e6, to: 1e9, steps: 4, scale: "
+      "log}}\n",
+      StudyKind::kSweep);
+  EXPECT_EQ(s.sweep[0].values, (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5}));
+  EXPECT_EQ(sim::FormatNumber(s.sweep[0].values[2]), "0.3");
+  EXPECT_EQ(s.sweep[1].values, (std::vector<double>{1e6, 1e7, 1e8, 1e9}));
+  // The snap stays within round-off where no short decimal is near (thirds).
+  const StudySpec t = Load("problem: rotor.yaml\nsweep: {speed_rpm: {from: 0, to: 1, steps: 4}}\n",
+                           StudyKind::kSweep);
+  EXPECT_NEAR(t.sweep[0].values[1], 1.0 / 3.0, 5e-16);
+  EXPECT_NEAR(t.sweep[0].values[2], 2.0 / 3.0, 5e-16);
 }
 
 TEST_F(StudyLoaderTest, DefaultValidationForOptimize) {
