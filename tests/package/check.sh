@@ -21,9 +21,15 @@ cmake -S "$src/tests/package" -B "$tmp/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$
   -DSNIPPET_DIR="$tmp/snippets" > "$tmp/configure.log"
 if ! cmake --build "$tmp/consumer" > "$tmp/build.log" 2>&1; then cat "$tmp/build.log"; exit 1; fi
 "$tmp/consumer/consumer" "$src/problems/two_disk.yaml"
+# The snippets run where the docs say (paths relative to the repository's top level), in a
+# scratch mirror of it, so that what they write (out/...) stays out of the source tree.
+mkdir -p "$tmp/run"
+for entry in "$src"/*; do
+  case "$(basename "$entry")" in build*|out) ;; *) ln -s "$entry" "$tmp/run/" ;; esac
+done
 for f in "$tmp"/snippets/*.cc; do
   [ -e "$f" ] || continue
   exe="$tmp/consumer/$(basename "$f" .cc)"
   echo "running $(head -1 "$tmp/raw/$(basename "$f")" | sed 's|^// ||')"
-  (cd "$src" && "$exe" > "$tmp/snippet.log") || { cat "$tmp/snippet.log"; exit 1; }
+  (cd "$tmp/run" && "$exe" > "$tmp/snippet.log") || { cat "$tmp/snippet.log"; exit 1; }
 done
