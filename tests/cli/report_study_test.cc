@@ -13,6 +13,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "report_browser_util.h"
 #include "report_data.h"
@@ -33,6 +34,27 @@ using touchdown::testing::report::Shell;
 namespace report = touchdown::cli::report;
 
 std::string Bin() { return TOUCHDOWN_BIN; }
+
+// A fresh directory of this process (ctest runs the test cases as parallel processes, and other
+// build trees may run this suite at the same time: no shared directory names), removed when
+// the test program ends (each holds a 6 MB report.html).
+std::vector<std::string>& MadeDirs() {
+  static std::vector<std::string> dirs;
+  return dirs;
+}
+class RemoveMadeDirs : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    for (const std::string& d : MadeDirs()) fs::remove_all(d);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveMadeDirs =
+    ::testing::AddGlobalTestEnvironment(new RemoveMadeDirs);
+
+std::string Dir(const std::string& name) {
+  MadeDirs().push_back(FreshDir(name + "_" + std::to_string(getpid())));
+  return MadeDirs().back();
+}
 
 // A 0.2 m shaft with a 5 kg disk, vertical; the axial AMB fails at 1 ms and the rotor lands on a
 // 3-pad ABB (K 1e6 N/m, C 2e3 N s/m, mu 0.2) and spins down; 0.05 s at 2 kHz.
@@ -66,7 +88,7 @@ constexpr const char* kEnsemble =
 // The directory of the study files (problem + study YAML), made once.
 const std::string& StudyFiles() {
   static const std::string dir = [] {
-    const std::string d = FreshDir("study_files");
+    const std::string d = Dir("study_files");
     std::ofstream(d + "/spin.yaml") << kProblem;
     return d;
   }();
@@ -105,24 +127,32 @@ std::vector<std::string> ColumnNames(const nlohmann::ordered_json& table) {
   return names;
 }
 
-// Outputs of the real commands, made once per test program (about a second in all).
-struct Outputs {
-  std::string sweep1, sweep2, oat, morris, optimize, identify, unidentifiable, evaluations_only;
-};
+// Outputs of the real commands, each made once per test process when first needed (a run of
+// the tiny problem takes about 10 ms; each directory well under a second).
+const std::string kVars =
+    "variables:\n"
+    "  axial_backup_bearings.ABB.stiffness: {lower: 1e5, upper: 1e7, initial: 1e6, scale: log}\n"
+    "  axial_backup_bearings.ABB.friction: {lower: 0.1, upper: 0.3}\n";
 
-const Outputs& Made() {
-  static const Outputs o = [] {
-    Outputs x;
-    // 1-D sweep with a point the problem loader rejects (stiffness -1): two failed simulations.
-    const std::string sw1 = WriteStudy("sweep1.yaml", std::string(kEnsemble) +
-                                                          "metrics: [peak_force.ABB, speed_final]\n"
-                                                          "objective: {metric: peak_force.ABB}\n"
-                                                          "sweep: {axial_backup_bearings.ABB."
-                                                          "stiffness: {values: [1e5, 1e6, -1, "
-                                                          "1e7]}}\n");
-    x.sweep1 = FreshDir("sweep1");
-    Run("sweep " + sw1 + " -o " + x.sweep1 + " -q --threads 1");
-    // 2-D sweep over two scenarios.
+// 1-D sweep with a point the problem loader rejects (stiffness -1): two failed simulations.
+const std::string& Sweep1() {
+  static const std::string dir = [] {
+    const std::string sw1 = WriteStudy(
+        "sweep1.yaml", std::string(kEnsemble) +
+                           "metrics: [peak_force.ABB, speed_final]\n"
+                           "objective: {metric: peak_force.ABB}\n"
+                           "sweep: {axial_backup_bearings.ABB.stiffness: {values: [1e5, 1e6, -1, "
+                           "1e7]}}\n");
+    const std::string x = Dir("sweep1");
+    Run("sweep " + sw1 + " -o " + x + " -q --threads 1");
+    return x;
+  }();
+  return dir;
+}
+
+// 2-D sweep over two scenarios.
+const std::string& Sweep2() {
+  static const std::string dir = [] {
     const std::string sw2 = WriteStudy(
         "sweep2.yaml", std::string(kEnsemble) +
                            "scenarios: {light: {loads.axial_force: 0}, heavy: {loads.axial_force: "
@@ -132,36 +162,60 @@ const Outputs& Made() {
                            "  axial_backup_bearings.ABB.stiffness: {from: 1e5, to: 1e7, steps: 3, "
                            "scale: log}\n"
                            "  axial_backup_bearings.ABB.friction: {values: [0.1, 0.3]}\n");
-    x.sweep2 = FreshDir("sweep2");
-    Run("sweep " + sw2 + " -o " + x.sweep2 + " -q --threads 1");
-    const std::string vars =
-        "variables:\n"
-        "  axial_backup_bearings.ABB.stiffness: {lower: 1e5, upper: 1e7, initial: 1e6, scale: "
-        "log}\n"
-        "  axial_backup_bearings.ABB.friction: {lower: 0.1, upper: 0.3}\n";
+    const std::string x = Dir("sweep2");
+    Run("sweep " + sw2 + " -o " + x + " -q --threads 1");
+    return x;
+  }();
+  return dir;
+}
+
+const std::string& Oat() {
+  static const std::string dir = [] {
     const std::string oat = WriteStudy(
-        "oat.yaml", std::string(kEnsemble) + vars +
+        "oat.yaml", std::string(kEnsemble) + kVars +
                         "  axial_backup_bearings.ABB.airgap: {lower: 0.05e-3, upper: 0.2e-3}\n"
                         "sensitivity: {method: oat, step: 0.05, metrics: [peak_force.ABB, "
                         "speed_final]}\n");
-    x.oat = FreshDir("oat");
-    Run("sensitivity " + oat + " -o " + x.oat + " -q --threads 1");
+    const std::string x = Dir("oat");
+    Run("sensitivity " + oat + " -o " + x + " -q --threads 1");
+    return x;
+  }();
+  return dir;
+}
+
+const std::string& Morris() {
+  static const std::string dir = [] {
     const std::string morris = WriteStudy(
-        "morris.yaml", std::string(kEnsemble) + vars +
+        "morris.yaml", std::string(kEnsemble) + kVars +
                            "  axial_backup_bearings.ABB.airgap: {lower: 0.05e-3, upper: 0.2e-3}\n"
                            "sensitivity: {method: morris, trajectories: 4, levels: 4, seed: 1, "
                            "metrics: [peak_force.ABB]}\n");
-    x.morris = FreshDir("morris");
-    Run("sensitivity " + morris + " -o " + x.morris + " -q --threads 1");
-    const std::string opt =
-        WriteStudy("optimize.yaml", std::string(kEnsemble) + vars +
-                                        "objective: {metric: peak_force.ABB}\n"
-                                        "constraints: [{metric: speed_final, min: 13}]\n"
-                                        "algorithm: LN_COBYLA\nmax_evaluations: 12\n"
-                                        "validation: {members: 4, seed: 5}\n");
-    x.optimize = FreshDir("optimize");
-    Run("optimize " + opt + " -o " + x.optimize + " -q --threads 1");
-    // Two drop tests (150 and 100 rpm) made by `synthesize` with sensor noise, then identified.
+    const std::string x = Dir("morris");
+    Run("sensitivity " + morris + " -o " + x + " -q --threads 1");
+    return x;
+  }();
+  return dir;
+}
+
+const std::string& Optimize() {
+  static const std::string dir = [] {
+    const std::string opt = WriteStudy("optimize.yaml", std::string(kEnsemble) + kVars +
+                                                            "objective: {metric: peak_force.ABB}\n"
+                                                            "constraints: [{metric: speed_final, "
+                                                            "min: 13}]\n"
+                                                            "algorithm: LN_COBYLA\n"
+                                                            "max_evaluations: 12\n"
+                                                            "validation: {members: 4, seed: 5}\n");
+    const std::string x = Dir("optimize");
+    Run("optimize " + opt + " -o " + x + " -q --threads 1");
+    return x;
+  }();
+  return dir;
+}
+
+// Two drop tests (150 and 100 rpm) made by `synthesize` with sensor noise.
+void SynthesizeDrops() {
+  static const bool done = [] {
     const std::string& f = StudyFiles();
     Run("synthesize " + f + "/spin.yaml -o " + f +
         "/drop_a.csv --rate 2000 --channels ABB.z,ABB.force,rotor.speed --noise ABB.z=1e-7 "
@@ -169,6 +223,14 @@ const Outputs& Made() {
     Run("synthesize " + f + "/spin.yaml -o " + f +
         "/drop_b.csv --set speed_rpm=100 --rate 2000 --channels ABB.z,ABB.force,rotor.speed "
         "--noise ABB.z=1e-7 --noise ABB.force=2 --noise rotor.speed=0.001 --seed 2");
+    return true;
+  }();
+  (void)done;
+}
+
+const std::string& Identify() {
+  static const std::string dir = [] {
+    SynthesizeDrops();
     const std::string id = WriteStudy(
         "identify.yaml",
         "data:\n  - file: drop_a.csv\n  - file: drop_b.csv\n    overrides: {speed_rpm: 100}\n"
@@ -178,29 +240,44 @@ const Outputs& Made() {
         "  axial_backup_bearings.ABB.stiffness: {initial: 5e5, lower: 1e4, upper: 1e8}\n"
         "  axial_backup_bearings.ABB.damping: {initial: 1e3, lower: 0, upper: 1e5}\n"
         "  axial_backup_bearings.ABB.friction: {initial: 0.3, lower: 0, upper: 1}\n");
-    x.identify = FreshDir("identify");
-    Run("identify " + id + " -o " + x.identify + " --threads 1 -q");
-    // The friction from the gap alone: it has no effect on ABB.z (zero Jacobian column).
+    const std::string x = Dir("identify");
+    Run("identify " + id + " -o " + x + " --threads 1 -q");
+    return x;
+  }();
+  return dir;
+}
+
+// The friction from the gap alone: it has no effect on ABB.z (zero Jacobian column).
+const std::string& Unidentifiable() {
+  static const std::string dir = [] {
+    SynthesizeDrops();
     const std::string un = WriteStudy(
         "unidentifiable.yaml",
         "data: drop_a.csv\nfit: {ABB.z: {sigma: 1e-7}}\nwindow: {from: 0.001, to: 0.05}\n"
         "parameters:\n"
         "  axial_backup_bearings.ABB.stiffness: {initial: 5e5, lower: 1e4, upper: 1e8}\n"
         "  axial_backup_bearings.ABB.friction: {initial: 0.3, lower: 0, upper: 1}\n");
-    x.unidentifiable = FreshDir("unidentifiable");
-    Run("identify " + un + " -o " + x.unidentifiable + " --threads 1 -q");
-    // A study stopped before it wrote its tables leaves evaluations.csv alone.
-    x.evaluations_only = FreshDir("evaluations_only");
-    fs::copy_file(x.sweep1 + "/evaluations.csv", x.evaluations_only + "/evaluations.csv");
+    const std::string x = Dir("unidentifiable");
+    Run("identify " + un + " -o " + x + " --threads 1 -q");
     return x;
   }();
-  return o;
+  return dir;
+}
+
+// A study stopped before it wrote its tables leaves evaluations.csv alone.
+const std::string& EvaluationsOnly() {
+  static const std::string dir = [] {
+    const std::string x = Dir("evaluations_only");
+    fs::copy_file(Sweep1() + "/evaluations.csv", x + "/evaluations.csv");
+    return x;
+  }();
+  return dir;
 }
 
 // ---------------------------------------------------------------- data (no browser)
 
 TEST(ReportStudyData, SweepReadsTheWritersColumns) {
-  const nlohmann::ordered_json d = report::CollectReportData(Made().sweep1);
+  const nlohmann::ordered_json d = report::CollectReportData(Sweep1());
   EXPECT_TRUE(HasKind(d, "sweep"));
   EXPECT_FALSE(HasKind(d, "optimization")) << "a sweep's history.csv is not an optimization";
   EXPECT_EQ(d["history_command"], "sweep");
@@ -219,18 +296,18 @@ TEST(ReportStudyData, SweepReadsTheWritersColumns) {
 }
 
 TEST(ReportStudyData, SensitivityOptimizeAndIdentifyKinds) {
-  const nlohmann::ordered_json oat = report::CollectReportData(Made().oat);
+  const nlohmann::ordered_json oat = report::CollectReportData(Oat());
   EXPECT_TRUE(HasKind(oat, "sensitivity"));
   EXPECT_EQ(oat["history_command"], "sensitivity");
   EXPECT_TRUE(oat["sensitivity"]["metrics"]["peak_force.ABB"]["axial_backup_bearings.ABB.stiffness"]
                   .contains("derivative_std_error"));
-  const nlohmann::ordered_json opt = report::CollectReportData(Made().optimize);
+  const nlohmann::ordered_json opt = report::CollectReportData(Optimize());
   EXPECT_TRUE(HasKind(opt, "optimization"));
   EXPECT_EQ(opt["history_command"], "optimize");
   EXPECT_TRUE(opt["result"]["validation"].contains("paired_difference"));
   EXPECT_TRUE(opt.contains("best_yaml"));
   EXPECT_EQ(opt["warnings"].size(), 0u) << opt["warnings"].dump();
-  const nlohmann::ordered_json id = report::CollectReportData(Made().identify);
+  const nlohmann::ordered_json id = report::CollectReportData(Identify());
   EXPECT_TRUE(HasKind(id, "identification"));
   ASSERT_EQ(id["fit"]["drops"].size(), 2u) << "fit.csv's drop column splits the drops";
   EXPECT_THAT(id["fit"]["channels"], ::testing::ElementsAre("ABB.z", "ABB.force", "rotor.speed"));
@@ -240,12 +317,12 @@ TEST(ReportStudyData, SensitivityOptimizeAndIdentifyKinds) {
   for (size_t i = 0; i < force["t"].size(); ++i)  // residual = simulated - measured (rounded)
     EXPECT_NEAR(force["residual"][i].get<double>(),
                 force["simulated"][i].get<double>() - force["measured"][i].get<double>(), 1e-3);
-  const nlohmann::ordered_json un = report::CollectReportData(Made().unidentifiable);
+  const nlohmann::ordered_json un = report::CollectReportData(Unidentifiable());
   EXPECT_THAT(un["warnings"].dump(), HasSubstr("not identifiable: "));
 }
 
 TEST(ReportStudyData, EvaluationsAloneAreAStoppedStudy) {
-  const nlohmann::ordered_json d = report::CollectReportData(Made().evaluations_only);
+  const nlohmann::ordered_json d = report::CollectReportData(EvaluationsOnly());
   EXPECT_TRUE(HasKind(d, "study"));
   EXPECT_EQ(d["evaluations"]["table"]["rows"], 8);
   EXPECT_THAT(d["warnings"].dump(), HasSubstr("stopped before it wrote its own tables"));
@@ -253,8 +330,7 @@ TEST(ReportStudyData, EvaluationsAloneAreAStoppedStudy) {
 
 // Hand-edited or foreign files: keys of unexpected types are ignored, never a library error.
 TEST(ReportStudyData, OddTypesInStudyJsonAreTolerated) {
-  const std::string a = FreshDir("odd_optimize"), b = FreshDir("odd_sensitivity"),
-                    c = FreshDir("odd_identify");
+  const std::string a = Dir("odd_optimize"), b = Dir("odd_sensitivity"), c = Dir("odd_identify");
   std::ofstream(a + "/result.json") << R"({"best": 3, "termination": 5})";
   std::ofstream(b + "/sensitivity.json")
       << R"({"termination": [1], "metrics": 2, "failed_evaluations": "x"})";
@@ -284,7 +360,7 @@ class ReportStudyPage : public ::testing::Test {
 };
 
 TEST_F(ReportStudyPage, SweepCurvesWithErrorBarsAndHeatMap) {
-  const std::string d1 = Page(Made().sweep1);
+  const std::string d1 = Page(Sweep1());
   ExpectRendered(d1, 3);  // objective, peak_force.ABB, speed_final
   const std::string x = "axial_backup_bearings.ABB.stiffness";
   // 3 grid points with values (the -1 point failed), the failed point marked.
@@ -293,7 +369,7 @@ TEST_F(ReportStudyPage, SweepCurvesWithErrorBarsAndHeatMap) {
   EXPECT_GE(Count(d1, "class=\"errorbar\""), 9u) << "error bars of 3 curves x 3 points";
   EXPECT_THAT(d1, HasSubstr("had failed simulations"));              // the banner
   EXPECT_THAT(d1, HasSubstr("expected a number &gt; 0, found -1"));  // the failure's reason
-  const std::string d2 = Page(Made().sweep2);
+  const std::string d2 = Page(Sweep2());
   ExpectRendered(d2, 3);  // the curves and two heat maps (one per scenario)
   EXPECT_EQ(PlotSeries(d2, "peak_force.ABB vs " + x),
             "light, axial_backup_bearings.ABB.friction = 0.1=3;"
@@ -305,20 +381,20 @@ TEST_F(ReportStudyPage, SweepCurvesWithErrorBarsAndHeatMap) {
 }
 
 TEST_F(ReportStudyPage, SensitivityBarsAndMorrisPlot) {
-  const std::string d = Page(Made().oat);
+  const std::string d = Page(Oat());
   ExpectRendered(d, 5);  // elasticity + derivative per metric, design points
   EXPECT_EQ(PlotSeries(d, "Elasticity of peak_force.ABB"), "elasticity=3");
   EXPECT_EQ(PlotSeries(d, "Elasticity of speed_final"), "elasticity=3");
   EXPECT_EQ(PlotSeries(d, "Derivative of speed_final (per unit of each variable)"), "derivative=3");
   EXPECT_GE(Count(d, "class=\"errorbar\""), 2u);
-  const std::string m = Page(Made().morris);
+  const std::string m = Page(Morris());
   ExpectRendered(m, 2);
   EXPECT_EQ(PlotSeries(m, "Morris \u03bc*\u2013\u03c3: peak_force.ABB"),
             "variables=3;\u03c3 = \u03bc*=2");
 }
 
 TEST_F(ReportStudyPage, OptimizeConvergenceAndValidation) {
-  const std::string d = Page(Made().optimize);
+  const std::string d = Page(Optimize());
   ExpectRendered(d, 5);  // convergence, constraint, 2 variables, validation
   const std::string conv =
       PlotSeries(d, "Convergence: objective per design point (mean \u00b1 SE) and best so far");
@@ -343,7 +419,7 @@ TEST_F(ReportStudyPage, InterruptedAndKilledOptimizationSaySo) {
           "log}}\nobjective: {metric: peak_force.ABB}\nalgorithm: LN_COBYLA\n"
           "max_evaluations: 400\nxtol_rel: 0\nvalidation: {members: 0}\n");
   for (const int sig : {SIGTERM, SIGKILL}) {
-    const std::string dir = FreshDir(sig == SIGTERM ? "opt_term" : "opt_kill");
+    const std::string dir = Dir(sig == SIGTERM ? "opt_term" : "opt_kill");
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
@@ -381,7 +457,7 @@ TEST_F(ReportStudyPage, InterruptedAndKilledOptimizationSaySo) {
 }
 
 TEST_F(ReportStudyPage, IdentificationOverlayResidualsCorrelation) {
-  const std::string d = Page(Made().identify);
+  const std::string d = Page(Identify());
   ExpectRendered(d, 10);  // correlation, 3 channels x 2 drops overlays, 3 residual plots
   EXPECT_EQ(PlotSeries(d, "Parameter correlation"), "heatmap=9");
   for (const char* c : {"ABB.z", "ABB.force", "rotor.speed"}) {
@@ -394,13 +470,13 @@ TEST_F(ReportStudyPage, IdentificationOverlayResidualsCorrelation) {
                 ::testing::MatchesRegex("drop 0=[1-9][0-9]*;drop 1=[1-9][0-9]*"));
   }
   EXPECT_THAT(d, HasSubstr("identifiable: true"));
-  const std::string u = Page(Made().unidentifiable);
+  const std::string u = Page(Unidentifiable());
   ExpectRendered(u, 3);
   EXPECT_THAT(u, HasSubstr("identifiable: false \u2014 "));
 }
 
 TEST_F(ReportStudyPage, EvaluationsAloneAreDrawn) {
-  const std::string d = Page(Made().evaluations_only);
+  const std::string d = Page(EvaluationsOnly());
   ExpectRendered(d, 2);  // peak_force.ABB and speed_final per simulation
   EXPECT_EQ(PlotSeries(d, "peak_force.ABB per simulation"), "peak_force.ABB=6");
   EXPECT_THAT(d, HasSubstr("stopped before it wrote its own tables"));
