@@ -55,6 +55,17 @@ std::string Text(const nlohmann::ordered_json& j, const char* key, const std::st
   return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
 }
 
+// Distinct `point` values of `evaluations` that are not in `history`'s `point` column.
+size_t PointsMissingFrom(const Table& evaluations, const Table& history) {
+  const int e = evaluations.Find("point"), h = history.Find("point");
+  if (e < 0 || h < 0 || !evaluations.IsNumeric(e) || !history.IsNumeric(h)) return 0;
+  const std::set<double> have(history.numbers[h].begin(), history.numbers[h].end());
+  std::set<double> missing;
+  for (double p : evaluations.numbers[e])
+    if (!std::isnan(p) && !have.count(p)) missing.insert(p);
+  return missing.size();
+}
+
 std::string Plural(size_t n, const std::string& what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
@@ -286,6 +297,16 @@ void CollectStudyData(const std::string& dir, const std::set<std::string>& prese
 
   if (has("evaluations.csv")) {
     const Table ev = ReadStudyTable(dir, "evaluations.csv", warnings);
+    // A sweep writes no result file: simulations of grid points that history.csv lacks mean
+    // that it stopped before finishing them (they are recorded; unfinished ones are not).
+    if (history_command == "sweep") {
+      const size_t missing = PointsMissingFrom(ev, history);
+      if (missing > 0)
+        warnings->push_back("the sweep did not finish: evaluations.csv holds simulations of " +
+                            Plural(missing, "grid point") +
+                            " that history.csv lacks (interrupted or killed); continue it "
+                            "with --resume");
+    }
     d["evaluations"] = EvaluationsData(ev, !study_table && !has("sensitivity.json"), warnings);
     if (!study_table && !has("sensitivity.json") && !result_opt) {
       kinds->push_back("study");

@@ -115,6 +115,30 @@ std::string Report(const std::string& dir) {
   return r.out;
 }
 
+// Starts `touchdown args...`, waits (up to 30 s) until dir/file has at least `lines` lines, then
+// sends `sig` and waits for the process to end.
+void StopWhenWritten(const std::vector<std::string>& args, const std::string& file, long lines,
+                     int sig) {
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::vector<char*> argv = {const_cast<char*>("touchdown")};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(Bin().c_str(), argv.data());
+    _exit(127);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+    const std::string h = touchdown::testing::ReadTextFile(file);
+    if (std::count(h.begin(), h.end(), '\n') >= lines) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(pid, sig);
+  int status = 0;
+  waitpid(pid, &status, 0);
+}
+
 bool HasKind(const nlohmann::ordered_json& data, const std::string& kind) {
   for (const auto& k : data["kinds"])
     if (k == kind) return true;
@@ -328,6 +352,28 @@ TEST(ReportStudyData, EvaluationsAloneAreAStoppedStudy) {
   EXPECT_THAT(d["warnings"].dump(), HasSubstr("stopped before it wrote its own tables"));
 }
 
+// A sweep stopped by SIGTERM writes the grid points it finished; evaluations.csv also holds the
+// simulations of a point it did not finish, which the report counts.
+TEST(ReportStudyData, InterruptedSweepSaysSo) {
+  const std::string study = WriteStudy(
+      "long_sweep.yaml", std::string(kEnsemble) +
+                             "metrics: [peak_force.ABB]\n"
+                             "sweep: {axial_backup_bearings.ABB.stiffness: {from: 1e5, to: 1e7, "
+                             "steps: 200, scale: log}}\n");
+  const std::string dir = Dir("sweep_term");
+  // Header + 3 simulations: grid point 0 done (2 members), point 1 begun. 2 s drops take tens
+  // of milliseconds each, well above the 10 ms polling, so the 4th is still running.
+  StopWhenWritten(
+      {"sweep", study, "-o", dir, "-q", "--threads", "1", "--set", "simulation.duration=2"},
+      dir + "/evaluations.csv", 4, SIGTERM);
+  const nlohmann::ordered_json d = report::CollectReportData(dir);
+  ASSERT_TRUE(HasKind(d, "sweep")) << d["files"].dump();
+  EXPECT_LT(d["sweep"]["rows"].get<int>(), 200);
+  EXPECT_THAT(d["warnings"].dump(), HasSubstr("the sweep did not finish: evaluations.csv holds "
+                                              "simulations of 1 grid point that history.csv "
+                                              "lacks"));
+}
+
 // Hand-edited or foreign files: keys of unexpected types are ignored, never a library error.
 TEST(ReportStudyData, OddTypesInStudyJsonAreTolerated) {
   const std::string a = Dir("odd_optimize"), b = Dir("odd_sensitivity"), c = Dir("odd_identify");
@@ -420,23 +466,11 @@ TEST_F(ReportStudyPage, InterruptedAndKilledOptimizationSaySo) {
           "max_evaluations: 400\nxtol_rel: 0\nvalidation: {members: 0}\n");
   for (const int sig : {SIGTERM, SIGKILL}) {
     const std::string dir = Dir(sig == SIGTERM ? "opt_term" : "opt_kill");
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      // 0.5 s drops: about 0.1 s per simulation, so the study is still running below.
-      execl(Bin().c_str(), "touchdown", "optimize", study.c_str(), "-o", dir.c_str(), "-q",
-            "--threads", "1", "--set", "simulation.duration=0.5", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
-      const std::string h = touchdown::testing::ReadTextFile(dir + "/history.csv");
-      if (std::count(h.begin(), h.end(), '\n') >= 4) break;  // header + 3 design points
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    kill(pid, sig);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    // 0.5 s drops: several milliseconds per simulation, so the study is still running when
+    // history.csv has its header and 3 design points.
+    StopWhenWritten(
+        {"optimize", study, "-o", dir, "-q", "--threads", "1", "--set", "simulation.duration=0.5"},
+        dir + "/history.csv", 4, sig);
     ASSERT_EQ(fs::exists(dir + "/result.json"), sig == SIGTERM);
     const std::string warnings = Report(dir);
     const std::string dom = DumpDom(chromium_, dir + "/report.html");
