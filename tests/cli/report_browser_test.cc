@@ -41,7 +41,7 @@ class ReportBrowser : public ::testing::Test {
 };
 
 TEST_F(ReportBrowser, SimulationAndModesReportRendersEveryPlot) {
-  const std::string dir = FreshDir("sim");
+  const std::string dir = FreshDir("sim_" + std::to_string(getpid()));
   const std::string problem = touchdown::testing::SourcePath("problems/turbo_2400kg.yaml");
   // A short drop with every channel kind: 4 ABB pads, a rolling BB2 with an inner race.
   const std::string bb2 =
@@ -75,7 +75,7 @@ TEST_F(ReportBrowser, SimulationAndModesReportRendersEveryPlot) {
 
 TEST_F(ReportBrowser, ScriptErrorsAreCaughtAndMarked) {
   // The check above is only worth something if an error would show: break a copy of a page.
-  const std::string dir = FreshDir("broken");
+  const std::string dir = FreshDir("broken_" + std::to_string(getpid()));
   std::ofstream(dir + "/sweep.csv") << "axial_backup_bearings.ABB.radius,vval_max\n0.1,1\n0.2,2\n";
   ASSERT_EQ(Shell(Bin() + " report " + dir + " 2>&1").status, 0);
   std::string html;
