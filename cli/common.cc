@@ -1,5 +1,6 @@
 #include "common.h"
 
+#include <cstdio>
 #include <exception>
 #include <new>
 #include <stdexcept>
@@ -16,6 +17,10 @@ sim::ProblemSpec LoadSpec(const CommonOptions& options) {
 
 std::shared_ptr<const sim::Model> LoadModel(const CommonOptions& options) {
   return sim::AssembleModel(LoadSpec(options));
+}
+
+void PrintWarnings(const sim::Model& model) {
+  for (const std::string& w : model.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
 namespace {
@@ -71,6 +76,7 @@ nlohmann::json InfoJson(const sim::Model& m) {
   j["reduced_dofs"] = m.reduced_dofs;
   j["bending_plane_split"] = m.reduced.plane_a > 0;  // docs/physics.md section 4
   j["speed_rpm"] = m.spec.speed_rpm;
+  j["warnings"] = m.warnings;
   nlohmann::json comps = nlohmann::json::object();
   for (const sim::Attachment& a : m.attachments) {
     nlohmann::json c = {{"type", a.kind}, {"at", a.at}, {"node", a.node}};

@@ -19,6 +19,10 @@ sim::ProblemSpec LoadSpec(const CommonOptions& options);
 /// Loads and assembles the model (throws InputError).
 std::shared_ptr<const sim::Model> LoadModel(const CommonOptions& options);
 
+/// Prints the model's warnings (implausible values, an unstable levitated system) to standard
+/// error, one "warning: ..." line each.
+void PrintWarnings(const sim::Model& model);
+
 /// The `info --json` object (docs/outputs.md): nodes, elements, length (m), mass (kg), Ip, Id_cg
 /// (kg m^2), cg (m), reduced modes, speed_rpm, and `components` {name: {type, at (m), node, ...}}
 /// with each component's geometry where it has one: disk mass (kg), Ip, Id (kg m^2); bb bb_type,

@@ -37,6 +37,7 @@ void RegisterInfo(CLI::App& app) {
         Stage stage("loading " + opts->problem);
         return LoadModel(*opts);
       }();
+      PrintWarnings(*model);
       if (opts->json)
         std::cout << InfoJson(*model).dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
                   << "\n";

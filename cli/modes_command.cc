@@ -69,6 +69,7 @@ int RunModes(const ModesOptions& o) {
     Stage assembling("assembling the model of " + o.common.problem);
     return sim::AssembleModel(spec);
   }();
+  PrintWarnings(*model);
   sim::ModalOptions mo;
   mo.max_modes = o.count;
   mo.basis_modes = o.full ? 0 : o.basis;

@@ -15,6 +15,7 @@
 
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/simulator.h"
 #include "touchdown/sim/yaml_reader.h"
 
@@ -201,7 +202,8 @@ class SimulatorEvaluator final : public Evaluator {
 
   std::string ProblemYaml(const std::vector<Setting>& settings) const override {
     sim::YamlDocument doc = sim::YamlDocument::FromString(text_, path_);
-    for (const sim::Override& o : ToOverrides(base_, settings)) doc.ApplyOverride(o);
+    for (const sim::Override& o : ToOverrides(base_, settings))
+      doc.ApplyOverride(o, sim::ProblemSectionKeys);  // creates sections as LoadProblem does
     YAML::Emitter out;
     out << doc.tree();
     std::string head = "# " + path_ + " with\n";

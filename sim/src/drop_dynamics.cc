@@ -3,6 +3,7 @@
 #include "touchdown/sim/abb_contact.h"
 #include "touchdown/sim/bb_contact.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
@@ -502,6 +503,43 @@ double DropDynamics::MechanicalEnergy(const double* x) const {
     e += EvaluateAbb(*ab.spec, k).elastic_energy;
   }
   return e;
+}
+
+DropDynamics::Levitation DropDynamics::LevitatedStability() const {
+  Levitation result{std::complex<double>(std::nan(""), 0.0), 0.0};
+  std::vector<int> idx;
+  std::vector<bool> excluded(size_, false);
+  excluded[i_phi_] = excluded[i_omega_] = true;
+  for (const Bb& bb : bbs_)
+    if (bb.race_state >= 0) excluded[bb.race_state] = true;
+  for (int i = 0; i < i_energy_; ++i)
+    if (!excluded[i]) idx.push_back(i);
+  const int m = static_cast<int>(idx.size());
+  DropWorkspace ws = NewWorkspace();
+  std::vector<double> x = InitialState(), fp(size_), fm(size_);
+  Eigen::MatrixXd J(m, m);
+  for (int c = 0; c < m; ++c) {
+    const int j = idx[c];
+    const double x0 = x[j];
+    // The levitated right-hand side is linear: the step only trades rounding for nothing.
+    const double h = 1e-9 * (1.0 + std::abs(x0));
+    x[j] = x0 + h;
+    Rhs(x.data(), fp.data(), 0.0, false, ws);
+    x[j] = x0 - h;
+    Rhs(x.data(), fm.data(), 0.0, false, ws);
+    x[j] = x0;
+    for (int r = 0; r < m; ++r) J(r, c) = (fp[idx[r]] - fm[idx[r]]) / (2 * h);
+  }
+  if (m == 0 || !J.allFinite()) return result;
+  Eigen::EigenSolver<Eigen::MatrixXd> eig(J, false);
+  if (eig.info() != Eigen::Success) return result;
+  const Eigen::VectorXcd& ev = eig.eigenvalues();
+  result.least_stable = ev(0);
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    if (ev(i).real() > result.least_stable.real()) result.least_stable = ev(i);
+    result.spectral_radius = std::max(result.spectral_radius, std::abs(ev(i)));
+  }
+  return result;
 }
 
 std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {

@@ -13,6 +13,7 @@
 //   friction energy (J):     per radial BB, then per ABB
 #include <Eigen/Core>
 #include <array>
+#include <complex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -74,6 +75,16 @@ class DropDynamics {
   Eigen::Vector4d EnergyAccounts(const double* x) const;
   /// Energy dissipated by friction at each radial BB, then each ABB, in problem order, J.
   std::vector<double> FrictionEnergies(const double* x) const;
+
+  /// Stability of the levitated system before the drop: the right-hand side linearised
+  /// (central differences) about InitialState() at the spin speed of the drop, on the states
+  /// that feed back (reduced coordinates and rates, axial position and rate, BB housings, AMB
+  /// controller states; not the spin angle and speed, race speeds or energy accounts).
+  struct Levitation {
+    std::complex<double> least_stable;  ///< eigenvalue of largest real part, 1/s (NaN: failed)
+    double spectral_radius = 0;         ///< largest |eigenvalue|, 1/s
+  };
+  Levitation LevitatedStability() const;
 
   double SpinSpeed(const double* x) const { return x[i_omega_]; }
   /// Absolute tolerance per state component for `atol` given in physical units (m at the force

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "drop_dynamics.h"
+#include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/timoshenko_element.h"
 
 namespace touchdown::sim {
@@ -296,6 +297,61 @@ bool SameRotorStructure(const ProblemSpec& a, const ProblemSpec& b) {
   return PortNodes(z, a) == PortNodes(z, b);
 }
 
+namespace {
+
+/// A sentence when the levitated system before the drop has an eigenvalue with a positive real
+/// part above rounding (1e-6 of the fastest mode's rate, and 1e-3 1/s), else "".
+std::string LevitationWarning(const DropDynamics& dyn, const ProblemSpec& spec,
+                              double max_frequency_hz) {
+  const DropDynamics::Levitation lev = dyn.LevitatedStability();
+  const double sigma = lev.least_stable.real();
+  std::ostringstream o;
+  o.precision(4);
+  // An explicit Runge-Kutta step is stable for h |lambda| below about 3.3 (dopri5 on the
+  // negative real axis): a run that would need more than simulation.max_steps such steps
+  // cannot finish; say so now instead of after hours.
+  const SimulationSpec& sim = spec.simulation;
+  const double rate = lev.spectral_radius;
+  const double steps = sim.duration * rate / 3.3;
+  if (std::isfinite(rate) && steps > static_cast<double>(sim.max_steps)) {
+    o << "the levitated system's fastest mode has a rate of " << rate
+      << " 1/s (the rotor structure's fastest mode: " << max_frequency_hz
+      << " Hz): explicit steps below " << 3.3 / rate << " s, at least " << steps << " steps for "
+      << sim.duration << " s";
+    throw InputError(SourceLocation{spec.source_file}, "simulation.duration",
+                     "a run that can finish within simulation.max_steps = " +
+                         std::to_string(sim.max_steps) + " steps",
+                     o.str(),
+                     "check units and magnitudes (damping in N s/m, stiffness in N/m, moduli in "
+                     "Pa, masses in kg); the plausibility warnings name the suspects");
+  }
+  if (std::isnan(sigma)) {
+    o << "the stability of the levitated rotor before the drop could not be checked (the "
+         "linearised system has non-finite entries)";
+    return o.str();
+  }
+  if (rate > 100 * 2 * kPi * max_frequency_hz) {
+    o << "the levitated system's fastest mode has a rate of " << rate
+      << " 1/s, more than 100 times the rotor structure's fastest mode (" << max_frequency_hz
+      << " Hz): expect steps of about " << 3.3 / rate
+      << " s; check units and magnitudes (damping in N s/m, stiffness in N/m)";
+    if (!(sigma > std::max(1e-6 * lev.spectral_radius, 1e-3))) return o.str();
+    o << "; and ";
+  }
+  if (!(sigma > std::max(1e-6 * lev.spectral_radius, 1e-3))) return "";
+  o << "the levitated rotor is unstable before the drop: the system linearised about the "
+       "magnetic bearings' equilibrium at "
+    << spec.speed_rpm << " rpm has an eigenvalue with growth rate " << sigma
+    << " 1/s (amplitude x2 in " << std::log(2.0) / sigma << " s";
+  if (std::abs(lev.least_stable.imag()) > 0)
+    o << ", oscillating at " << std::abs(lev.least_stable.imag()) / (2 * kPi) << " Hz";
+  o << "): the magnetic-bearing controller (magnetic_bearings.*.pid gains, or stiffness and "
+       "damping) does not hold the rotor, so the run does not start from a levitated state";
+  return o.str();
+}
+
+}  // namespace
+
 std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec) {
   return AssembleModel(spec, nullptr);
 }
@@ -341,6 +397,12 @@ std::shared_ptr<const Model> AssembleModel(const ProblemSpec& spec,
   // The compiled right-hand side: its checks (static support before the drop, independent AMB
   // constraints, one housing per combined bearing) are input errors of the assembly.
   m->dynamics = std::make_shared<const DropDynamics>(*m);
+  m->warnings = ProblemWarnings(spec);
+  if (!spec.magnetic_bearings.empty()) {
+    if (std::string w = LevitationWarning(*m->dynamics, spec, m->reduced.max_frequency_hz);
+        !w.empty())
+      m->warnings.push_back(std::move(w));
+  }
   return m;
 }
 

@@ -8,8 +8,10 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
+#include "problem_schema_registry.h"
 #include "problem_validator.h"
 #include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/yaml_reader.h"
@@ -18,7 +20,7 @@ namespace touchdown::sim {
 
 namespace {
 
-constexpr long kMaxElementsPerSection = 100000;
+constexpr long kMaxElementsPerSection = kMaxRotorElements;  // the whole rotor's cap, too
 constexpr long kMaxModes = 100000;
 constexpr long kMaxPads = 1000;
 constexpr long kMaxRingPoints = 1000;        // Gauss-Legendre points of a distributed ring
@@ -31,6 +33,44 @@ std::string JoinNames(const std::vector<std::string>& names) {
   for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
   return s.empty() ? "none defined" : s;
 }
+
+/// Input errors collected where reading can go on (another component, another section), so
+/// one run reports them all.
+class ErrorList {
+ public:
+  /// Runs `read`; an InputError is recorded and false returned.
+  template <class F>
+  bool Try(F&& read) {
+    try {
+      read();
+      return true;
+    } catch (const InputError& e) {
+      // A message may already list several errors (all unknown keys of a map): one per line,
+      // the count line dropped (it is recounted).
+      const std::string text = e.what();
+      std::size_t start = 0;
+      while (start <= text.size()) {
+        const std::size_t end = std::min(text.find('\n', start), text.size());
+        const std::string line = text.substr(start, end - start);
+        const bool count = !line.empty() && std::isdigit(static_cast<unsigned char>(line[0])) &&
+                           line.find(" errors") != std::string::npos;
+        if (!line.empty() && !count) messages_.push_back(line);
+        start = end + 1;
+      }
+      return false;
+    }
+  }
+  void Add(const std::string& message) { messages_.push_back(message); }
+  bool empty() const { return messages_.empty(); }
+  /// Throws the one error, or all of them in one InputError (one per line, first first).
+  void ThrowIfAny() const {
+    if (messages_.size() == 1) throw InputError(messages_.front());
+    if (!messages_.empty()) throw InputError(JoinErrors(messages_));
+  }
+
+ private:
+  std::vector<std::string> messages_;
+};
 
 /// A choice key read through the schema's enum name table.
 template <class E>
@@ -173,20 +213,22 @@ ShaftSectionSpec ReadSection(const YamlValue& value, const MaterialSpec& rotor_m
   return s;
 }
 
-std::vector<ShaftSectionSpec> ReadShaft(const YamlMap& rotor, const MaterialSpec& material) {
-  const YamlValue shaft = rotor.Get("shaft", "sequence of shaft sections from z = 0");
-  const std::vector<YamlValue> items = shaft.AsSequence();
-  if (items.empty()) shaft.Fail("at least one shaft section", "an empty sequence");
-  std::vector<ShaftSectionSpec> sections;
-  for (const auto& item : items) sections.push_back(ReadSection(item, material));
-  return sections;
+/// Disk mass properties from geometry: solid of revolution, density rho.
+/// A disk dimension `key` (m, > 0) within the physical limits [1e-6, 10] m: beyond them the
+/// mass properties overflow or vanish (an od of 400 is a diameter typed in mm).
+double ReadDiskDimension(const YamlMap& m, const std::string& key) {
+  const YamlValue value = m.Get(key);
+  const double v = value.AsNumber(Bounds::Positive());
+  if (v < 1e-6 || v > 10)
+    value.Fail("a number in [1e-06, 10] m", FormatNumber(v),
+               "disk dimensions are in m (typed in mm?); no rotor disk is 10 m across");
+  return v;
 }
 
-/// Disk mass properties from geometry: solid of revolution, density rho.
 void DiskFromGeometry(const YamlMap& m, const MaterialSpec& rotor_material, DiskSpec* d) {
-  const double od = m.Number("od", Bounds::Positive());
+  const double od = ReadDiskDimension(m, "od");
   const double id = ReadInnerDiameter(m, od);
-  const double width = m.Number("width", Bounds::Positive());
+  const double width = ReadDiskDimension(m, "width");
   const double rho = ReadOptionalMaterial(m, rotor_material).rho;
   const double d2 = od * od + id * id;                                   // m^2
   d->mass = rho * std::numbers::pi / 4.0 * (od * od - id * id) * width;  // kg
@@ -292,19 +334,49 @@ double RotorLength(const RotorSpec& rotor) {
   return length;
 }
 
-RotorSpec ReadRotor(const YamlMap& root, NameRegistry* names) {
+RotorSpec ReadRotor(const YamlMap& root, NameRegistry* names, ErrorList* errors) {
   const YamlMap m = StrictMap(
       root.Get("rotor"), {"material", "shaft", "disks", "damping", "reduction", "shear_factor"});
   RotorSpec rotor;
   if (auto mat = m.Find("material")) rotor.material = ReadMaterial(*mat, rotor.material, true);
-  rotor.shaft = ReadShaft(m, rotor.material);
-  const double length = RotorLength(rotor);
-  for (const auto& e : ComponentEntries(m, "disks", names))
-    rotor.disks.push_back(ReadDisk(e, rotor.material, length));
-  rotor.damping = ReadDamping(m);
-  rotor.reduction = ReadReduction(m);
-  rotor.shear_factor = m.Number("shear_factor", 0.0, Bounds::NonNegative());
+  // Every section is read, errors collected; the disks need the length of a complete shaft.
+  const YamlValue shaft = m.Get("shaft", "sequence of shaft sections from z = 0");
+  const std::vector<YamlValue> items = shaft.AsSequence();
+  if (items.empty()) shaft.Fail("at least one shaft section", "an empty sequence");
+  bool shaft_ok = true;
+  for (const auto& item : items) {
+    shaft_ok &= errors->Try([&] { rotor.shaft.push_back(ReadSection(item, rotor.material)); });
+  }
+  if (shaft_ok) {
+    const double length = RotorLength(rotor);
+    std::vector<YamlMap::Entry> disks;
+    errors->Try([&] { disks = ComponentEntries(m, "disks", names); });
+    for (const auto& e : disks)
+      errors->Try([&] { rotor.disks.push_back(ReadDisk(e, rotor.material, length)); });
+  } else {
+    m.Allow({"disks"});
+  }
+  errors->Try([&] { rotor.damping = ReadDamping(m); });
+  errors->Try([&] { rotor.reduction = ReadReduction(m); });
+  errors->Try([&] { rotor.shear_factor = m.Number("shear_factor", 0.0, Bounds::NonNegative()); });
   return rotor;
+}
+
+/// Reads the components of map `key` with `read`, collecting errors per component. Returns the
+/// names of all entries, read or not, so that a reference to a component with an error (in
+/// drop.fail, metrics.bearings) is not reported as a second error.
+template <class Spec, class Read>
+std::vector<std::string> ReadComponents(const YamlMap& root, const std::string& key,
+                                        NameRegistry* names, ErrorList* errors,
+                                        std::vector<Spec>* out, Read read) {
+  std::vector<YamlMap::Entry> entries;
+  if (!errors->Try([&] { entries = ComponentEntries(root, key, names); })) return {};
+  std::vector<std::string> all;
+  for (const auto& e : entries) {
+    all.push_back(e.key);
+    errors->Try([&] { out->push_back(read(e)); });
+  }
+  return all;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -589,7 +661,7 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   sim.atol = m->Number("atol", sim.atol, Bounds::Positive());
   sim.max_step = m->Number("max_step", sim.max_step, Bounds::NonNegative());  // s, 0 = 1/fs
   sim.min_step = m->Number("min_step", sim.min_step, Bounds::Positive());     // s
-  sim.max_steps = m->Integer("max_steps", sim.max_steps, 1, std::numeric_limits<long>::max());
+  sim.max_steps = m->Integer("max_steps", sim.max_steps, 1, 1L << 53);        // exact in a double
   sim.max_penetration =
       m->Number("max_penetration", sim.max_penetration, Bounds::NonNegative());  // x clearance
   sim.max_abb_tilt =
@@ -696,46 +768,67 @@ std::vector<std::string> Names(const std::vector<Spec>& specs) {
   return names;
 }
 
-ProblemSpec ReadProblem(const YamlDocument& doc, const std::string& source_file) {
+ProblemSpec ReadProblem(const YamlDocument& doc, const std::string& source_file,
+                        std::vector<std::string>* warnings) {
   const YamlValue root_value = doc.Root();
   if (!root_value.IsMap()) root_value.Fail("a map of problem keys (rotor, supports, ...)");
-  const YamlMap root = StrictMap(
-      root_value, {"name", "rotor", "supports", "magnetic_bearings", "backup_bearings",
-                   "axial_backup_bearings", "loads", "speed_rpm", "drop", "simulation", "metrics"});
+  const YamlMap root = root_value.AsMap();
+  root.Allow({"name", "rotor", "supports", "magnetic_bearings", "backup_bearings",
+              "axial_backup_bearings", "loads", "speed_rpm", "drop", "simulation", "metrics"});
+  // Every error where reading can go on: unknown keys, then each section and component.
+  ErrorList errors;
+  errors.Try([&] { root.CheckNoUnknownKeys(); });
   NameRegistry names;
   ProblemSpec p;
   p.source_file = source_file;
-  p.name = root.String(
-      "name", source_file.empty() ? "" : std::filesystem::path(source_file).stem().string());
-  p.rotor = ReadRotor(root, &names);
-  const double length = RotorLength(p.rotor);
-  for (const auto& e : ComponentEntries(root, "supports", &names))
-    p.supports.push_back(ReadSupport(e, length));
-  for (const auto& e : ComponentEntries(root, "magnetic_bearings", &names))
-    p.magnetic_bearings.push_back(ReadMagneticBearing(e, length));
-  for (const auto& e : ComponentEntries(root, "backup_bearings", &names))
-    p.backup_bearings.push_back(ReadBackupBearing(e, length));
-  for (const auto& e : ComponentEntries(root, "axial_backup_bearings", &names))
-    p.axial_backup_bearings.push_back(ReadAxialBackupBearing(e, length));
-  p.loads = ReadLoads(root, length, &names);
-  p.speed_rpm = root.Number("speed_rpm", 0.0, Bounds::NonNegative());  // rpm
-  p.drop = ReadDrop(root, Names(p.magnetic_bearings));
-  p.simulation = ReadSimulation(root);
-  p.metrics = ReadMetrics(root, Names(p.backup_bearings), p.simulation.sample_rate);
+  errors.Try([&] {
+    p.name = root.String(
+        "name", source_file.empty() ? "" : std::filesystem::path(source_file).stem().string());
+  });
+  errors.Try([&] { p.rotor = ReadRotor(root, &names, &errors); });
+  // Without a valid rotor there is no length to check positions against: every `at` passes
+  // (they are checked on the next run, once the rotor reads).
+  const double length =
+      errors.empty() ? RotorLength(p.rotor) : std::numeric_limits<double>::infinity();
+  ReadComponents(root, "supports", &names, &errors, &p.supports,
+                 [&](const YamlMap::Entry& e) { return ReadSupport(e, length); });
+  const std::vector<std::string> amb_names =
+      ReadComponents(root, "magnetic_bearings", &names, &errors, &p.magnetic_bearings,
+                     [&](const YamlMap::Entry& e) { return ReadMagneticBearing(e, length); });
+  const std::vector<std::string> bb_names =
+      ReadComponents(root, "backup_bearings", &names, &errors, &p.backup_bearings,
+                     [&](const YamlMap::Entry& e) { return ReadBackupBearing(e, length); });
+  ReadComponents(root, "axial_backup_bearings", &names, &errors, &p.axial_backup_bearings,
+                 [&](const YamlMap::Entry& e) { return ReadAxialBackupBearing(e, length); });
+  errors.Try([&] { p.loads = ReadLoads(root, length, &names); });
+  errors.Try([&] { p.speed_rpm = root.Number("speed_rpm", 0.0, Bounds::NonNegative()); });
+  errors.Try([&] { p.drop = ReadDrop(root, amb_names); });
+  errors.Try([&] { p.simulation = ReadSimulation(root); });
+  errors.Try([&] { p.metrics = ReadMetrics(root, bb_names, p.simulation.sample_rate); });
+  errors.ThrowIfAny();
   CheckDropInsideRun(root, p.drop, p.simulation);
-  // The spec-level checks (the same ones ValidateProblem runs), located in the file.
-  if (const auto findings = CheckProblem(p); !findings.empty()) {
-    ProblemFinding f = findings.front();
+  // The spec-level checks (the same ones ValidateProblem runs), located in the file; warnings
+  // go to `warnings`, each with its location.
+  for (ProblemFinding f : CheckProblem(p)) {
     f.where = LocateInDocument(doc, f.path, f.where);
-    throw f.ToError();
+    if (f.warning) {
+      warnings->push_back(f.where.ToString() + ": warning: " + f.hint);
+    } else {
+      errors.Add(f.ToError().what());
+    }
   }
+  errors.ThrowIfAny();
   return p;
 }
 
 ProblemSpec LoadDocument(YamlDocument doc, const std::vector<Override>& overrides,
-                         const std::string& source_file) {
-  for (const auto& o : overrides) doc.ApplyOverride(o);
-  return ReadProblem(doc, source_file);
+                         const std::string& source_file,
+                         std::vector<std::string>* warnings = nullptr) {
+  // An override may create a section the schema knows (`simulation.duration` on a file
+  // without `simulation:`), never a component.
+  for (const auto& o : overrides) doc.ApplyOverride(o, ProblemSectionKeys);
+  std::vector<std::string> ignored;
+  return ReadProblem(doc, source_file, warnings ? warnings : &ignored);
 }
 
 }  // namespace
@@ -761,6 +854,20 @@ ProblemSpec LoadProblem(const std::string& path, const std::vector<Override>& ov
 ProblemSpec LoadProblemFromString(const std::string& yaml, const std::string& file_label,
                                   const std::vector<Override>& overrides) {
   return LoadDocument(YamlDocument::FromString(yaml, file_label), overrides, "");
+}
+
+LoadResult LoadProblemWithWarnings(const std::string& path,
+                                   const std::vector<Override>& overrides) {
+  LoadResult r;
+  r.spec = LoadDocument(YamlDocument::FromFile(path), overrides, path, &r.warnings);
+  return r;
+}
+
+LoadResult LoadProblemFromStringWithWarnings(const std::string& yaml, const std::string& file_label,
+                                             const std::vector<Override>& overrides) {
+  LoadResult r;
+  r.spec = LoadDocument(YamlDocument::FromString(yaml, file_label), overrides, "", &r.warnings);
+  return r;
 }
 
 }  // namespace touchdown::sim

@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "problem_schema_registry.h"
+#include "problem_validator.h"
 
 namespace touchdown::sim {
 
@@ -128,10 +129,15 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Field builders
 
-constexpr long kMaxElementsPerSection = 100000;
+constexpr long kMaxElementsPerSection = kMaxRotorElements;  // the whole rotor's cap, too
 constexpr long kMaxModes = 100000;
 constexpr long kMaxPads = 1000;
 constexpr long kMaxRingPoints = 1000;
+// A relative tolerance above this leaves the first-impact numbers unconverged (warning).
+constexpr double kLooseRtol = 1e-5;
+constexpr const char* kDampingWhy =
+    "bearing and contact dampings lie below 1e6 N s/m; above 1e8 the damping rate c/m of a "
+    "rotor of some 100 kg exceeds 1e6 1/s and forces integrator steps below a microsecond";
 // Integers are read through a double: above 2^53 they are no longer exact.
 constexpr long kMaxSteps = 1L << 53;
 
@@ -230,6 +236,16 @@ Field When(Field f, Pred pred, const char* note) {
   return f;
 }
 
+Field Limit(Field f, double lo, double hi, std::string why) {
+  f.limit = {lo, hi, std::move(why)};
+  return f;
+}
+
+Field Plausible(Field f, double lo, double hi, std::string why) {
+  f.plausible = {lo, hi, std::move(why)};
+  return f;
+}
+
 Field Structural(Field f) {
   f.info.structural = true;
   return f;
@@ -282,9 +298,17 @@ Group List(std::string prefix, Group::Kind kind, std::vector<T>& (*list)(Problem
 template <class T>
 std::vector<Field> Material(const char* prefix) {
   const std::string p = prefix;
-  auto e = Number<T>("", TD_REF(T, material.E), kPositive, "Pa", "Young's modulus");
-  auto g = Number<T>("", TD_REF(T, material.G), kPositive, "Pa", "shear modulus");
-  auto r = Number<T>("", TD_REF(T, material.rho), kPositive, "kg/m^3", "density");
+  const char* in_pa = "E and G are in Pa: did you give them in GPa? (steel: E 211e9, G 81.2e9)";
+  auto e = Plausible(Limit(Number<T>("", TD_REF(T, material.E), kPositive, "Pa", "Young's modulus"),
+                           1e6, 1e13, in_pa),
+                     1e9, 1.2e12, "engineering solids lie in 1e9 .. 1.2e12 Pa (steel 211e9)");
+  auto g = Plausible(Limit(Number<T>("", TD_REF(T, material.G), kPositive, "Pa", "shear modulus"),
+                           1e5, 1e13, in_pa),
+                     3e8, 5e11, "engineering solids lie in 3e8 .. 5e11 Pa (steel 81.2e9)");
+  auto r = Plausible(
+      Limit(Number<T>("", TD_REF(T, material.rho), kPositive, "kg/m^3", "density"), 1, 1e5,
+            "rho is in kg/m^3 (steel 7810); nothing solid is lighter than 1 or denser than 1e5"),
+      500, 25000, "engineering solids lie in 500 .. 25000 kg/m^3 (steel 7810)");
   e.key = p + "material.E";
   g.key = p + "material.G";
   r.key = p + "material.rho";
@@ -310,8 +334,11 @@ std::vector<Group> BuildGroups() {
     };
     groups.push_back(Single<ProblemSpec>(
         "", [](ProblemSpec& p) -> ProblemSpec& { return p; },
-        {name, Number<ProblemSpec>("speed_rpm", TD_REF(ProblemSpec, speed_rpm), kNonNegative, "rpm",
-                                   "spin speed before the drop")}));
+        {name,
+         Plausible(Limit(Number<ProblemSpec>("speed_rpm", TD_REF(ProblemSpec, speed_rpm),
+                                             kNonNegative, "rpm", "spin speed before the drop"),
+                         0, 1e7, "no rotor spins at 1e7 rpm"),
+                   0, 3e5, "faster than any magnetic-bearing machine")}));
   }
 
   // rotor: material, damping, reduction, shear factor.
@@ -361,9 +388,14 @@ std::vector<Group> BuildGroups() {
   {
     using S = ShaftSectionSpec;
     std::vector<Field> f{
-        Number<S>("length", TD_REF(S, length), kPositive, "m", "section length"),
-        Number<S>("od", TD_REF(S, od), kPositive, "m", "outer diameter"),
-        Number<S>("id", TD_REF(S, id), kNonNegative, "m", "inner diameter, below od"),
+        Plausible(Limit(Number<S>("length", TD_REF(S, length), kPositive, "m", "section length"),
+                        1e-6, 100, "lengths are in m; no rotor section is longer than 100 m"),
+                  1e-4, 20, "lengths are in m (typed in mm?)"),
+        Plausible(Limit(Number<S>("od", TD_REF(S, od), kPositive, "m", "outer diameter"), 1e-5, 10,
+                        "diameters are in m (typed in mm?); no rotor is 10 m across"),
+                  1e-3, 3, "diameters are in m (typed in mm?)"),
+        Limit(Number<S>("id", TD_REF(S, id), kNonNegative, "m", "inner diameter, below od"), 0, 10,
+              "diameters are in m (typed in mm?); no rotor is 10 m across"),
         Integer<S>("elements", TD_REF(S, elements), 1, kMaxElementsPerSection,
                    "number of Timoshenko elements"),
     };
@@ -379,10 +411,14 @@ std::vector<Group> BuildGroups() {
     using D = DiskSpec;
     std::vector<Field> f{
         Number<D>("at", TD_REF(D, at), kAny, "m", "axial position (on a node)"),
-        Number<D>("mass", TD_REF(D, mass), kPositive, "kg", "mass"),
-        Number<D>("Ip", TD_REF(D, Ip), kNonNegative, "kg m^2", "polar moment of inertia"),
-        Number<D>("Id", TD_REF(D, Id), kNonNegative, "kg m^2",
-                  "diametral moment of inertia about the disk's centre"),
+        Plausible(Limit(Number<D>("mass", TD_REF(D, mass), kPositive, "kg", "mass"), 1e-9, 1e7,
+                        "masses are in kg; no rotor disk weighs more than 1e7 kg"),
+                  1e-4, 1e5, "masses are in kg"),
+        Limit(Number<D>("Ip", TD_REF(D, Ip), kNonNegative, "kg m^2", "polar moment of inertia"), 0,
+              1e8, "inertias are in kg m^2; no rotor disk comes near 1e8"),
+        Limit(Number<D>("Id", TD_REF(D, Id), kNonNegative, "kg m^2",
+                        "diametral moment of inertia about the disk's centre"),
+              0, 1e8, "inertias are in kg m^2; no rotor disk comes near 1e8"),
     };
     for (auto& field : f) field.info.structural = true;
     groups.push_back(List<D>(
@@ -422,9 +458,10 @@ std::vector<Group> BuildGroups() {
         When<M>(
             Number<M>("stiffness", TD_REF(M, stiffness), kPositive, "N/m", "equivalent stiffness"),
             eq, eq_note),
-        When<M>(
-            Number<M>("damping", TD_REF(M, damping), kNonNegative, "N s/m", "equivalent damping"),
-            eq, eq_note),
+        When<M>(Plausible(Number<M>("damping", TD_REF(M, damping), kNonNegative, "N s/m",
+                                    "equivalent damping"),
+                          0, 1e8, kDampingWhy),
+                eq, eq_note),
         When<M>(Number<M>("ki", TD_REF(M, ki), kPositive, "N/A", "current stiffness"), cs, cs_note),
         When<M>(Number<M>("ks", TD_REF(M, ks), Bounds::AtMost(0.0), "N/m",
                           "displacement (negative) stiffness"),
@@ -459,15 +496,24 @@ std::vector<Group> BuildGroups() {
     std::vector<Field> f{
         Choice<B>("type", TD_REF(B, type), "sliding bush or rolling bearing"),
         Structural(Number<B>("at", TD_REF(B, at), kAny, "m", "axial position")),
-        Number<B>("clearance", TD_REF(B, clearance), kPositive, "m", "radial clearance"),
-        Number<B>("journal_radius", TD_REF(B, journal_radius), kPositive, "m",
-                  "rotor journal radius"),
+        Plausible(
+            Limit(Number<B>("clearance", TD_REF(B, clearance), kPositive, "m", "radial clearance"),
+                  1e-9, 0.1, "the clearance is in m (typical 0.1e-3 .. 1e-3)"),
+            1e-6, 5e-3, "the clearance is in m (typical 0.1e-3 .. 1e-3; typed in mm?)"),
+        Plausible(Limit(Number<B>("journal_radius", TD_REF(B, journal_radius), kPositive, "m",
+                                  "rotor journal radius"),
+                        1e-5, 10, "the journal radius is in m (typed in mm?)"),
+                  1e-3, 2, "the journal radius is in m (typed in mm?)"),
         Choice<B>("contact.law", TD_REF(B, contact.law), "linear or Hertzian contact"),
         Number<B>("contact.stiffness", TD_REF(B, contact.stiffness), kPositive, "N/m or N/m^1.5",
                   "contact stiffness"),
-        Number<B>("contact.damping", TD_REF(B, contact.damping), kNonNegative, "N s/m",
-                  "contact damping"),
-        Number<B>("friction", TD_REF(B, friction), kNonNegative, "-", "Coulomb coefficient"),
+        Plausible(Number<B>("contact.damping", TD_REF(B, contact.damping), kNonNegative, "N s/m",
+                            "contact damping"),
+                  0, 1e8, kDampingWhy),
+        Plausible(Limit(Number<B>("friction", TD_REF(B, friction), kNonNegative, "-",
+                                  "Coulomb coefficient"),
+                        0, 10, "a Coulomb coefficient above 10 is no friction law"),
+                  0, 1, "dry friction coefficients lie in 0 .. 1"),
         Number<B>("friction_velocity", TD_REF(B, friction_velocity), kPositive, "m/s",
                   "regularisation slip velocity"),
         When<B>(Number<B>("housing.mass", TD_REF(B, housing.mass), kPositive, "kg", "housing mass"),
@@ -475,8 +521,9 @@ std::vector<Group> BuildGroups() {
         When<B>(Number<B>("housing.stiffness", TD_REF(B, housing.stiffness), kPositive, "N/m",
                           "housing-to-ground stiffness"),
                 housing, housing_note),
-        When<B>(Number<B>("housing.damping", TD_REF(B, housing.damping), kNonNegative, "N s/m",
-                          "housing-to-ground damping"),
+        When<B>(Plausible(Number<B>("housing.damping", TD_REF(B, housing.damping), kNonNegative,
+                                    "N s/m", "housing-to-ground damping"),
+                          0, 1e8, kDampingWhy),
                 housing, housing_note),
         When<B>(Number<B>("inner_race.inertia", TD_REF(B, inner_race.inertia), kPositive, "kg m^2",
                           "polar inertia of the inner race"),
@@ -496,11 +543,19 @@ std::vector<Group> BuildGroups() {
     std::vector<Field> f{
         Structural(Number<A>("at", TD_REF(A, at), kAny, "m", "axial position")),
         Choice<A>("side", TD_REF(A, side), "which side the collar meets"),
-        Number<A>("radius", TD_REF(A, radius), kPositive, "m", "contact radius R_ABB"),
-        Number<A>("airgap", TD_REF(A, airgap), kPositive, "m", "nominal airgap"),
+        Plausible(
+            Limit(Number<A>("radius", TD_REF(A, radius), kPositive, "m", "contact radius R_ABB"),
+                  1e-5, 10, "the radius is in m (typed in mm?)"),
+            1e-3, 2, "the radius is in m (typed in mm?)"),
+        Plausible(Limit(Number<A>("airgap", TD_REF(A, airgap), kPositive, "m", "nominal airgap"),
+                        1e-9, 0.1, "the airgap is in m (typical 0.1e-3 .. 1e-3)"),
+                  1e-6, 5e-3, "the airgap is in m (typical 0.1e-3 .. 1e-3; typed in mm?)"),
         Number<A>("stiffness", TD_REF(A, stiffness), kPositive, "N/m", "K_ABB"),
-        Number<A>("damping", TD_REF(A, damping), kNonNegative, "N s/m", "C_ABB"),
-        Number<A>("friction", TD_REF(A, friction), kNonNegative, "-", "mu_ABB"),
+        Plausible(Number<A>("damping", TD_REF(A, damping), kNonNegative, "N s/m", "C_ABB"), 0, 1e8,
+                  kDampingWhy),
+        Plausible(Limit(Number<A>("friction", TD_REF(A, friction), kNonNegative, "-", "mu_ABB"), 0,
+                        10, "a Coulomb coefficient above 10 is no friction law"),
+                  0, 1, "dry friction coefficients lie in 0 .. 1"),
         Number<A>("friction_velocity", TD_REF(A, friction_velocity), kPositive, "m/s",
                   "regularisation slip velocity"),
         Integer<A>("pads", TD_REF(A, pads), 0, kMaxPads, "0 = continuous ring, n >= 3 pads"),
@@ -522,9 +577,13 @@ std::vector<Group> BuildGroups() {
   {
     using L = LoadsSpec;
     std::vector<Field> f{
-        Number<L>("gravity[0]", TD_REF(L, gravity[0]), kAny, "m/s^2", "gravity, x"),
-        Number<L>("gravity[1]", TD_REF(L, gravity[1]), kAny, "m/s^2", "gravity, y"),
-        Number<L>("gravity[2]", TD_REF(L, gravity[2]), kAny, "m/s^2", "gravity, z (axial)"),
+        Plausible(Number<L>("gravity[0]", TD_REF(L, gravity[0]), kAny, "m/s^2", "gravity, x"), -100,
+                  100, "gravity is in m/s^2 (9.81 on earth)"),
+        Plausible(Number<L>("gravity[1]", TD_REF(L, gravity[1]), kAny, "m/s^2", "gravity, y"), -100,
+                  100, "gravity is in m/s^2 (9.81 on earth)"),
+        Plausible(
+            Number<L>("gravity[2]", TD_REF(L, gravity[2]), kAny, "m/s^2", "gravity, z (axial)"),
+            -100, 100, "gravity is in m/s^2 (9.81 on earth)"),
         When<L>(
             Number<L>("axial_force", TD_REF(L, axial_force), kAny, "N",
                       "constant axial force along +z"),
@@ -539,7 +598,8 @@ std::vector<Group> BuildGroups() {
     std::vector<Field> f{
         Structural(Number<U>("at", TD_REF(U, at), kAny, "m", "axial position")),
         Number<U>("amount", TD_REF(U, amount), kNonNegative, "kg m", "unbalance"),
-        Number<U>("phase_deg", TD_REF(U, phase_deg), kAny, "deg", "phase"),
+        Limit(Number<U>("phase_deg", TD_REF(U, phase_deg), kAny, "deg", "phase"), -1e6, 1e6,
+              "a phase in degrees; beyond 1e6 the sine of it has lost its digits"),
     };
     groups.push_back(List<U>(
         "loads.unbalance", Group::Kind::kNamed,
@@ -563,16 +623,27 @@ std::vector<Group> BuildGroups() {
   {
     using S = SimulationSpec;
     std::vector<Field> f{
-        Number<S>("duration", TD_REF(S, duration), kPositive, "s", "simulated time"),
-        Number<S>("max_duration", TD_REF(S, max_duration), kPositive, "s",
-                  "the cap of duration: until_stop"),
-        Number<S>("sample_rate", TD_REF(S, sample_rate), kPositive, "Hz",
-                  "f_s of the metrics (Vval)"),
-        Number<S>("output_rate", TD_REF(S, output_rate), kNonNegative, "Hz",
-                  "rate of the sample sink, 0 = sample_rate"),
+        Limit(Number<S>("duration", TD_REF(S, duration), kPositive, "s", "simulated time"), 0, 1e5,
+              "a drop and run-down lasts minutes; 1e5 s is more than a day"),
+        Limit(Number<S>("max_duration", TD_REF(S, max_duration), kPositive, "s",
+                        "the cap of duration: until_stop"),
+              0, 1e5, "a run-down lasts minutes; 1e5 s is more than a day"),
+        Limit(Number<S>("sample_rate", TD_REF(S, sample_rate), kPositive, "Hz",
+                        "f_s of the metrics (Vval)"),
+              0, 1e8, "above 1e8 Hz the samples are closer than the integrator's useful steps"),
+        Limit(Number<S>("output_rate", TD_REF(S, output_rate), kNonNegative, "Hz",
+                        "rate of the sample sink, 0 = sample_rate"),
+              0, 1e8, "above 1e8 Hz the samples are closer than the integrator's useful steps"),
         Number<S>("max_wall_time", TD_REF(S, max_wall_time), kNonNegative, "s",
                   "wall-time budget of a run, 0 = no limit"),
-        Number<S>("rtol", TD_REF(S, rtol), kPositive, "-", "relative tolerance"),
+        Plausible(
+            Limit(Number<S>("rtol", TD_REF(S, rtol), kPositive, "-", "relative tolerance"), 0, 1,
+                  "a relative tolerance above 1 accepts any step"),
+            0, kLooseRtol,
+            "the first-impact numbers (first contact, peak forces, the first Vval windows) are "
+            "unconverged: their errors grow about 10x per decade of rtol, and already at 1e-6 the "
+            "first-window Vval is 1 % off (docs/performance.md, tolerance study); the default is "
+            "1e-7"),
         Number<S>("atol", TD_REF(S, atol), kPositive, "m", "absolute tolerance"),
         Number<S>("max_step", TD_REF(S, max_step), kNonNegative, "s",
                   "largest step, 0 = 1/sample_rate"),
@@ -595,7 +666,9 @@ std::vector<Group> BuildGroups() {
   {
     using M = MetricsSpec;
     std::vector<Field> f{
-        Number<M>("window", TD_REF(M, window), kNonNegative, "s", "Vval window, 0 = whole record"),
+        Limit(Number<M>("window", TD_REF(M, window), kNonNegative, "s",
+                        "Vval window, 0 = whole record"),
+              0, 1e5, "as simulation.duration: 1e5 s is more than a day (use all for the record)"),
     };
     groups.push_back(Single<M>(
         "metrics", [](ProblemSpec& p) -> M& { return p.metrics; }, std::move(f)));
@@ -796,24 +869,94 @@ Slot Resolve(const ProblemSpec& spec, std::string_view path, bool require_active
   FailUnknownPath(spec, path);
 }
 
-std::string NumberExpectation(const Field& f, double value) {
+namespace {
+/// "rotor.shaft[0].od" -> rotor, shaft, [0], od (indices keep their brackets).
+std::vector<std::string> PathTokens(const std::string& path) {
+  std::vector<std::string> tokens;
+  std::string cur;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const char c = path[i];
+    if (c == '.' || c == '[') {
+      if (!cur.empty()) tokens.push_back(cur);
+      cur = c == '[' ? "[" : "";
+    } else if (c == ']') {
+      tokens.push_back(cur + "]");
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) tokens.push_back(cur);
+  return tokens;
+}
+}  // namespace
+
+namespace {
+/// Fixed keys of maps directly under the map at `parent` (tokens), as the patterns know them.
+std::vector<std::string> SectionKeysOf(const std::vector<std::string>& parent) {
+  std::vector<std::string> keys;
+  for (const auto& info : ProblemFields()) {
+    const std::vector<std::string> pattern = PathTokens(info.pattern);
+    // pattern = parent, section, next, ...: the section is a map when `next` is a key (a
+    // fixed one or a component name), not an index.
+    if (pattern.size() < parent.size() + 2) continue;
+    bool match = true;
+    for (std::size_t i = 0; i < parent.size() && match; ++i) {
+      const std::string& p = pattern[i];
+      if (p == "<name>")
+        match = parent[i].front() != '[';
+      else if (p == "[i]")
+        match = parent[i].front() == '[';
+      else
+        match = p == parent[i];
+    }
+    const std::string& section = pattern[parent.size()];
+    const std::string& next = pattern[parent.size() + 1];
+    if (!match || section == "<name>" || section.front() == '[' || next.front() == '[') continue;
+    if (std::find(keys.begin(), keys.end(), section) == keys.end()) keys.push_back(section);
+  }
+  return keys;
+}
+}  // namespace
+
+std::vector<std::string> SectionKeys(const std::string& parent) {
+  return SectionKeysOf(PathTokens(parent));
+}
+
+Refusal NumberExpectation(const Field& f, double value) {
   if (f.info.type == FieldType::kInteger) {
     const std::string at_least =
         "an integer >= " + std::to_string(static_cast<long long>(f.bounds.lower));
     if (!std::isfinite(value) || value != std::floor(value) || value < f.bounds.lower)
-      return at_least;
-    if (value > f.bounds.upper) return f.info.Expected();
-    return "";
+      return {at_least, ""};
+    if (value > f.bounds.upper)
+      return {f.info.Expected(), f.limit.why == Field::Range{}.why ? "" : f.limit.why};
+    return {};
   }
-  if (!std::isfinite(value)) return "a finite number";
-  if (!f.bounds.Contains(value)) return f.bounds.Describe();
-  return "";
+  if (!std::isfinite(value)) return {"a finite number", ""};
+  if (!f.bounds.Contains(value)) return {f.bounds.Describe(), ""};
+  if (!f.limit.Contains(value)) {
+    const std::string unit = f.info.units.empty() || f.info.units == "-" ? "" : " " + f.info.units;
+    return {
+        "a number in [" + FormatNumber(f.limit.lo) + ", " + FormatNumber(f.limit.hi) + "]" + unit,
+        f.limit.why};
+  }
+  return {};
+}
+
+std::string PlausibilityWarning(const Field& f, double value, const std::string& path) {
+  if (f.plausible.why.empty() || f.plausible.Contains(value)) return "";
+  if (f.info.type == FieldType::kNumber && value == 0 && f.plausible.lo > 0) return "";
+  const std::string unit = f.info.units.empty() || f.info.units == "-" ? "" : " " + f.info.units;
+  return path + " = " + FormatNumber(value) + unit + " is outside the usual range [" +
+         FormatNumber(f.plausible.lo) + ", " + FormatNumber(f.plausible.hi) + "]" + unit + ": " +
+         f.plausible.why;
 }
 
 void CheckNumber(const Field& f, double value, const SourceLocation& where,
                  const std::string& path) {
-  const std::string expected = NumberExpectation(f, value);
-  if (!expected.empty()) throw InputError(where, path, expected, FormatNumber(value));
+  const Refusal r = NumberExpectation(f, value);
+  if (!r.expected.empty()) throw InputError(where, path, r.expected, FormatNumber(value), r.hint);
 }
 
 }  // namespace schema
@@ -879,6 +1022,10 @@ void SetNumber(ProblemSpec* spec, std::string_view path, double value) {
   RequireNumeric(slot, *spec);
   schema::CheckNumber(*slot.field, value, slot.group->where(*spec, slot.index), slot.path);
   slot.field->set_number(slot.group->item(*spec, slot.index), value);
+}
+
+std::vector<std::string> ProblemSectionKeys(const std::string& parent) {
+  return schema::SectionKeys(parent);
 }
 
 std::string GetText(const ProblemSpec& spec, std::string_view path) {

@@ -24,6 +24,18 @@ struct Field {
   std::function<bool(void*, std::string_view)> set_text;  ///< kBool, kChoice, kText; false: bad
   std::function<bool(const void*)> active;                ///< null: always in use
   std::string inactive_note;                              ///< "only with modal damping"
+  /// Physical limit (an error outside): no engineering problem has values beyond it, and the
+  /// model cannot give a meaningful answer there (overflow, no convergence). `why` says so.
+  struct Range {
+    double lo = -1e20, hi = 1e20;
+    std::string why =
+        "no parameter of a rotor model comes near 1e20 in SI units; such values overflow the "
+        "model's arithmetic";
+    bool Contains(double v) const { return v >= lo && v <= hi; }
+  };
+  Range limit;
+  /// Plausible engineering range (a warning outside); empty `why` = no plausibility check.
+  Range plausible{-1e300, 1e300, ""};
   bool IsActive(const void* object) const { return !active || active(object); }
 };
 
@@ -60,9 +72,23 @@ struct Slot {
 /// key not in use) otherwise. `require_active`: a key of a form not in use is an error.
 Slot Resolve(const ProblemSpec& spec, std::string_view path, bool require_active = true);
 
-/// "" if `value` is valid for key `f`, else what was expected ("a number > 0", "a finite
-/// number", "an integer >= 1"), as the loader says it.
-std::string NumberExpectation(const Field& f, double value);
+/// The fixed keys of the sections (maps an override may create when absent) directly under the map
+/// at canonical path `parent` ("" = the top level: rotor, loads, drop, simulation, ...;
+/// "backup_bearings.BB1": contact, housing, inner_race), for "did you mean" when an override names
+/// a missing one.
+std::vector<std::string> SectionKeys(const std::string& parent);
+
+/// Why a value is refused: empty `expected` = valid.
+struct Refusal {
+  std::string expected;  ///< "a number > 0", "a finite number", "an integer >= 1", ...
+  std::string hint;      ///< the physical limit's reason, when that was the check
+};
+/// The checks of one key's value, in the loader's words: type, documented range, then the
+/// physical limit.
+Refusal NumberExpectation(const Field& f, double value);
+
+/// A warning sentence when `value` is valid but outside the key's plausible range, else "".
+std::string PlausibilityWarning(const Field& f, double value, const std::string& path);
 
 /// The range check of a number for key `f`: throws InputError at `where`/`path` with the
 /// loader's expected/found text.

@@ -30,6 +30,11 @@ class Checker {
             const std::string& found, const std::string& hint = "") {
     findings_.push_back({where, path, expected, found, hint});
   }
+  void Warn(const SourceLocation& where, const std::string& path, const std::string& sentence) {
+    ProblemFinding f{where, path, "", "", sentence};
+    f.warning = true;
+    findings_.push_back(f);
+  }
   SourceLocation File() const { return SourceLocation{spec_.source_file}; }
 
   void Run() {
@@ -38,6 +43,8 @@ class Checker {
     double length = 0;
     for (const auto& s : spec_.rotor.shaft) length += s.length;
     for (const auto& g : schema::Groups()) CheckGroup(g, length);
+    CheckRotor();
+    CheckPlausibility();
     CheckNames();
     CheckTable();
     CheckDrop();
@@ -59,10 +66,12 @@ class Checker {
         if (!numeric) continue;
         const std::string path = g.KeyPath(spec_, i, f);
         const double v = f.get_number(object);
-        if (const std::string expected = schema::NumberExpectation(f, v); !expected.empty()) {
-          Fail(where, path, expected, FormatNumber(v));
+        if (const schema::Refusal r = schema::NumberExpectation(f, v); !r.expected.empty()) {
+          Fail(where, path, r.expected, FormatNumber(v), r.hint);
           continue;
         }
+        if (const std::string w = schema::PlausibilityWarning(f, v, path); !w.empty())
+          Warn(where, path, w);
         if (f.key == "at") CheckAt(v, length, where, path);
       }
       if (g.prefix == "rotor.shaft") {
@@ -88,6 +97,115 @@ class Checker {
       Fail(
           where, path, "a position in [0, " + FormatNumber(length) + "] m", FormatNumber(at),
           "the rotor is " + FormatNumber(length) + " m long, z = 0 at the start of rotor.shaft[0]");
+    }
+  }
+
+  /// Cross-key checks of the rotor: element count, isotropic materials, shear factor.
+  void CheckRotor() {
+    const RotorSpec& r = spec_.rotor;
+    long elements = 0;
+    for (const auto& s : r.shaft) elements += s.elements;
+    if (elements > kMaxRotorElements) {
+      Fail(File(), "rotor.shaft",
+           "at most " + std::to_string(kMaxRotorElements) + " beam elements in all",
+           std::to_string(elements) + " elements",
+           "the assembly is dense and O(n^3): 500 elements take about 14 s of CPU, 1200 over "
+           "3 min; use fewer elements per section");
+    }
+    double length = 0;
+    for (const auto& s : r.shaft) length += s.length;
+    if (length > 0 && std::isfinite(length) && (length < 0.01 || length > 30)) {
+      Warn(File(), "rotor.shaft",
+           "the rotor is " + FormatNumber(length) +
+               " m long (the sum of the rotor.shaft lengths), outside the usual range [0.01, 30] "
+               "m: lengths are in m; a rotor this " +
+               (length < 0.01 ? "short has bending modes far above the contact dynamics that "
+                                "force tiny integrator steps"
+                              : "long is no magnetic-bearing rotor"));
+    }
+    // Isotropic material: Poisson's ratio nu = E / (2 G) - 1 <= 0.5, so E <= 3 G.
+    const auto check_material = [&](const MaterialSpec& m, const std::string& path) {
+      if (m.E > 0 && m.G > 0 && std::isfinite(m.E) && std::isfinite(m.G) && m.E > 3 * m.G) {
+        Fail(File(), path + ".G", "a shear modulus with E <= 3 G (Poisson ratio E/(2G) - 1 <= 0.5)",
+             FormatNumber(m.G) + " with E = " + FormatNumber(m.E),
+             "E and G are in Pa (steel: E 211e9, G 81.2e9)");
+      }
+    };
+    check_material(r.material, "rotor.material");
+    for (std::size_t i = 0; i < r.shaft.size(); ++i) {
+      if (!(r.shaft[i].material == r.material))
+        check_material(r.shaft[i].material, "rotor.shaft[" + std::to_string(i) + "].material");
+    }
+    if (r.shear_factor != 0 && std::isfinite(r.shear_factor) &&
+        (r.shear_factor < 0.1 || r.shear_factor > 2)) {
+      Fail(File(), "rotor.shear_factor",
+           "0 (Cowper's formula) or a Timoshenko shear coefficient in [0.1, 2]",
+           FormatNumber(r.shear_factor), "solid and hollow circles have 0.5 .. 0.9");
+    }
+  }
+
+  /// Outer radius of the shaft at z: the larger of the sections meeting there, m.
+  double ShaftRadiusAt(double z, double* inner) const {
+    double start = 0, radius = 0;
+    *inner = 0;
+    const double tol = 1e-9 * std::max(1.0, std::abs(z));
+    for (const auto& s : spec_.rotor.shaft) {
+      const double end = start + s.length;
+      if (z >= start - tol && z <= end + tol) {
+        radius = std::max(radius, s.od / 2);
+        *inner = std::max(*inner, s.id / 2);
+      }
+      start = end;
+    }
+    return radius;
+  }
+
+  /// Reviewer's checks across components (warnings: the model runs, but the input is
+  /// probably not what was meant).
+  void CheckPlausibility() {
+    double min_gap = 0;
+    std::string gap_owner;
+    for (const auto& m : spec_.magnetic_bearings) {
+      if (m.type == MagneticBearingSpec::Type::kRadial && m.gap > 0 &&
+          (min_gap == 0 || m.gap < min_gap)) {
+        min_gap = m.gap;
+        gap_owner = m.name;
+      }
+    }
+    for (const auto& b : spec_.backup_bearings) {
+      const std::string path = "backup_bearings." + b.name;
+      double inner = 0;
+      const double shaft = ShaftRadiusAt(b.at, &inner);
+      if (shaft > 0 && b.journal_radius > 1.5 * shaft) {
+        Warn(b.where, path + ".journal_radius",
+             path + ".journal_radius = " + FormatNumber(b.journal_radius) +
+                 " m is more than 1.5 times the shaft radius there (" + FormatNumber(shaft) +
+                 " m): a sleeve of that size is not in the rotor's mass and stiffness");
+      }
+      if (inner > 0 && b.journal_radius <= inner) {
+        Fail(b.where, path + ".journal_radius",
+             "a journal radius above the bore radius there (" + FormatNumber(inner) + " m)",
+             FormatNumber(b.journal_radius));
+      }
+      if (min_gap > 0 && b.clearance >= min_gap) {
+        Warn(b.where, path + ".clearance",
+             path + ".clearance = " + FormatNumber(b.clearance) +
+                 " m is not smaller than the air gap of magnetic_bearings." + gap_owner + " (" +
+                 FormatNumber(min_gap) +
+                 " m): the rotor would touch the magnetic bearing first, which the model does "
+                 "not represent");
+      }
+    }
+    for (const auto& a : spec_.axial_backup_bearings) {
+      const std::string path = "axial_backup_bearings." + a.name;
+      double inner = 0;
+      const double shaft = ShaftRadiusAt(a.at, &inner);
+      if (shaft > 0 && a.radius < shaft) {
+        Warn(a.where, path + ".radius",
+             path + ".radius = " + FormatNumber(a.radius) +
+                 " m is inside the shaft there (radius " + FormatNumber(shaft) +
+                 " m): the contact ring lies on the runner face, outside the shaft");
+      }
     }
   }
 
@@ -199,8 +317,15 @@ std::vector<ProblemFinding> CheckProblem(const ProblemSpec& spec) {
 }
 
 void ValidateProblem(const ProblemSpec& spec) {
-  const std::vector<ProblemFinding> findings = CheckProblem(spec);
-  if (!findings.empty()) throw findings.front().ToError();
+  for (const auto& f : CheckProblem(spec))
+    if (!f.warning) throw f.ToError();
+}
+
+std::vector<std::string> ProblemWarnings(const ProblemSpec& spec) {
+  std::vector<std::string> warnings;
+  for (const auto& f : CheckProblem(spec))
+    if (f.warning) warnings.push_back(f.hint);
+  return warnings;
 }
 
 }  // namespace touchdown::sim

@@ -17,10 +17,16 @@ struct ProblemFinding {
   std::string expected;
   std::string found;
   std::string hint;
+  bool warning = false;  ///< a plausibility warning (the problem still loads), `hint` = sentence
   InputError ToError() const { return InputError(where, path, expected, found, hint); }
 };
 
-/// Every check of ValidateProblem, in file order; empty = valid.
+/// Every check of ValidateProblem, in file order (errors and warnings); no errors = valid.
 std::vector<ProblemFinding> CheckProblem(const ProblemSpec& spec);
+
+/// Largest number of beam elements in the whole rotor: the assembly is dense, O(n^3) in the
+/// 4 (elements + 1) degrees of freedom (turbo_2400kg refined: 250 elements 1.5 s of CPU, 500
+/// 13.9 s and 272 MB; 1200 took 277 s wall). docs/problem-format.md, "The element cap".
+constexpr long kMaxRotorElements = 500;
 
 }  // namespace touchdown::sim

@@ -267,6 +267,7 @@ class Run {
     SimulationSummary& s = summary_;
     s.end_time = t_;
     s.speed_final = dyn_.SpinSpeed(x_.data());
+    s.warnings.insert(s.warnings.begin(), model_.warnings.begin(), model_.warnings.end());
     metrics_->Fill(&s);
     s.stop_time = metrics_->stop_time();
     const Eigen::Vector4d acc = dyn_.EnergyAccounts(x_.data());

@@ -375,18 +375,44 @@ std::vector<YamlMap::Entry> YamlMap::Entries() const {
   return state_->entries;
 }
 
-void YamlMap::FailUnknown(const Entry& entry) const {
+InputError YamlMap::UnknownKeyError(const Entry& entry) const {
   const auto& known = state_->known;
   const std::string owner = path().empty() ? "a top-level key" : "a key of " + path();
   const std::string expected =
       owner + (known.empty() ? " (none allowed here)" : " (one of: " + JoinList(known) + ")");
-  throw InputError(entry.key_where, KeyPath(entry.key), expected, "unknown key " + Quote(entry.key),
-                   DidYouMeanHint(entry.key, known));
+  return InputError(entry.key_where, KeyPath(entry.key), expected,
+                    "unknown key " + Quote(entry.key), DidYouMeanHint(entry.key, known));
 }
 
+void YamlMap::FailUnknown(const Entry& entry) const { throw UnknownKeyError(entry); }
+
 void YamlMap::CheckNoUnknownKeys() const {
-  for (const auto& e : state_->entries)
-    if (state_->known_set.count(e.key) == 0) FailUnknown(e);
+  std::vector<std::string> messages;
+  for (const auto& e : state_->entries) {
+    if (state_->known_set.count(e.key) != 0) continue;
+    if (messages.size() > kMaxListedErrors) {
+      messages.emplace_back();  // counted only
+      continue;
+    }
+    messages.push_back(UnknownKeyError(e).what());
+  }
+  if (messages.size() == 1) throw InputError(messages.front());
+  if (!messages.empty()) throw InputError(JoinErrors(messages));
+}
+
+std::string JoinErrors(const std::vector<std::string>& messages) {
+  std::string s;
+  std::size_t listed = 0;
+  for (const auto& m : messages) {
+    if (m.empty() || listed == kMaxListedErrors) continue;
+    s += (s.empty() ? "" : "\n") + m;
+    ++listed;
+  }
+  if (messages.size() > 1) {
+    s += "\n" + std::to_string(messages.size()) + " errors";
+    if (listed < messages.size()) s += " (the first " + std::to_string(listed) + " listed)";
+  }
+  return s;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -551,6 +577,12 @@ YamlDocument YamlDocument::FromFile(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(where, "", "an existing YAML file", "no such file");
   if (fs::is_directory(path, ec)) throw InputError(where, "", "a YAML file", "a directory");
+  if (const auto size = fs::file_size(path, ec); !ec && size > kMaxInputFileBytes) {
+    throw InputError(where, "",
+                     "a file of at most " + std::to_string(kMaxInputFileBytes >> 20) +
+                         " MiB (a problem is a few kB)",
+                     std::to_string(size) + " bytes");
+  }
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
@@ -615,12 +647,13 @@ std::vector<std::string> MapKeys(const YAML::Node& map) {
 }  // namespace
 
 void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& value,
-                                 const std::string& label) {
+                                 const std::string& label, const SectionKeysFn& sections) {
   const std::vector<PathStep> steps = SplitOverridePath(path, label);
   SourceLocation where;
   where.file = label;
   YAML::Node cur = root_;  // handle into the tree; moved on with reset(), never assigned
   std::string canonical;
+  bool cur_is_section = false;  // `cur` is a map the caller's schema knows (may be created)
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const PathStep& step = steps[i];
     const bool last = i + 1 == steps.size();
@@ -640,24 +673,40 @@ void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& valu
         const YAML::Node& seq = cur;
         cur.reset(seq[index]);
       }
+      cur_is_section = false;
       continue;
     }
+    // An empty section (`simulation:` with nothing after it) the schema knows becomes a map.
+    if (cur.IsNull() && cur_is_section) cur = YAML::Node(YAML::NodeType::Map);
     const bool can_hold_key = cur.IsMap() || (last && cur.IsNull());
     if (step.bracket || !can_hold_key) {
       const YamlValue at(cur, canonical, source_);
       throw InputError(where, JoinKeyPath(canonical, step.key),
                        step.bracket ? "a sequence at " + here : "a map at " + here, at.Describe());
     }
+    const std::vector<std::string> known =
+        sections && !last ? sections(canonical) : std::vector<std::string>{};
     canonical = JoinKeyPath(canonical, step.key);
     if (last) {
       cur[step.key] = value;  // may add a new key: the strict reader judges it
       break;
     }
     const std::vector<std::string> keys = MapKeys(cur);
-    if (std::find(keys.begin(), keys.end(), step.key) == keys.end()) {
-      throw InputError(where, canonical,
-                       "an existing key of " + here + " (one of: " + JoinList(keys) + ")",
-                       "no key " + Quote(step.key), DidYouMeanHint(step.key, keys));
+    const bool present = std::find(keys.begin(), keys.end(), step.key) != keys.end();
+    cur_is_section = std::find(known.begin(), known.end(), step.key) != known.end();
+    if (!present && cur_is_section) {
+      cur[step.key] = YAML::Node(YAML::NodeType::Map);
+    } else if (!present) {
+      std::vector<std::string> candidates = keys;
+      std::vector<std::string> creatable;
+      for (const auto& k : known)
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) creatable.push_back(k);
+      candidates.insert(candidates.end(), creatable.begin(), creatable.end());
+      throw InputError(
+          where, canonical,
+          "an existing key of " + here + " (one of: " + JoinList(keys) + ")" +
+              (creatable.empty() ? "" : " or a section to create (" + JoinList(creatable) + ")"),
+          "no key " + Quote(step.key), DidYouMeanHint(step.key, candidates));
     }
     const YAML::Node& map = cur;
     cur.reset(map[step.key]);
@@ -665,7 +714,7 @@ void YamlDocument::ApplyOverride(const std::string& path, const YAML::Node& valu
   source_->AddOverride(canonical, label);
 }
 
-void YamlDocument::ApplyOverride(const Override& override) {
+void YamlDocument::ApplyOverride(const Override& override, const SectionKeysFn& sections) {
   const std::string label = "--set " + override.path + "=" + override.value;
   YAML::Node value;
   if (auto failure = TryParse(override.value, &value)) {
@@ -676,7 +725,7 @@ void YamlDocument::ApplyOverride(const Override& override) {
                      failure->expected == "valid YAML" ? "a YAML value" : failure->expected,
                      failure->found, failure->hint);
   }
-  ApplyOverride(override.path, value, label);
+  ApplyOverride(override.path, value, label, sections);
 }
 
 }  // namespace touchdown::sim

@@ -5,7 +5,7 @@ Run it after editing the rules below (python3 tests/hostile/make_cases.py); the 
 committed so that a review sees every case. Columns (tab-separated):
 
   id        unique test name ([A-Za-z0-9_])
-  class     numeric | yaml | cli | output | signal | report
+  class     numeric | yaml | magnitude | cli | output | signal | report
   setup     bash run first in the case's fresh directory {TMP} ("-": none)
   command   bash command line; {TD} the touchdown executable, {P:name} problems/name,
             {TMP} the case directory, {OUT} = {TMP}/out
@@ -78,12 +78,20 @@ NUMERIC = [
 VALUES = [("zero", "0"), ("neg", "-1"), ("nan", ".nan"), ("inf", ".inf"), ("huge", "1e300"),
           ("tiny", "1e-300")]
 
+# Keys whose physical limit (docs/problem-format.md, "Limits and warnings") has a lower end
+# above 1e-300: a tiny value is an input error naming the key. Every number has an upper
+# limit (|value| <= 1e20 unless a tighter one is listed), so a huge value is always one.
+TINY_IS_ERROR = {
+    "rotor.material.E", "rotor.material.G", "rotor.material.rho", "rotor.shaft[2].length",
+    "rotor.shaft[2].od", "rotor.disks.abb_runner.od", "rotor.disks.abb_runner.width",
+    "rotor.disks.impeller2.mass", "backup_bearings.BB1.clearance",
+    "backup_bearings.BB1.journal_radius", "axial_backup_bearings.ABB.radius",
+    "axial_backup_bearings.ABB.airgap",
+}
+
 # Cases that fail today and the fix they wait for (issue 13 classes 1, 2 and 5). Filled in
 # from the first run of the table; each reason names the owner of the fix.
-XFAIL = {
-    "yaml_elements_1200_info": "core: 1200 elements in one section take minutes (dense matrices, "
-                               "issue 13.2)",
-}
+XFAIL = {}
 
 
 def key_name(path):
@@ -102,10 +110,10 @@ def numeric_cases():
                 exit_, frag = ("any", "-") if zero_ok else ("2", key_name(path))
             elif vname == "neg":
                 exit_, frag = ("any", "-") if neg_ok else ("2", key_name(path))
-            else:
-                exit_, frag = ("2", key_name(path)) if integer and vname == "huge" else ("any", "-")
-            if integer and vname == "tiny":
+            elif vname == "huge":
                 exit_, frag = "2", key_name(path)
+            else:  # tiny
+                exit_, frag = ("2", key_name(path)) if integer or path in TINY_IS_ERROR else ("any", "-")
             budget = 30
             rows.append([f"num_{ident}_{vname}", "numeric", "-", cmd, exit_, frag, str(budget)])
     # -0.0 and a few more spellings of non-finite numbers on the crash site of issue 13.1.
@@ -154,7 +162,7 @@ def yaml_cases():
         ("directory_as_problem", "mkdir -p " + T, "2"),
         ("dev_null_problem", "ln -sf /dev/null " + T, "2"),
         ("missing_problem", "rm -f " + T, "2"),
-        ("elements_1200_info", "sed 's/elements: 12}/elements: 1200}/' {P:turbo_2400kg.yaml} > " + T, "any"),
+        ("elements_1200_info", "sed 's/elements: 12}/elements: 1200}/' {P:turbo_2400kg.yaml} > " + T, "2"),
     ]
     out = []
     for ident, setup, exit_ in rows:
@@ -164,6 +172,74 @@ def yaml_cases():
             cmd = "{TD} info " + T
         out.append([f"yaml_{ident}", "yaml", setup, cmd, exit_, "-", budget])
     return out
+
+
+def magnitude_cases():
+    """Unit slips and magnitudes far outside engineering ranges (issue classes 2 and 5): errors
+    where nothing sensible can follow, warnings (console and summary.json) otherwise; checks
+    across components; several errors in one file; sections created by --set; the element cap."""
+    P = "{P:turbo_2400kg.yaml}"
+    T = "{TMP}/p.yaml"
+    INFO = "{TD} info " + P + " --set "
+    small = "printf 'rotor:\\n  shaft:\\n    - {length: 1.0, od: 0.05}\\n' > " + T
+    # A current-stiffness AMB1 equivalent to the file's 5e7 N/m, 5e4 N s/m (ki 500 N/A,
+    # ks -1e7 N/m: kp = (5e7 + 1e7) / 500, kd = 5e4 / 500), and one whose kp leaves a net
+    # negative stiffness ki kp + ks < 0 (unstable).
+    amb = ("'magnetic_bearings.AMB1={type: radial, at: 0.75, ki: 500, ks: -1e7, gap: %s, "
+           "pid: {kp: %s, kd: 100}}'")
+    four_typos = ("sed 's/od: 0.15, elements: 4}/od: 0.15, elemnts: 4}/; "
+                  "0,/friction: 0.15,/s//fricton: 0.15,/; s/^speed_rpm:/speedrpm:/; "
+                  "s/sample_rate:/sampel_rate:/' " + P + " > " + T)
+    rows = [
+        # (id, setup, command, exit, fragment, budget)
+        ("E_211", "-", INFO + "rotor.material.E=211", "2", "did you give them in GPa?", 30),
+        ("G_81_2", "-", INFO + "rotor.material.G=81.2", "2", "did you give them in GPa?", 30),
+        ("E_above_3G", "-", INFO + "rotor.material.G=5e10", "2", "E <= 3 G", 30),
+        ("E_5e8_warns", "-", INFO + "rotor.material.E=5e8 --set rotor.material.G=2e8", "0",
+         "warning: rotor.material.E = 5e+08 Pa is outside the usual range", 30),
+        ("shaft_od_mm", "-", INFO + "'rotor.shaft[2].od=400'", "2", "typed in mm?", 30),
+        ("shaft_od_5m_warns", "-", INFO + "'rotor.shaft[8].od=5'", "0", "typed in mm?", 60),
+        ("disk_od_mm", "-", INFO + "rotor.disks.abb_runner.od=400", "2", "typed in mm?", 30),
+        ("disk_width_1e300", "-", INFO + "rotor.disks.abb_runner.width=1e300", "2", "width", 30),
+        ("shear_factor_tiny", "-", INFO + "rotor.shear_factor=1e-300", "2",
+         "shear coefficient in [0.1, 2]", 30),
+        # 1e12 N s/m: the levitated system's fastest rate (~1e10 1/s) needs more explicit
+        # steps than simulation.max_steps: refused at assembly (it ran for ever before).
+        ("amb_damping_1e12", "-", SIM + " --set magnetic_bearings.AMB1.damping=1e12", "2",
+         "at least", 30),
+        ("amb_damping_1e10_warns", "-", INFO + "magnetic_bearings.AMB1.damping=1e10", "0",
+         "more than 100 times the rotor structure's fastest mode", 30),
+        ("contact_damping_1e12_warns", "-", INFO + "backup_bearings.BB1.contact.damping=1e12",
+         "0", "warning: backup_bearings.BB1.contact.damping = 1e+12", 30),
+        ("rotor_1mm_warns", small + "; sed -i 's/length: 1.0/length: 0.001/' " + T,
+         "{TD} info " + T, "0", "the rotor is 0.001 m long", 30),
+        ("speed_rpm_1e300", "-", INFO + "speed_rpm=1e300", "2", "no rotor spins", 30),
+        ("rtol_1e-2_warns", "-", SIM + " --set simulation.rtol=1e-2", "0",
+         "first-impact numbers", 60),
+        ("journal_radius_large_warns", "-", INFO + "backup_bearings.BB1.journal_radius=0.5", "0",
+         "more than 1.5 times the shaft radius", 30),
+        ("abb_radius_inside_shaft_warns", "-", INFO + "axial_backup_bearings.ABB.radius=0.05",
+         "0", "inside the shaft", 30),
+        ("bb_clearance_above_amb_gap_warns", "-", INFO + amb % ("0.2e-3", "1.2e5"), "0",
+         "not smaller than the air gap of magnetic_bearings.AMB1", 30),
+        ("amb_unstable_warns", "-", SIM + " --set " + amb % ("0.5e-3", "1e4"), "any",
+         "the levitated rotor is unstable before the drop", 60),
+        ("four_typos_four_errors", four_typos, "{TD} info " + T, "2", "4 errors", 30),
+        ("set_creates_simulation", small, "{TD} info " + T + " --set simulation.duration=0.2",
+         "0", "-", 30),
+        ("set_creates_on_two_disk", "-",
+         "{TD} info {P:two_disk.yaml} --set simulation.duration=0.2 --set drop.time=0.01", "0",
+         "-", 30),
+        ("set_typo_section_hint", small, "{TD} info " + T + " --set simulaton.duration=0.2",
+         "2", "did you mean 'simulation'?", 30),
+        # The element cap: 117 elements in the file, one section of 12 raised to 396 (at the
+        # cap, 500, `info` takes about 14 s of CPU: measured once, docs/problem-format.md).
+        ("elements_501", "sed '0,/elements: 12}/s//elements: 396}/' " + P + " > " + T,
+         "{TD} info " + T, "2", "at most 500 beam elements in all, found 501 elements", 30),
+        ("file_over_16MiB", "cp " + P + " " + T + "; head -c 17000000 /dev/zero | tr '\\0' '#' >> " + T,
+         "{TD} info " + T, "2", "16 MiB", 30),
+    ]
+    return [[f"mag_{i}", "magnitude", st, c, e, f, str(b)] for i, st, c, e, f, b in rows]
 
 
 def cli_cases():
@@ -188,7 +264,7 @@ def cli_cases():
         ("set_negative_index", "{TD} info " + P + " --set 'rotor.shaft[-1].od=0.1'", "2", "shaft"),
         ("set_bad_yaml_value", "{TD} info " + P + " --set 'speed_rpm=[1,'", "2", "speed_rpm"),
         ("set_text_for_number", "{TD} info " + P + " --set speed_rpm=fast", "2", "speed_rpm"),
-        ("set_missing_section", "{TD} info " + two + " --set simulation.duration=0.2", "any", "-"),
+        ("set_missing_section", "{TD} info " + two + " --set simulation.duration=0.2", "0", "-"),
         ("set_component_unknown", "{TD} info " + P + " --set backup_bearings.BB9.clearance=1e-3", "2", "BB9"),
         ("set_invalid_utf8", "{TD} info " + P + " --set $'name=\\xff\\xfe'", "2", "-"),
         ("modes_speed_nan", "{TD} modes " + P + " --speed-rpm nan", "2", "--speed-rpm"),
@@ -198,6 +274,9 @@ def cli_cases():
         ("modes_max_rpm_nan", "{TD} modes " + P + " --max-rpm nan", "2", "--max-rpm"),
         ("modes_grid_1", "{TD} modes " + P + " --grid 1", "2", "--grid"),
         ("modes_grid_0", "{TD} modes " + P + " --grid 0", "2", "--grid"),
+        # The coarsest grid still finds the four crossings (1899.3 b, 1899.6 f, 2792.5 b,
+        # 2915.8 f rpm, as with the default 41): each branch crosses the 1x line once.
+        ("modes_grid_2", "{TD} modes " + P + " --grid 2", "0", "2915.8 (forward)"),
         ("modes_count_0", "{TD} modes " + P + " --count 0", "2", "-"),
         ("modes_basis_negative", "{TD} modes " + P + " --basis -1", "2", "-"),
         ("modes_campbell_points_1", "{TD} modes " + P + " -o {OUT} --campbell-points 1", "2", "--campbell-points"),
@@ -290,7 +369,7 @@ def report_cases():
 
 
 def main():
-    rows = numeric_cases() + yaml_cases() + cli_cases() + output_cases() + signal_cases() + report_cases()
+    rows = numeric_cases() + yaml_cases() + magnitude_cases() + cli_cases() + output_cases() + signal_cases() + report_cases()
     ids = set()
     with open(os.path.join(HERE, "cases.tsv"), "w") as f:
         f.write("# Generated by tests/hostile/make_cases.py -- edit the rules there.\n")

@@ -1,7 +1,11 @@
 // Assembly: mesh, mass properties, node placement errors, modal damping.
 #include "touchdown/sim/model.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <numbers>
+
+#include "drop_dynamics.h"
 
 #include "touchdown/sim/modal_analysis.h"
 #include "touchdown/sim/problem_loader.h"
@@ -156,6 +160,92 @@ TEST(Model, RotorKeysAndNewPortNodesRebuild) {
   // Moving BB1 onto AMB1's node (z = 0.1, already a port) removes the port at 0.05: rebuild;
   // an axial load or a gravity change does not.
   EXPECT_TRUE(RotorFits(*rotor, ShortDrop({"loads.gravity=[0, -5, 0]", "loads.axial_force=10"})));
+}
+
+/// The short rotor (50.67 kg, symmetric about its centre of mass at z = 0.25 m) on two equal
+/// current-stiffness AMBs at z = 0.1 and 0.4 m: ki 100 N/A, ks -2e5 N/m, PID kp (A/m), kd 60
+/// A s/m, tf 1e-4 s; gravity -y, dropped at 10 ms.
+std::string PidRotor(double kp) {
+  const std::string amb =
+      ", ki: 100, ks: -2e5, pid: {kp: " + std::to_string(kp) + ", kd: 60, tf: 1e-4}}\n";
+  return testing::ShortRotorYaml("  damping: {modal_ratio: 0.05}\n") +
+         "magnetic_bearings:\n  AMB1: {type: radial, at: 0.1" + amb +
+         "  AMB2: {type: radial, at: 0.4" + amb +
+         "loads:\n  gravity: [0, -9.81, 0]\nspeed_rpm: 0\ndrop: {time: 0.01}\n"
+         "simulation: {duration: 0.02, sample_rate: 10000}\n";
+}
+
+bool HasWarning(const std::vector<std::string>& warnings, const std::string& part) {
+  return std::any_of(warnings.begin(), warnings.end(),
+                     [&](const std::string& w) { return w.find(part) != std::string::npos; });
+}
+
+TEST(ModelWarnings, UnstableAmbLoopIsAWarningWithTheRightGrowthRate) {
+  // Rigid rotor on the two AMBs (a = 0.15 m either side of the centre of mass): translation
+  // (mass m, stiffness 2k, damping 2c) and tilt (Id_cg, 2k a^2, 2c a^2) decouple, each with
+  //   M s^2 + K(s) = 0,  K(s) = K + C s / (1 + tf s)  (k = ki kp + ks, c = ki kd), i.e.
+  //   M tf s^3 + M s^2 + (C + K tf) s + K = 0.
+  // kp = 1e3 leaves k = -1e5 N/m: each has one real root s > 0 (translation 15.66 1/s, tilt
+  // 15.96 1/s); the check must find the larger. The flexible shaft (first bending mode near
+  // 2 kHz) moves it by less than 1e-3.
+  const auto model = testing::AssembleFromYaml(PidRotor(1e3));
+  const double ki = 100, kd = 60, tf = 1e-4, k = ki * 1e3 - 2e5, c = ki * kd, a = 0.15;
+  const auto root = [&](double mass, double stiffness, double damping) {
+    const auto cubic = [&](double s) {
+      return mass * tf * s * s * s + mass * s * s + (damping + stiffness * tf) * s + stiffness;
+    };
+    double lo = 0, hi = 1000;  // cubic(0) = stiffness < 0 < cubic(1000)
+    for (int i = 0; i < 200; ++i) (cubic(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
+    return lo;
+  };
+  const double s_trans = root(model->rotor.mass, 2 * k, 2 * c);
+  const double s_tilt = root(model->rotor.Id_cg, 2 * k * a * a, 2 * c * a * a);
+  const double expected = std::max(s_trans, s_tilt);
+  const DropDynamics::Levitation lev = model->dynamics->LevitatedStability();
+  std::printf("unstable PID: growth rate %.9g 1/s; rigid translation %.9g, tilt %.9g (rel %.2g)\n",
+              lev.least_stable.real(), s_trans, s_tilt,
+              testing::RelErr(lev.least_stable.real(), expected));
+  EXPECT_GT(s_tilt, s_trans);
+  EXPECT_TRUE(testing::IsNear(lev.least_stable.real(), expected, 1e-3));
+  const double lo = expected;
+  EXPECT_LT(std::abs(lev.least_stable.imag()), 1e-6 * lo);  // a real (divergent) mode
+  EXPECT_TRUE(HasWarning(model->warnings, "the levitated rotor is unstable before the drop"));
+  EXPECT_TRUE(HasWarning(model->warnings, "growth rate 15.96 1/s"));
+  // The same loop with kp = 1e4 (k = +8e5 N/m) holds the rotor: every eigenvalue decays.
+  const auto stable = testing::AssembleFromYaml(PidRotor(1e4));
+  // (The least stable eigenvalue is then the free axial motion's 0, to rounding.)
+  const DropDynamics::Levitation held = stable->dynamics->LevitatedStability();
+  EXPECT_LT(held.least_stable.real(), 1e-12 * held.spectral_radius);
+  EXPECT_FALSE(HasWarning(stable->warnings, "unstable"));
+  // The warning reaches the run summary.
+  const SimulationSummary s = Simulate(*model);
+  EXPECT_TRUE(HasWarning(s.warnings, "the levitated rotor is unstable before the drop"));
+}
+
+TEST(ModelWarnings, LooseToleranceAndImplausibleValuesAreWarnings) {
+  const std::string drop = testing::ShortRotorDrop();
+  EXPECT_TRUE(testing::AssembleFromYaml(drop)->warnings.empty());
+  // rtol 1e-2 (the threshold is 1e-5, docs/performance.md's tolerance study).
+  const auto loose = testing::AssembleFromYaml(drop, {"simulation.rtol=1e-2"});
+  ASSERT_EQ(loose->warnings.size(), 1u);
+  EXPECT_THAT(loose->warnings[0], ::testing::HasSubstr("simulation.rtol = 0.01 is outside the "
+                                                       "usual range [0, 1e-05]: the first-impact "
+                                                       "numbers"));
+  EXPECT_TRUE(testing::AssembleFromYaml(drop, {"simulation.rtol=1e-5"})->warnings.empty());
+  // An implausible AMB damping is a warning (with the levitated system's fastest rate far
+  // above the structure's); an absurd one, whose run would need more explicit steps than
+  // simulation.max_steps (1e12 N s/m: a rate of ~4e11 1/s, 6e9 steps for 50 ms), an error.
+  const auto damped = testing::AssembleFromYaml(drop, {"magnetic_bearings.AMB1.damping=1e9"});
+  EXPECT_TRUE(HasWarning(damped->warnings,
+                         "magnetic_bearings.AMB1.damping = 1e+09 N s/m is "
+                         "outside the usual range [0, 1e+08] N s/m"));
+  EXPECT_TRUE(HasWarning(damped->warnings, "more than 100 times the rotor structure's fastest"));
+  TD_EXPECT_THROW_WITH(testing::AssembleFromYaml(drop, {"magnetic_bearings.AMB1.damping=1e12"}),
+                       InputError, "simulation.duration",
+                       "a run that can finish within simulation.max_steps = 200000000 steps",
+                       "explicit steps below", "check units and magnitudes");
+  const SimulationSummary s = Simulate(*loose);
+  EXPECT_TRUE(HasWarning(s.warnings, "first-impact numbers"));
 }
 
 }  // namespace

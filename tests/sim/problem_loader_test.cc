@@ -1,8 +1,11 @@
 #include "touchdown/sim/problem_loader.h"
 
+#include "touchdown/sim/problem_schema.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include <yaml-cpp/yaml.h>
@@ -733,6 +736,167 @@ TEST(ProblemLoaderFiles, Turbo2400kgHasThePaperLayout) {
   EXPECT_EQ(p.metrics.bearings, (std::vector<std::string>{"BB1", "BB2"}));
   ASSERT_EQ(p.axial_backup_bearings.size(), 1u);
   EXPECT_EQ(p.axial_backup_bearings[0].radius, 0.12);
+}
+
+TEST(ProblemLoaderErrors, EveryErrorIsReportedAtOnce) {
+  // Four typos in four places: one load lists all four, each with its line, first one first.
+  const std::string yaml = R"(rotor:
+  shaft:
+    - {length: 1.0, od: 0.1, elements: 4}
+    - {length: 1.0, od: 0.1, elemnts: 4}
+backup_bearings:
+  BB1: {at: 0.0, clearance: 0.2e-3, journal_radius: 0.05, contact: {stiffness: 1e8},
+        fricton: 0.1}
+simulation: {duraton: 0.1}
+metrics: {windw: 0.01}
+)";
+  try {
+    Load(yaml);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    SCOPED_TRACE(m);
+    EXPECT_EQ(m.rfind("p.yaml:4:30: rotor.shaft[1].elemnts", 0), 0u);  // first line first
+    for (const char* part :
+         {"p.yaml:4:30: rotor.shaft[1].elemnts", "p.yaml:7:9: backup_bearings.BB1.fricton",
+          "p.yaml:8:14: simulation.duraton", "p.yaml:9:11: metrics.windw", "4 errors"}) {
+      EXPECT_THAT(m, ::testing::HasSubstr(part));
+    }
+  }
+  // Several unknown keys of one map are all listed.
+  TD_EXPECT_THROW_WITH(Load(std::string(kMinimal) + "speedrpm: 1\nsimulaton: {}\n"), InputError,
+                       "speedrpm", "did you mean 'speed_rpm'?", "simulaton",
+                       "did you mean 'simulation'?", "2 errors");
+}
+
+TEST(ProblemLoaderOverride, CreatesMissingSectionsTheSchemaKnows) {
+  // The smallest valid problem has no simulation section; two_disk.yaml neither.
+  const ProblemSpec p = Load(kMinimal, {{"simulation.duration", "0.2"}});
+  EXPECT_EQ(p.simulation.duration, 0.2);
+  const ProblemSpec q = LoadProblem(SourcePath("problems/two_disk.yaml"),
+                                    {{"simulation.duration", "0.2"}, {"drop.time", "0.01"}});
+  EXPECT_EQ(q.simulation.duration, 0.2);
+  EXPECT_EQ(q.drop.time, 0.01);
+  const ProblemSpec r = Load(kMinimal, {{"rotor.damping.modal_ratio", "0.02"},
+                                        {"loads.gravity", "[0, -9.81, 0]"},
+                                        {"rotor.shaft[0].material.rho", "2700"}});
+  EXPECT_EQ(r.rotor.damping.kind, DampingSpec::Kind::kModal);
+  EXPECT_EQ(r.rotor.damping.modal_ratio, 0.02);
+  EXPECT_EQ(r.loads.gravity[1], -9.81);
+  EXPECT_EQ(r.rotor.shaft[0].material.rho, 2700);
+  // An empty section is filled in the same way.
+  EXPECT_EQ(
+      Load(std::string(kMinimal) + "simulation:\n", {{"simulation.rtol", "1e-6"}}).simulation.rtol,
+      1e-6);
+  // Components are never created, unknown sections neither.
+  TD_EXPECT_THROW_WITH(Load(kMinimal, {{"backup_bearings.BB1.friction", "0.2"}}), InputError,
+                       "--set backup_bearings.BB1.friction=0.2", "backup_bearings.BB1",
+                       "no key 'BB1'");
+  TD_EXPECT_THROW_WITH(Load(kMinimal, {{"simulaton.duration", "0.2"}}), InputError, "simulaton",
+                       "or a section to create (", "did you mean 'simulation'?");
+  // A created rotor.material is a rotor material like any other: all three keys.
+  TD_EXPECT_THROW_WITH(Load(kMinimal, {{"rotor.material.rho", "2700"}}), InputError,
+                       "rotor.material.E", "required key 'E'");
+  // A sequence is never created.
+  TD_EXPECT_THROW_WITH(Load(kMinimal, {{"loads.unbalance.U1.amount", "1"}}), InputError,
+                       "loads.unbalance.U1");
+  TD_EXPECT_THROW_WITH(Load(kBase, {{"loads.unbalance.U9.amount", "1"}}), InputError,
+                       "loads.unbalance.U9", "did you mean 'U1'?");
+}
+
+TEST(ProblemLoaderErrors, PhysicalLimitsAreErrorsWithTheReason) {
+  struct Case {
+    const char* path;
+    const char* value;
+    const char* message;
+  };
+  for (const Case& c : {
+           Case{"rotor.shaft[0].od", "1e300", "expected a number in [1e-05, 10] m"},
+           Case{"rotor.shaft[0].od", "400", "typed in mm?"},
+           Case{"rotor.shaft[0].length", "1e300", "expected a number in [1e-06, 100] m"},
+           Case{"rotor.material.G", "1e-12", "E and G are in Pa"},
+           Case{"rotor.material.E", "211", "E and G are in Pa"},
+           Case{"rotor.material.G", "81.2", "E and G are in Pa"},
+           Case{"rotor.material.G", "1e9", "with E <= 3 G"},
+           Case{"rotor.shear_factor", "1e-300", "a Timoshenko shear coefficient in [0.1, 2]"},
+           Case{"rotor.disks.D1.mass", "1e300", "no rotor disk weighs"},
+           Case{"speed_rpm", "1e300", "no rotor spins"},
+           Case{"simulation.sample_rate", "1e12", "expected a number in [0, 1e+08] Hz"},
+           Case{"simulation.duration", "3e5", "more than a day"},
+           Case{"metrics.window", "3e5", "expected a number in [0, 1e+05] s"},
+           Case{"rotor.shaft[0].elements", "1200", "an integer in [1, 500]"},
+           Case{"backup_bearings.BB1.friction", "50", "no friction law"},
+           Case{"loads.unbalance.U1.phase_deg", "1e300", "lost its digits"},
+           Case{"simulation.max_steps", "1e30", "expected an integer in [1, 9007199254740992]"},
+       }) {
+    SCOPED_TRACE(std::string(c.path) + "=" + c.value);
+    // kBase has no rotor.material (steel by default); a created one needs all three keys.
+    TD_EXPECT_THROW_WITH(
+        Load(kBase, {{"rotor.material", "{E: 211e9, G: 81.2e9, rho: 7810}"}, {c.path, c.value}}),
+        InputError, c.path, c.message);
+  }
+  // The cap is on the whole rotor: 3 sections of 200 elements.
+  TD_EXPECT_THROW_WITH(Load(R"(rotor:
+  shaft:
+    - {length: 1.0, od: 0.1, elements: 200}
+    - {length: 1.0, od: 0.1, elements: 200}
+    - {length: 1.0, od: 0.1, elements: 200}
+)"),
+                       InputError, "rotor.shaft", "at most 500 beam elements in all",
+                       "600 elements");
+}
+
+TEST(ProblemLoaderWarnings, ImplausibleValuesAreWarningsWithLocation) {
+  EXPECT_TRUE(LoadProblemFromStringWithWarnings(kBase, "p.yaml").warnings.empty());
+  const LoadResult p =
+      LoadProblemFromStringWithWarnings(kBase, "p.yaml", {{"rotor.shaft[0].material.E", "5e8"}});
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_THAT(p.warnings[0], ::testing::HasSubstr("--set rotor.shaft[0].material.E=5e8: warning: "
+                                                  "rotor.shaft[0].material.E = 5e+08 Pa is "
+                                                  "outside the usual range [1e+09, 1.2e+12] Pa"));
+  const LoadResult q = LoadProblemFromStringWithWarnings(R"(rotor:
+  shaft:
+    - {length: 1.0, od: 0.1, elements: 4}
+magnetic_bearings:
+  AMB1: {type: radial, at: 0.25, ki: 100, ks: -1e5, gap: 0.2e-3, pid: {kp: 1e4}}
+backup_bearings:
+  BB1: {at: 0.0, clearance: 0.3e-3, journal_radius: 0.2, contact: {stiffness: 1e8},
+        friction: 0.1}
+axial_backup_bearings:
+  ABB: {at: 1.0, radius: 0.02, airgap: 0.3e-3, stiffness: 1e8, friction: 0.1}
+)",
+                                                         "p.yaml");
+  ASSERT_EQ(q.warnings.size(), 3u);
+  EXPECT_THAT(q.warnings[0], ::testing::HasSubstr("p.yaml:7:53: warning: "
+                                                  "backup_bearings.BB1.journal_radius = 0.2 m is "
+                                                  "more than 1.5 times the shaft radius"));
+  EXPECT_THAT(q.warnings[1], ::testing::HasSubstr("backup_bearings.BB1.clearance = 3e-04 m is "
+                                                  "not smaller than the air gap of "
+                                                  "magnetic_bearings.AMB1"));
+  EXPECT_THAT(q.warnings[2], ::testing::HasSubstr("axial_backup_bearings.ABB.radius = 0.02 m is "
+                                                  "inside the shaft"));
+  EXPECT_EQ(ProblemWarnings(q.spec).size(), 3u);
+  // The example of docs/problem-format.md.
+  const LoadResult od =
+      LoadProblemFromStringWithWarnings(kMinimal, "p.yaml", {{"rotor.shaft[0].od", "5"}});
+  ASSERT_EQ(od.warnings.size(), 1u);
+  EXPECT_THAT(od.warnings[0],
+              ::testing::HasSubstr("warning: rotor.shaft[0].od = 5 m is outside the usual range "
+                                   "[0.001, 3] m: diameters are in m (typed in mm?)"));
+  TD_EXPECT_THROW_WITH(LoadBaseWith("backup_bearings.BB1.journal_radius", "0.0"), InputError,
+                       "journal_radius");
+}
+
+TEST(ProblemLoaderErrors, HugeOverrideIndexAndOversizedFile) {
+  TD_EXPECT_THROW_WITH(LoadBaseWith("rotor.shaft[99999999999999999999999].od", "1"), InputError,
+                       "an index of rotor.shaft below 1");
+  const std::string path = ::testing::TempDir() + "problem_loader_big.yaml";
+  {
+    std::ofstream out(path);
+    out << kMinimal << "# " << std::string(17u << 20, 'x') << "\n";
+  }
+  TD_EXPECT_THROW_WITH(LoadProblem(path), InputError, "a file of at most 16 MiB");
+  std::filesystem::remove(path);
 }
 
 }  // namespace

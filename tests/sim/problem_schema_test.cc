@@ -208,7 +208,7 @@ TEST(ProblemSchemaFields, RegistryDescribesEveryKey) {
   EXPECT_FALSE(k.structural);
   EXPECT_TRUE(DescribeField(p, "rotor.shaft[0].od").structural);
   EXPECT_TRUE(DescribeField(p, "backup_bearings.BB1.at").structural);
-  EXPECT_EQ(DescribeField(p, "rotor.shaft[0].elements").Expected(), "an integer in [1, 100000]");
+  EXPECT_EQ(DescribeField(p, "rotor.shaft[0].elements").Expected(), "an integer in [1, 500]");
 }
 
 TEST(ProblemSchemaEnums, NameTablesRoundTrip) {

@@ -97,10 +97,16 @@ TEST(ProblemWriter, SmallestProblemAndDefaultsReloadEqual) {
 
 TEST(ProblemWriter, NumbersRoundTripExactly) {
   ProblemSpec p = LoadProblemFromString(kSmallest, "small.yaml");
-  for (double v : {0.1, 1.0 / 3.0, 2.0 / 7.0 * 1e-9, 123456789.123456789, 5e-324 * 1e10,
-                   0.30000000000000004, 1.7976931348623157e308 / 1e10}) {
+  // Diameters within their physical limit [1e-5, 10] m; the extremes of the double range on
+  // a key with no limit of its own (|F| <= 1e20 N): a subnormal and 1e18.
+  for (double v : {0.1, 1.0 / 3.0, 2.0 / 7.0 * 1e-4, 1.23456789123456789, 0.30000000000000004,
+                   9.999999999999998}) {
     SetNumber(&p, "rotor.shaft[0].od", v);
     EXPECT_EQ(Reload(p).rotor.shaft[0].od, v);
+  }
+  for (double v : {5e-324 * 1e10, -1.7976931348623157e308 / 1e290, 123456789.123456789}) {
+    SetNumber(&p, "loads.axial_force", v);
+    EXPECT_EQ(Reload(p).loads.axial_force, v);
   }
 }
 

@@ -130,6 +130,12 @@ struct Model {
   /// The compiled right-hand side of the drop (private type; set by AssembleModel).
   std::shared_ptr<const DropDynamics> dynamics;
 
+  /// Conditions a user should know about that do not stop a run, one sentence each: the
+  /// spec's plausibility warnings (ProblemWarnings) and the assembly's check of the levitated
+  /// system (an AMB loop that is unstable before the drop). Simulate starts
+  /// SimulationSummary::warnings with them.
+  std::vector<std::string> warnings;
+
   /// Index of the node at axial position z (within 1e-6 m); -1 if none.
   int NodeAt(double z) const { return structure->NodeAt(z); }
   /// Attachment by component name; nullptr if absent.

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/problem_spec.h"
 
 namespace touchdown::sim {
@@ -81,6 +82,31 @@ void SetText(ProblemSpec* spec, std::string_view path, std::string_view value);
 /// LoadProblem runs it on every file, so a spec changed with SetNumber and then validated gives
 /// the same messages as loading a file with that value.
 void ValidateProblem(const ProblemSpec& spec);
+
+/// The keys of the sections (maps) the problem format knows directly under the map at canonical
+/// key path `parent` ("" = top level: rotor, supports, ..., simulation, metrics;
+/// "rotor.shaft[0]": material). An override (YamlDocument::ApplyOverride) creates a missing one.
+std::vector<std::string> ProblemSectionKeys(const std::string& parent);
+
+/// The plausibility warnings of `spec` (what LoadProblem puts in ProblemSpec::warnings): values
+/// valid but far outside engineering ranges ("rotor.shaft[0].od = 400 m ... typed in mm?"),
+/// a journal much larger than the shaft, a BB clearance not below the AMB air gap, an ABB
+/// contact radius inside the shaft.
+std::vector<std::string> ProblemWarnings(const ProblemSpec& spec);
+
+/// A loaded problem with its plausibility warnings, each "file:line:col: warning: <sentence>"
+/// (located like the errors). The CLI prints them; a run summary should carry them.
+struct LoadResult {
+  ProblemSpec spec;
+  std::vector<std::string> warnings;
+};
+/// LoadProblem (problem_loader.h) that also returns the warnings.
+LoadResult LoadProblemWithWarnings(const std::string& path,
+                                   const std::vector<Override>& overrides = {});
+/// LoadProblemFromString that also returns the warnings.
+LoadResult LoadProblemFromStringWithWarnings(const std::string& yaml,
+                                             const std::string& file_label = "<string>",
+                                             const std::vector<Override>& overrides = {});
 
 /// YAML text of `spec` in the problem format: every key in use, numbers in shortest round-trip
 /// form. LoadProblemFromString(WriteProblemYaml(s)) == s for every valid spec (disks given by

@@ -12,6 +12,8 @@
 /// were asked for; CheckNoUnknownKeys() rejects the others with "did you mean ...".
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -183,6 +185,8 @@ class YamlMap {
 
   /// Throws InputError for the first present key (file order) that was never asked for, with
   /// the known keys and a "did you mean" hint.
+  /// Every unknown key is listed (one line each, at most kMaxListedErrors), the first line
+  /// being the first one's message.
   void CheckNoUnknownKeys() const;
 
  private:
@@ -195,6 +199,7 @@ class YamlMap {
   const Entry* FindEntry(const std::string& key) const;
   void Declare(const std::string& key) const;
   [[noreturn]] void FailUnknown(const Entry& entry) const;
+  InputError UnknownKeyError(const Entry& entry) const;
 
   YamlValue map_;
   std::shared_ptr<State> state_;
@@ -212,9 +217,15 @@ class YamlDocument {
   /// or a plain number indexes sequences. Intermediate keys must exist (InputError with "did you
   /// mean" otherwise); the final map key may be new (the strict reader then judges it). Nodes
   /// under `path` are reported as coming from `label`.
-  void ApplyOverride(const std::string& path, const YAML::Node& value, const std::string& label);
+  /// `sections(p)`: the keys of the maps the caller's schema knows directly under the map at
+  /// canonical path p ("" = top level). A missing (or empty) intermediate key among them is
+  /// created as an empty map instead of being an error; the error for another missing key
+  /// lists them and may suggest one.
+  using SectionKeysFn = std::function<std::vector<std::string>(const std::string& parent)>;
+  void ApplyOverride(const std::string& path, const YAML::Node& value, const std::string& label,
+                     const SectionKeysFn& sections = nullptr);
   /// `--set PATH=VALUE`: VALUE parsed as YAML, label "--set PATH=VALUE".
-  void ApplyOverride(const Override& override);
+  void ApplyOverride(const Override& override, const SectionKeysFn& sections = nullptr);
 
   YamlValue Root() const;
   const YAML::Node& tree() const { return root_; }
@@ -226,6 +237,16 @@ class YamlDocument {
   YAML::Node root_;
   std::shared_ptr<YamlSource> source_;
 };
+
+/// Most errors listed in one message (the rest are counted).
+constexpr std::size_t kMaxListedErrors = 50;
+
+/// Largest input file read (a problem is a few kB; parsing is linear, about 35 ms per 1000
+/// lines in yaml-cpp).
+constexpr std::uintmax_t kMaxInputFileBytes = 16u << 20;
+
+/// Joins error messages one per line, the first line first, at most kMaxListedErrors listed.
+std::string JoinErrors(const std::vector<std::string>& messages);
 
 /// Parses YAML text; syntax errors become InputError at file_label:line:col.
 YAML::Node ParseYaml(const std::string& text, const std::string& file_label);
