@@ -498,7 +498,7 @@ std::vector<Group> BuildGroups() {
         Structural(Number<B>("at", TD_REF(B, at), kAny, "m", "axial position")),
         Plausible(
             Limit(Number<B>("clearance", TD_REF(B, clearance), kPositive, "m", "radial clearance"),
-                  1e-9, 0.1, "the clearance is in m (typical 0.1e-3 .. 1e-3)"),
+                  1e-9, 10, "the clearance is in m (typical 0.1e-3 .. 1e-3)"),
             1e-6, 5e-3, "the clearance is in m (typical 0.1e-3 .. 1e-3; typed in mm?)"),
         Plausible(Limit(Number<B>("journal_radius", TD_REF(B, journal_radius), kPositive, "m",
                                   "rotor journal radius"),
@@ -548,7 +548,7 @@ std::vector<Group> BuildGroups() {
                   1e-5, 10, "the radius is in m (typed in mm?)"),
             1e-3, 2, "the radius is in m (typed in mm?)"),
         Plausible(Limit(Number<A>("airgap", TD_REF(A, airgap), kPositive, "m", "nominal airgap"),
-                        1e-9, 0.1, "the airgap is in m (typical 0.1e-3 .. 1e-3)"),
+                        1e-9, 10, "the airgap is in m (typical 0.1e-3 .. 1e-3)"),
                   1e-6, 5e-3, "the airgap is in m (typical 0.1e-3 .. 1e-3; typed in mm?)"),
         Number<A>("stiffness", TD_REF(A, stiffness), kPositive, "N/m", "K_ABB"),
         Plausible(Number<A>("damping", TD_REF(A, damping), kNonNegative, "N s/m", "C_ABB"), 0, 1e8,
@@ -628,12 +628,10 @@ std::vector<Group> BuildGroups() {
         Limit(Number<S>("max_duration", TD_REF(S, max_duration), kPositive, "s",
                         "the cap of duration: until_stop"),
               0, 1e5, "a run-down lasts minutes; 1e5 s is more than a day"),
-        Limit(Number<S>("sample_rate", TD_REF(S, sample_rate), kPositive, "Hz",
-                        "f_s of the metrics (Vval)"),
-              0, 1e8, "above 1e8 Hz the samples are closer than the integrator's useful steps"),
-        Limit(Number<S>("output_rate", TD_REF(S, output_rate), kNonNegative, "Hz",
-                        "rate of the sample sink, 0 = sample_rate"),
-              0, 1e8, "above 1e8 Hz the samples are closer than the integrator's useful steps"),
+        Number<S>("sample_rate", TD_REF(S, sample_rate), kPositive, "Hz",
+                  "f_s of the metrics (Vval)"),
+        Number<S>("output_rate", TD_REF(S, output_rate), kNonNegative, "Hz",
+                  "rate of the sample sink, 0 = sample_rate"),
         Number<S>("max_wall_time", TD_REF(S, max_wall_time), kNonNegative, "s",
                   "wall-time budget of a run, 0 = no limit"),
         Plausible(
@@ -666,9 +664,7 @@ std::vector<Group> BuildGroups() {
   {
     using M = MetricsSpec;
     std::vector<Field> f{
-        Limit(Number<M>("window", TD_REF(M, window), kNonNegative, "s",
-                        "Vval window, 0 = whole record"),
-              0, 1e5, "as simulation.duration: 1e5 s is more than a day (use all for the record)"),
+        Number<M>("window", TD_REF(M, window), kNonNegative, "s", "Vval window, 0 = whole record"),
     };
     groups.push_back(Single<M>(
         "metrics", [](ProblemSpec& p) -> M& { return p.metrics; }, std::move(f)));
