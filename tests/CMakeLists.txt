@@ -73,6 +73,13 @@ add_test(NAME package_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package_find_package PROPERTIES TIMEOUT 300)
 
+# TOUCHDOWN_BUILD_REPORT=OFF configures without Node.js/npm and builds the library (node and npm
+# replaced by a program that fails; a fixed work directory keeps ccache hits across runs).
+add_test(NAME build_option_report_off
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_options/report_off_check.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/report_off_check)
+set_tests_properties(build_option_report_off PROPERTIES TIMEOUT 900 LABELS build)
+
 # Code style: the tree follows .clang-format (skipped where clang-format is not installed).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
