@@ -74,7 +74,7 @@ TEST(SampleSink, CsvSinkWritesWhatTheRecorderRecords) {
   const TimeseriesReader back(dir + "/run.csv");
   ASSERT_EQ(back.rows().size(), rec.size());
   EXPECT_EQ(back.column_names().size(), rec.channels().size() + 1);
-  for (size_t i = 0; i < rec.size(); i += 97) {
+  for (size_t i = 0; i < rec.size(); ++i) {  // every row, every number: bitwise
     EXPECT_EQ(back.rows()[i][0], rec.time()[i]);
     for (size_t c = 0; c < rec.channels().size(); ++c)
       ASSERT_EQ(back.rows()[i][c + 1], rec.value(i, c)) << i << " " << rec.channels()[c];
