@@ -773,6 +773,18 @@ ProblemSpec ReadProblem(const YamlDocument& doc, const std::string& source_file,
   const YamlValue root_value = doc.Root();
   if (!root_value.IsMap()) root_value.Fail("a map of problem keys (rotor, supports, ...)");
   const YamlMap root = root_value.AsMap();
+  // A study or identification file where a problem is expected (they name their problem under
+  // `problem:`): say what the file is instead of listing its keys as unknown.
+  if (!root.Has("rotor") && root.Has("problem")) {  // rotor first: Has() marks a key known
+    for (const YamlMap::Entry& e : root.Entries()) {
+      if (e.key != "problem") continue;
+      throw InputError(e.key_where, "problem",
+                       "a problem file (top-level keys rotor, supports, ...)",
+                       "a study or identification file (it names its problem under 'problem:')",
+                       "run it with touchdown sweep, sensitivity, optimize or identify; info, "
+                       "modes and simulate take the problem file it names");
+    }
+  }
   root.Allow({"name", "rotor", "supports", "magnetic_bearings", "backup_bearings",
               "axial_backup_bearings", "loads", "speed_rpm", "drop", "simulation", "metrics"});
   // Every error where reading can go on: unknown keys, then each section and component.

@@ -405,6 +405,20 @@ backup_bearings:
                        "did you mean 'simulation'?");
 }
 
+TEST(ProblemLoaderErrors, StudyFileGivenAsAProblemSaysWhatItIs) {
+  // problems/ holds study and identification files too: `info` on one names the commands.
+  const std::string study = R"(# a sweep
+problem: turbo_2400kg.yaml
+sweep: {axial_backup_bearings.ABB.radius: {from: 0.08, to: 0.14, steps: 4}}
+)";
+  TD_EXPECT_THROW_WITH(Load(study), InputError, "p.yaml:2:1", "problem", "expected a problem file",
+                       "found a study or identification file",
+                       "touchdown sweep, sensitivity, optimize or identify");
+  // A problem with a stray `problem:` key is still a problem: the ordinary unknown-key error.
+  TD_EXPECT_THROW_WITH(Load(std::string(kMinimal) + "problem: x\n"), InputError,
+                       "expected a top-level key", "found unknown key 'problem'");
+}
+
 TEST(ProblemLoaderErrors, WrongTypes) {
   const std::string base = kMinimal;
   TD_EXPECT_THROW_WITH(Load(base + "speed_rpm: fast\n"), InputError, "p.yaml:4:12", "speed_rpm",
