@@ -356,13 +356,15 @@ TEST(ReportStudyData, EvaluationsAloneAreAStoppedStudy) {
 // simulations of a point it did not finish, which the report counts.
 TEST(ReportStudyData, InterruptedSweepSaysSo) {
   const std::string study = WriteStudy(
-      "long_sweep.yaml", std::string(kEnsemble) +
-                             "metrics: [peak_force.ABB]\n"
-                             "sweep: {axial_backup_bearings.ABB.stiffness: {from: 1e5, to: 1e7, "
-                             "steps: 200, scale: log}}\n");
+      "long_sweep.yaml",
+      std::string("ensemble: {members: 16, seed: 1, vary: {axial_backup_bearings.ABB.damping: "
+                  "{uniform: [1500, 2500]}}}\n") +
+          "metrics: [peak_force.ABB]\n"
+          "sweep: {axial_backup_bearings.ABB.stiffness: {from: 1e5, to: 1e7, "
+          "steps: 200, scale: log}}\n");
   const std::string dir = Dir("sweep_term");
-  // Header + 3 simulations: grid point 0 done (2 members), point 1 begun. 2 s drops take tens
-  // of milliseconds each, well above the 10 ms polling, so the 4th is still running.
+  // Header + 3 simulations of grid point 0's 16 members: even a signal handled a dozen
+  // simulations late (a loaded machine) stops the sweep inside grid point 0.
   StopWhenWritten(
       {"sweep", study, "-o", dir, "-q", "--threads", "1", "--set", "simulation.duration=2"},
       dir + "/evaluations.csv", 4, SIGTERM);
