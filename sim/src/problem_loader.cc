@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 
+#include "message_text.h"
 #include "problem_schema_registry.h"
 #include "problem_validator.h"
 #include "touchdown/sim/problem_schema.h"
@@ -25,14 +26,6 @@ constexpr long kMaxModes = 100000;
 constexpr long kMaxPads = 1000;
 constexpr long kMaxRingPoints = 1000;        // Gauss-Legendre points of a distributed ring
 constexpr double kPositionTolerance = 1e-9;  ///< relative to rotor length, for `at` at the ends
-
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
-
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s.empty() ? "none defined" : s;
-}
 
 /// Input errors collected where reading can go on (another component, another section), so
 /// one run reports them all.

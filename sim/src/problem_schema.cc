@@ -10,6 +10,7 @@
 #include <tuple>
 #include <type_traits>
 
+#include "message_text.h"
 #include "problem_schema_registry.h"
 #include "problem_validator.h"
 
@@ -762,12 +763,6 @@ bool Matches(const std::vector<Step>& steps, const std::vector<std::string>& pre
   for (std::size_t i = 0; i < prefix.size(); ++i)
     if (steps[i].index || steps[i].text != prefix[i]) return false;
   return true;
-}
-
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s.empty() ? "none defined" : s;
 }
 
 [[noreturn]] void FailUnknownPath(const ProblemSpec& spec, std::string_view path) {

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "message_text.h"
 #include "problem_schema_registry.h"
 #include "touchdown/sim/problem_schema.h"
 
@@ -13,14 +14,6 @@ namespace touchdown::sim {
 namespace {
 
 constexpr double kPositionTolerance = 1e-9;  ///< relative to rotor length, for `at` at the ends
-
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
-
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s.empty() ? "none defined" : s;
-}
 
 class Checker {
  public:

@@ -4,17 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "message_text.h"
 #include "touchdown/sim/error.h"
 
 namespace touchdown::sim {
 namespace {
-
-/// A number with 4 significant digits, for messages.
-std::string Sig(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
 
 int ChannelIndex(const std::vector<std::string>& names, const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);

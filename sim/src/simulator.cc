@@ -9,18 +9,12 @@
 #include <memory>
 
 #include "drop_dynamics.h"
+#include "message_text.h"
 #include "run_metrics.h"
 #include "segment_stepper.h"
 
 namespace touchdown::sim {
 namespace {
-
-/// A number with 4 significant digits, for messages.
-std::string Sig(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
 
 using State = std::vector<double>;
 

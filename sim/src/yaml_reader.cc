@@ -1,4 +1,5 @@
 #include "touchdown/sim/yaml_reader.h"
+#include "message_text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -63,14 +64,6 @@ std::string Lower(std::string s) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
-
-std::string JoinList(const std::vector<std::string>& items) {
-  std::string s;
-  for (const auto& item : items) s += (s.empty() ? "" : ", ") + item;
-  return s;
-}
-
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
 SourceLocation ToLocation(const std::string& file, const YAML::Mark& mark) {
   SourceLocation where;
