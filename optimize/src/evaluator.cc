@@ -352,7 +352,17 @@ void CheckStudy(const StudySpec& study, const Evaluator& evaluator) {
   }
   for (const SweepAxis& a : study.sweep) {
     evaluator.CheckNumericPath(a.path, "sweep", a.where);
-    design.insert(a.path);
+    if (!design.insert(a.path).second)
+      throw InputError(a.where, "sweep." + a.path, "each sweep path once", "'" + a.path + "' twice",
+                       "remove one of them");
+    for (const LinkedValues& l : a.with) {
+      evaluator.CheckNumericPath(l.path, "sweep." + a.path + ".with", l.where);
+      if (!design.insert(l.path).second)
+        throw InputError(l.where, "sweep." + a.path + ".with." + l.path,
+                         "a path that is not already an axis or linked to one",
+                         "'" + l.path + "' set twice by the sweep",
+                         "link each problem value to one axis only");
+    }
   }
   for (const EnsembleVary& v : study.ensemble.vary) {
     evaluator.CheckNumericPath(v.path, "ensemble.vary", v.where);

@@ -202,6 +202,20 @@ std::vector<SweepAxis> ReadSweep(const YamlMap& m) {
             "included)");
       for (long i = 0; i < steps; ++i) a.values.push_back(GridPoint(from, to, i, steps, log));
     }
+    if (auto wm = am.OptionalMap("with")) {
+      for (const auto& link : wm->Entries()) {
+        LinkedValues l;
+        l.path = link.key;
+        l.where = link.key_where;
+        l.values = link.value.AsNumbers();
+        if (l.values.size() != a.values.size())
+          link.value.Fail("a list of " + std::to_string(a.values.size()) +
+                              " numbers, one per point of the axis " + a.path,
+                          std::to_string(l.values.size()) + " numbers");
+        a.with.push_back(std::move(l));
+      }
+      if (a.with.empty()) wm->value().Fail("at least one key path: [values, one per point]");
+    }
     am.CheckNoUnknownKeys();
     axes.push_back(std::move(a));
   }

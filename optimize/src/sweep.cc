@@ -29,18 +29,32 @@ SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> e
   const int S = static_cast<int>(study.scenarios.size());
 
   // The grid, first axis slowest.
-  std::vector<std::vector<double>> grid;
+  // The grid, first axis slowest, as indices into each axis' values.
+  std::vector<std::vector<std::size_t>> index;
   if (study.sweep.size() == 1) {
-    for (double x : study.sweep[0].values) grid.push_back({x});
+    for (std::size_t i = 0; i < study.sweep[0].values.size(); ++i) index.push_back({i});
   } else {
-    for (double x : study.sweep[0].values)
-      for (double y : study.sweep[1].values) grid.push_back({x, y});
+    for (std::size_t i = 0; i < study.sweep[0].values.size(); ++i)
+      for (std::size_t j = 0; j < study.sweep[1].values.size(); ++j) index.push_back({i, j});
   }
+  // Per point: the axis values, then the linked values (axis by axis, in file order).
+  std::vector<std::vector<double>> grid, linked;
   std::vector<std::vector<Setting>> designs;
-  for (const auto& x : grid) {
+  for (const auto& ix : index) {
+    std::vector<double> x, w;
     std::vector<Setting> d;
-    for (std::size_t a = 0; a < x.size(); ++a)
-      d.push_back({study.sweep[a].path, sim::FormatNumber(x[a])});
+    for (std::size_t a = 0; a < ix.size(); ++a) {
+      const SweepAxis& axis = study.sweep[a];
+      x.push_back(axis.values[ix[a]]);
+      d.push_back({axis.path, sim::FormatNumber(x.back())});
+    }
+    for (std::size_t a = 0; a < ix.size(); ++a)
+      for (const LinkedValues& l : study.sweep[a].with) {
+        w.push_back(l.values[ix[a]]);
+        d.push_back({l.path, sim::FormatNumber(w.back())});
+      }
+    grid.push_back(std::move(x));
+    linked.push_back(std::move(w));
     designs.push_back(std::move(d));
   }
   engine.Plan(static_cast<long>(designs.size()) * S * static_cast<long>(members.size()));
@@ -56,8 +70,11 @@ SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> e
       for (const Scenario& sc : study.scenarios) summary.columns.push_back(m + "[" + sc.name + "]");
     }
   }
-  std::vector<std::string> header;
-  for (const SweepAxis& a : study.sweep) header.push_back(a.path);
+  std::vector<std::string> axis_columns;  // the axes, then the linked paths
+  for (const SweepAxis& a : study.sweep) axis_columns.push_back(a.path);
+  for (const SweepAxis& a : study.sweep)
+    for (const LinkedValues& l : a.with) axis_columns.push_back(l.path);
+  std::vector<std::string> header = axis_columns;
   if (study.objective) {
     header.push_back("objective");
     header.push_back("objective.std_error");
@@ -72,7 +89,7 @@ SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> e
     sweep_csv.Open((std::filesystem::path(options.output_dir) / "sweep.csv").string(), header);
 
   std::vector<std::string> hist_header = {"point"};
-  for (const SweepAxis& a : study.sweep) hist_header.push_back(a.path);
+  hist_header.insert(hist_header.end(), axis_columns.begin(), axis_columns.end());
   if (study.objective) {
     hist_header.push_back("objective");
     hist_header.push_back("objective.std_error");
@@ -105,6 +122,7 @@ SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> e
     }
     std::vector<std::string> cells;
     for (double x : row.x) cells.push_back(CsvNumber(x));
+    for (double w : linked[p]) cells.push_back(CsvNumber(w));
     row.objective = row.objective_std_error = std::nan("");
     if (study.objective) {
       const Estimate e =

@@ -116,6 +116,49 @@ TEST_F(StudyLoaderTest, GridPointsAreTheShortestDecimals) {
   EXPECT_NEAR(t.sweep[0].values[2], 2.0 / 3.0, 5e-16);
 }
 
+// `with:` sets further problem values together with an axis, one per axis point.
+TEST_F(StudyLoaderTest, SweepAxisWithLinkedValues) {
+  const StudySpec s = Load(
+      "problem: rotor.yaml\nsweep:\n  axial_backup_bearings.ABB.radius:\n"
+      "    values: [0.02, 0.04]\n"
+      "    with: {axial_backup_bearings.ABB.stiffness: [1.8e9, 1.9e9],\n"
+      "           axial_backup_bearings.ABB.damping: [5e5, 5.1e5]}\n",
+      StudyKind::kSweep);
+  ASSERT_EQ(s.sweep[0].with.size(), 2u);
+  EXPECT_EQ(s.sweep[0].with[0].path, "axial_backup_bearings.ABB.stiffness");
+  EXPECT_EQ(s.sweep[0].with[0].values, (std::vector<double>{1.8e9, 1.9e9}));
+  EXPECT_EQ(s.sweep[0].with[1].values, (std::vector<double>{5e5, 5.1e5}));
+  // from/to/steps takes links too; their count is the grid's.
+  const StudySpec t = Load(
+      "problem: rotor.yaml\nsweep: {speed_rpm: {from: 0, to: 2000, steps: 3, "
+      "with: {axial_backup_bearings.ABB.friction: [0.1, 0.2, 0.3]}}}\n",
+      StudyKind::kSweep);
+  EXPECT_EQ(t.sweep[0].with[0].values, (std::vector<double>{0.1, 0.2, 0.3}));
+}
+
+TEST_F(StudyLoaderTest, SweepLinkedValuesErrors) {
+  TD_EXPECT_THROW_WITH(Load("problem: rotor.yaml\nsweep: {speed_rpm: {values: [1, 2, 3], "
+                            "with: {axial_backup_bearings.ABB.friction: [0.1, 0.2]}}}\n",
+                            StudyKind::kSweep),
+                       InputError, "study.yaml:2", "axial_backup_bearings.ABB.friction",
+                       "a list of 3 numbers, one per point of the axis speed_rpm", "2 numbers");
+  TD_EXPECT_THROW_WITH(
+      Load("problem: rotor.yaml\nsweep: {speed_rpm: {values: [1], with: {}}}\n", StudyKind::kSweep),
+      InputError, "with", "at least one key path");
+  TD_EXPECT_THROW_WITH(LoadAndCheck("problem: rotor.yaml\nsweep: {speed_rpm: {values: [1], "
+                                    "with: {axial_backup_bearings.ABB.frction: [0.1]}}}\n",
+                                    StudyKind::kSweep),
+                       InputError, "study.yaml:2",
+                       "sweep.speed_rpm.with.axial_backup_bearings.ABB.frction",
+                       "did you mean 'friction'");
+  TD_EXPECT_THROW_WITH(LoadAndCheck("problem: rotor.yaml\nsweep: {speed_rpm: {values: [1, 2], "
+                                    "with: {axial_backup_bearings.ABB.friction: [0.1, 0.2]}},\n"
+                                    "  axial_backup_bearings.ABB.damping: {values: [1, 2], "
+                                    "with: {axial_backup_bearings.ABB.friction: [0.1, 0.2]}}}\n",
+                                    StudyKind::kSweep),
+                       InputError, "axial_backup_bearings.ABB.friction", "set twice by the sweep");
+}
+
 TEST_F(StudyLoaderTest, DefaultValidationForOptimize) {
   const StudySpec s = Load(
       "problem: rotor.yaml\nensemble: {members: 2, seed: 4}\n"

@@ -26,7 +26,7 @@ TEST(SweepTest, TwoAxisGridWithEnsembleStatistics) {
   s.ensemble.members = 4;
   const Distribution d = Distribution::Values({-1, 1, -2, 2});
   s.ensemble.vary.push_back({"n", d, {}});
-  s.sweep = {{"a", {1, 2}, {}}, {"b", {0, 5, 7}, {}}};
+  s.sweep = {{"a", {1, 2}, {}, {}}, {"b", {0, 5, 7}, {}, {}}};
   s.objective = MetricAggregate{"f", Aggregate::kMax, Aggregate::kMax, {}};
   const std::string dir = testing::FreshTempDir("sweep_grid");
   EngineOptions o;
@@ -64,6 +64,45 @@ TEST(SweepTest, PointEqualsTheSameSimulateRun) {
   EXPECT_EQ(r.rows[1].mean[1], direct.peak_force.at("ABB"));
   EXPECT_EQ(r.rows[1].mean[2], static_cast<double>(direct.steps));
   EXPECT_LT(r.rows[1].mean[0], r.rows[0].mean[0]);  // more friction stops sooner
+}
+
+// A linked value (`with:`) is set at its axis point: the point equals the run with both values,
+// and sweep.csv / history.csv carry the linked column after the axes.
+TEST(SweepTest, LinkedValuesMoveWithTheirAxis) {
+  const std::string dir = testing::FreshTempDir("sweep_linked");
+  const std::string problem =
+      testing::WriteTextFile(dir, "rotor.yaml", testing::SpinDownProblemYaml());
+  const StudySpec s = LoadStudyFromString(
+      "problem: rotor.yaml\n"
+      "sweep: {axial_backup_bearings.ABB.friction: {values: [0.25, 0.3],\n"
+      "        with: {axial_backup_bearings.ABB.radius: [0.03, 0.02]}}}\n"
+      "metrics: [stop_time]\n",
+      "study.yaml", StudyKind::kSweep, dir);
+  EngineOptions o;
+  o.output_dir = dir + "/out";
+  const SweepSummary r = RunSweep(s, MakeSimulatorEvaluator(s.problem), o);
+  ASSERT_EQ(r.rows.size(), 2u);
+  ASSERT_EQ(r.failed, 0);
+  for (int p = 0; p < 2; ++p) {
+    const auto model = sim::AssembleModel(sim::LoadProblem(
+        problem, {{"axial_backup_bearings.ABB.friction", p == 0 ? "0.25" : "0.3"},
+                  {"axial_backup_bearings.ABB.radius", p == 0 ? "0.03" : "0.02"}}));
+    const sim::SimulationSummary direct = sim::Simulate(*model, {});
+    ASSERT_TRUE(direct.stop_time);
+    EXPECT_EQ(r.rows[p].mean[0], *direct.stop_time) << "point " << p;
+  }
+  // The braking torque mu F R is 0.0075 F at point 0 and 0.006 F at point 1: with the link
+  // the second point stops later, without it (radius fixed) it would stop sooner.
+  EXPECT_GT(r.rows[1].mean[0], r.rows[0].mean[0]);
+  const std::string csv = testing::ReadTextFile(dir + "/out/sweep.csv");
+  EXPECT_EQ(csv.substr(0, csv.find(',', csv.find(',') + 1)),
+            "axial_backup_bearings.ABB.friction,axial_backup_bearings.ABB.radius");
+  EXPECT_NE(csv.find("\n0.3,0.02,"), std::string::npos);
+  const std::string hist = testing::ReadTextFile(dir + "/out/history.csv");
+  EXPECT_EQ(hist.substr(0, hist.find('\n'))
+                .find("point,axial_backup_bearings.ABB.friction,"
+                      "axial_backup_bearings.ABB.radius,"),
+            0u);
 }
 
 }  // namespace

@@ -87,11 +87,20 @@ struct Scenario {
   sim::SourceLocation where;
 };
 
+/// A problem value that moves with a sweep axis: values[i] is set at the axis' i-th point
+/// (e.g. a contact stiffness derived from the swept radius).
+struct LinkedValues {
+  std::string path;
+  std::vector<double> values;  ///< one per axis point, in the axis' order
+  sim::SourceLocation where;
+};
+
 /// One axis of a sweep grid.
 struct SweepAxis {
   std::string path;
   std::vector<double> values;  ///< the grid values, in order
   sim::SourceLocation where;
+  std::vector<LinkedValues> with;  ///< values set together with this axis (`with:`), may be empty
 };
 
 struct SensitivitySpec {
