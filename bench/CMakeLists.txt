@@ -5,3 +5,7 @@ if(TOUCHDOWN_BENCH_SOURCES)
   target_link_libraries(touchdown_bench PRIVATE touchdown::sim touchdown::optimize benchmark::benchmark_main touchdown_warnings)
   target_compile_definitions(touchdown_bench PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Quasi-static placement of the seed ring's whip band (docs/study-seed.md, test 3b).
+add_executable(seed_band_statics seed_band_statics.cc)
+target_link_libraries(seed_band_statics PRIVATE touchdown::sim touchdown_warnings)

@@ -16,4 +16,16 @@ ensemble:
 objective: {metric: vval.BB1, over_ensemble: mean, over_scenarios: max}
 metrics: [vval.BB1, vval.BB2, vval_max, peak_force.BB1, peak_force.BB2, peak_force.ABB, speed_final, whirl.BB1.contact_fraction, whirl.BB2.contact_fraction, end_time, steps]
 # 0.02, 0.04, ..., 0.20 m (10 points).
-sweep: {axial_backup_bearings.ABB.radius: {from: 0.02, to: 0.20, steps: 10}}
+# R_ABB = 0.02, 0.04, ..., 0.20 m. The ABB stiffness and damping follow the radius as in
+# turbo_2400kg_hertz.yaml: the bronze ring face (E 110 GPa, 20 mm wide, 10 mm thick) has
+# E 2 pi R w / t = 2.77e10 N/m at 0.02 m and 2.77e11 at 0.20 m, in series with the 2e9 N/m thrust
+# housing: K = 1.87e9 ... 1.99e9 N/m; c = 2 zeta sqrt(K m), zeta 0.1222 (e = 0.7), m = 2389 kg.
+# (docs/study-seed/seed_fig8_radius_fixed_k/ has the same sweep at the file's fixed 2.0e9 / 5.3e5.)
+sweep:
+  axial_backup_bearings.ABB.radius:
+    from: 0.02
+    to: 0.20
+    steps: 10
+    with:
+      axial_backup_bearings.ABB.stiffness: [1.87e9, 1.93e9, 1.95e9, 1.96e9, 1.97e9, 1.98e9, 1.98e9, 1.98e9, 1.98e9, 1.99e9]
+      axial_backup_bearings.ABB.damping: [5.16e5, 5.25e5, 5.28e5, 5.29e5, 5.30e5, 5.31e5, 5.31e5, 5.32e5, 5.32e5, 5.32e5]

@@ -96,7 +96,15 @@ class Study:
         if not history:
             raise InputError(f"{directory}/history.csv: no grid point (has the sweep run?)")
         fixed = {"point", "objective", "objective.std_error", "failed", "status", "reason"}
-        axes = [k for k in history[0].keys() if k not in fixed]
+        columns = [k for k in history[0].keys() if k not in fixed]
+        # A column that is a function of an earlier axis is a linked value (`with:` of the
+        # sweep, e.g. a stiffness derived from the swept radius), not an axis.
+        axes = []
+        for c in columns:
+            if not any(len({(r[a], r[c]) for r in history}) == len({r[a] for r in history})
+                       for a in axes):
+                axes.append(c)
+        self.linked = [c for c in columns if c not in axes]
         if len(axes) not in (1, 2):
             raise InputError(f"{directory}/history.csv: expected one or two sweep axes, found {axes}")
         # Two axes: the first one (varying slowest) splits the scenarios ("seed, speed_rpm =
@@ -278,6 +286,63 @@ def markdown(study, name, metrics, trend_from=None):
     return "\n".join(lines)
 
 
+def bands(study):
+    """Per scenario with a runaway: runaways per point, the band (the longest run of
+    consecutive points where at least half the members ran away: onset, edge) and the
+    runaways outside it, below and above."""
+    out = []
+    for s in study.scenarios:
+        cells = [study.cell(p, s, []) for p in study.points]
+        if not any(c["runaway"] for c in cells):
+            continue
+        half = [c["members"] > 0 and 2 * c["runaway"] >= c["members"] for c in cells]
+        onset = edge = None  # the longest run of points with half or more runaways
+        i = 0
+        while i < len(half):
+            if not half[i]:
+                i += 1
+                continue
+            j = i
+            while j + 1 < len(half) and half[j + 1]:
+                j += 1
+            if onset is None or j - i > edge - onset:
+                onset, edge = i, j
+            i = j + 1
+        out.append({"scenario": s, "pattern": "".join(str(c["runaway"]) for c in cells),
+                    "runaways": sum(c["runaway"] for c in cells),
+                    "runs": sum(c["members"] for c in cells),
+                    "onset": cells[onset]["x"] if onset is not None else None,
+                    "edge": cells[edge]["x"] if edge is not None else None,
+                    "below_onset": sum(c["runaway"] for c in cells[:onset]) if onset is not None
+                    else None,
+                    "above_edge": sum(c["runaway"] for c in cells[edge + 1:]) if edge is not None
+                    else None})
+    return out
+
+
+def bands_markdown(study, name):
+    rows = bands(study)
+    if not rows:
+        return ""
+    label, scale = units(study.axis)[:2]
+    xs = [study.x[p] * scale for p in study.points]
+    lines = [f"### {name}: runaway band along {study.axis}", "",
+             f"Runaways per point ({label} {xs[0]:g} to {xs[-1]:g}, one digit per point), the "
+             "band (the longest run of points where at least half the members ran away: onset "
+             "and edge), and the runaways outside it:", "",
+             "| scenario | runaways / runs | runaways per point | onset | edge | below the onset | above the edge |",
+             "|---|---|---|---|---|---|---|"]
+    for b in rows:
+        f = lambda v: "–" if v is None else f"{v * scale:g}"
+        top = b["edge"] is not None and b["edge"] == study.x[study.points[-1]]
+        edge = ("≥ " if top else "") + f(b["edge"])  # the band runs past the grid
+        lines.append(f"| {b['scenario']} | {b['runaways']}/{b['runs']} | `{b['pattern']}` | "
+                     f"{f(b['onset'])} | {edge} | "
+                     f"{'–' if b['below_onset'] is None else b['below_onset']} | "
+                     f"{'–' if b['above_edge'] is None else b['above_edge']} |")
+    return "\n".join(lines) + "\n"
+
+
 def offsets_markdown(study, metric, step):
     """Single-member grids offset from each other: value per base point and offset, and the RMS
     difference of the member-mean curve between points h apart (h = the offsets and step)."""
@@ -367,6 +432,9 @@ def main(argv=None):
             study = Study(directory)
             x_from = trend_from.get(study.axis)
             parts.append(markdown(study, name, metrics, x_from))
+            band_table = bands_markdown(study, name)
+            if band_table:
+                parts.append(band_table)
             single = all(len(r) == 1 for r in study.rows.values())
             if args.offsets and single:  # offset grids: single-member studies only
                 for m in metrics:
@@ -376,6 +444,8 @@ def main(argv=None):
                 write_csv(os.path.join(args.csv_dir, name + "_points.csv"),
                           [study.cell(p, s, metrics) for s in study.scenarios
                            for p in study.points])
+                if band_table:
+                    write_csv(os.path.join(args.csv_dir, name + "_bands.csv"), bands(study))
                 write_csv(os.path.join(args.csv_dir, name + "_trend.csv"),
                           [study.trend(s, m, f) for f in [None] + (
                               [x_from] if x_from is not None else [])

@@ -135,6 +135,35 @@ def main():
         # paired (3300) - (3600): 10 - 13 = -3 at 0 kN, 20 - 26 = -6 at 8 kN
         check("| 0 | -3.0 ± 0.0 (2) |" in text and "| 8 | -6.0 ± 0.0 (2) |" in text,
               "two-axis paired difference")
+        # A linked column (`with:` of the sweep: a function of the axis) is not an axis; the
+        # runaway band is the longest run of points with half or more members run away.
+        d4 = os.path.join(tmp, "band")
+        os.makedirs(d4)
+        runaways = [0, 2, 0, 2, 2, 0, 2, 0]  # of 2 members: band = points 3..4; 1 and 6 alone
+        with open(os.path.join(d4, "history.csv"), "w") as f:
+            f.write("point,loads.axial_force,axial_backup_bearings.ABB.stiffness,failed,status,"
+                    "reason\n")
+            for p in range(len(runaways)):
+                f.write(f"{p},{1000 * p},{1e9 + 1e8 * (p % 3 == 0)},0,ok,\n")
+        with open(os.path.join(d4, "evaluations.csv"), "w") as f:
+            f.write("point,scenario,member,key,status,reason,vval.BB1\n")
+            for p, r in enumerate(runaways):
+                for m in range(2):
+                    if m < r:
+                        f.write(f"{p},seed,{m},k,failed,BB1 penetration beyond "
+                                f"simulation.max_penetration,\n")
+                    else:
+                        f.write(f"{p},seed,{m},k,completed,,{50 + p}\n")
+        md4 = os.path.join(tmp, "band.md")
+        out4 = os.path.join(tmp, "band_csv")
+        rc = subprocess.call([sys.executable, SCRIPT, d4, "--metrics", "vval.BB1", "--markdown",
+                              md4, "--csv-dir", out4])
+        text = open(md4).read()
+        check(rc == 0 and "band along loads.axial_force" in text, f"band table ({rc})")
+        check("| seed | 8/16 | `02022020` | 3 | 4 | 2 | 2 |" in text, "band onset, edge, outside")
+        b = list(csv.DictReader(open(os.path.join(out4, "band_bands.csv"))))
+        check(len(b) == 1 and near(b[0]["onset"], 3000) and near(b[0]["edge"], 4000),
+              f"bands csv {b}")
         rc = subprocess.call([sys.executable, SCRIPT, os.path.join(tmp, "missing")],
                              stderr=subprocess.DEVNULL)
         check(rc == 2, f"missing directory: exit {rc}")
