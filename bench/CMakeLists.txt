@@ -6,6 +6,7 @@ if(TOUCHDOWN_BENCH_SOURCES)
   target_compile_definitions(touchdown_bench PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-# Quasi-static placement of the seed ring's whip band (docs/study-seed.md, test 3b).
-add_executable(seed_band_statics seed_band_statics.cc)
-target_link_libraries(seed_band_statics PRIVATE touchdown::sim touchdown_warnings)
+# Where the seed ring's whip band lies: quasi-static estimate and linear stability of the dropped
+# rotor along the axial force (docs/study-seed.md, test 3b).
+add_executable(seed_band_analysis seed_band_analysis.cc)
+target_link_libraries(seed_band_analysis PRIVATE touchdown::sim touchdown_warnings)

@@ -532,6 +532,22 @@ DropDynamics::Levitation DropDynamics::LevitatedStability() const {
   return result;
 }
 
+std::vector<int> DropDynamics::DroppedFeedbackStates() const {
+  std::vector<bool> excluded(size_, false);
+  excluded[i_phi_] = excluded[i_omega_] = true;
+  for (const Bb& bb : bbs_)
+    if (bb.race_state >= 0) excluded[bb.race_state] = true;
+  for (const auto* group : {&radial_ambs_, &axial_ambs_})
+    for (const Amb& a : *group)
+      if (a.fails && a.pid_state >= 0)
+        for (int k = 0; k < (a.spec->type == MagneticBearingSpec::Type::kRadial ? 4 : 2); ++k)
+          excluded[a.pid_state + k] = true;
+  std::vector<int> idx;
+  for (int i = 0; i < i_energy_; ++i)
+    if (!excluded[i]) idx.push_back(i);
+  return idx;
+}
+
 std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {
   std::vector<double> a(size_, atol);
   // Rates: a rate error e_v on a coordinate oscillating at omega_i moves its displacement by

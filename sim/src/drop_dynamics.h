@@ -85,6 +85,9 @@ class DropDynamics {
     double spectral_radius = 0;         ///< largest |eigenvalue|, 1/s
   };
   Levitation LevitatedStability() const;
+  /// The states that feed back after the drop: those of LevitatedStability without the
+  /// controller states of failed AMBs (the unknowns of a dropped equilibrium, dropped_stability.h).
+  std::vector<int> DroppedFeedbackStates() const;
 
   double SpinSpeed(const double* x) const { return x[i_omega_]; }
   /// Absolute tolerance per state component for `atol` given in physical units (m at the force

@@ -10,7 +10,8 @@ namespace touchdown::sim {
 
 RotorStaticsResult SolveRotorStatics(const Rotor& rotor, const std::vector<StaticSpring>& springs,
                                      const std::vector<int>& clamped_tilt_nodes,
-                                     const Eigen::Vector2d& acceleration) {
+                                     const Eigen::Vector2d& acceleration,
+                                     const std::vector<StaticPointForce>& point_forces) {
   const int n = rotor.n_dof;
   Eigen::MatrixXd K = rotor.K;
   for (const StaticSpring& s : springs) {
@@ -33,7 +34,11 @@ RotorStaticsResult SolveRotorStatics(const Rotor& rotor, const std::vector<Stati
     r(4 * i) = acceleration.x();
     r(4 * i + 1) = acceleration.y();
   }
-  const Eigen::VectorXd f = rotor.M * r;  // N and N m (n_dof)
+  Eigen::VectorXd f = rotor.M * r;  // N and N m (n_dof)
+  for (const StaticPointForce& p : point_forces) {
+    TD_CHECK(p.node >= 0 && p.node < rotor.n_nodes, "point force on a node outside the rotor");
+    f.segment<2>(4 * p.node) += p.force;
+  }
   const int nf = static_cast<int>(free.size());
   Eigen::MatrixXd Kff(nf, nf);
   Eigen::VectorXd ff(nf);
