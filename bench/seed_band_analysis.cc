@@ -90,13 +90,18 @@ int Run(int argc, char** argv) {
   for (double r : radii) std::printf("R_ABB %.3f m: edge F_edge = M_0 / R = %.0f N\n", r, m0 / r);
   if (forces.empty()) return 0;
   std::printf("\nF_ax (N), growth (1/s), frequency (Hz), ABB tilt (rad), BB1 / BB2 force (N)\n");
+  std::vector<double> previous;
   for (double force : forces) {
     std::vector<Override> o = overrides;
     o.push_back(ParseOverride("loads.axial_force=" + std::to_string(force)));
     ProblemSpec s = LoadProblem(argv[1], o);
     for (UnbalanceSpec& u : s.loads.unbalance) u.amount = 0;
     const auto model = AssembleModel(s, rotor);
-    const DroppedStabilitySummary d = AnalyzeDroppedStability(*model);
+    DroppedStabilityOptions options;
+    options.initial_state = previous;  // continuation from the last equilibrium found,
+    if (!previous.empty()) options.first_pseudo_step = 1e3;  // by Newton steps
+    const DroppedStabilitySummary d = AnalyzeDroppedStability(*model, options);
+    if (d.converged) previous = d.state;
     if (!d.converged) {
       std::printf("%8.0f  %s\n", force, d.termination.c_str());
       continue;

@@ -111,3 +111,12 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/seed_study_test.py)
   set_tests_properties(seed_study_script PROPERTIES TIMEOUT 60)
 endif()
+if(TOUCHDOWN_BUILD_BENCH)
+  # The whip-band analysis of docs/study-seed.md runs on the turbo rotor (about a second): the
+  # statics line and one stability row per force.
+  add_test(NAME seed_band_analysis_tool
+           COMMAND seed_band_analysis ${PROJECT_SOURCE_DIR}/problems/turbo_2400kg.yaml
+                   --set axial_backup_bearings.ABB.ring_model=seed --forces 2000 6000 4000)
+  set_tests_properties(seed_band_analysis_tool PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "holding moment M_0 [0-9.]+ N m.*\n +6000 +[0-9.e+-]+ +[0-9.]+ ")
+endif()

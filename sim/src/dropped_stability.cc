@@ -52,6 +52,11 @@ DroppedStabilitySummary AnalyzeDroppedStability(const Model& model,
   // Long after the drop: the failed AMBs' forces have decayed.
   const double t = model.spec.drop.time + 1.0 + 100 * model.spec.drop.decay;
   std::vector<double> x = dyn.InitialState(), f(n), fp(n), fm(n);
+  if (!options.initial_state.empty()) {
+    TD_CHECK(static_cast<int>(options.initial_state.size()) == n,
+             "dropped stability: initial_state has the wrong size");
+    for (int i : idx) x[i] = options.initial_state[i];
+  }
   const std::vector<double> scale = dyn.AbsoluteTolerances(1e-6);  // state scales (m at ports)
 
   auto residual = [&](const std::vector<double>& s, Eigen::VectorXd* r) {

@@ -19,6 +19,9 @@ struct DroppedStabilityOptions {
   double first_pseudo_step = 1e-4;  ///< s, first pseudo-time step (grows as the residual falls)
   double tolerance = 1e-10;         ///< converged when every Newton step is below
                                     ///< tolerance * (|y| + scale) per state
+  /// Start of the iteration (full state vector, e.g. the equilibrium of a neighbouring
+  /// problem, for continuation); empty: the levitated initial state.
+  std::vector<double> initial_state;
   bool IsValid(std::string* why) const;
 };
 
