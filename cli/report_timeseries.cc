@@ -9,6 +9,7 @@
 #include <numbers>
 #include <optional>
 
+#include "channel_units.h"
 #include "report_csv.h"
 #include "report_data.h"
 #include "touchdown/sim/error.h"
@@ -17,7 +18,6 @@ namespace touchdown::cli::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRadPerSecToRpm = 60.0 / (2.0 * std::numbers::pi);
 constexpr size_t kBlockBytes = size_t{1} << 20;  // read 1 MiB at a time
 
 // Radial BB names: components of type "bb" in model.json; without it, every <name> with

@@ -22,7 +22,6 @@
 namespace touchdown::cli {
 namespace {
 
-constexpr double kRadPerSecToRpm = 60.0 / (2.0 * std::numbers::pi);
 
 // Every file a simulate run writes (removed before a rerun).
 const std::vector<std::string>& SimulateOutputs() {

@@ -25,7 +25,6 @@ constexpr long kMaxElementsPerSection = kMaxRotorElements;  // the whole rotor's
 constexpr long kMaxModes = 100000;
 constexpr long kMaxPads = 1000;
 constexpr long kMaxRingPoints = 1000;        // Gauss-Legendre points of a distributed ring
-constexpr double kPositionTolerance = 1e-9;  ///< relative to rotor length, for `at` at the ends
 
 /// Input errors collected where reading can go on (another component, another section), so
 /// one run reports them all.

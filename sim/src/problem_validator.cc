@@ -13,7 +13,6 @@ namespace touchdown::sim {
 
 namespace {
 
-constexpr double kPositionTolerance = 1e-9;  ///< relative to rotor length, for `at` at the ends
 
 class Checker {
  public:

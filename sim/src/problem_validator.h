@@ -24,6 +24,9 @@ struct ProblemFinding {
 /// Every check of ValidateProblem, in file order (errors and warnings); no errors = valid.
 std::vector<ProblemFinding> CheckProblem(const ProblemSpec& spec);
 
+/// Tolerance of a component position `at` at the rotor's ends, relative to the rotor length.
+constexpr double kPositionTolerance = 1e-9;
+
 /// Largest number of beam elements in the whole rotor: the assembly is dense, O(n^3) in the
 /// 4 (elements + 1) degrees of freedom (turbo_2400kg refined: 250 elements 1.5 s of CPU, 500
 /// 13.9 s and 272 MB; 1200 took 277 s wall). docs/problem-format.md, "The element cap".
