@@ -350,14 +350,19 @@ void CheckStudy(const StudySpec& study, const Evaluator& evaluator) {
     evaluator.CheckNumericPath(v.path, "variables", v.where);
     design.insert(v.path);
   }
+  // A path may be both an optimization variable and a sweep axis (one file serves several
+  // commands), but the sweep sets each path once.
+  std::set<std::string> swept;
   for (const SweepAxis& a : study.sweep) {
     evaluator.CheckNumericPath(a.path, "sweep", a.where);
-    if (!design.insert(a.path).second)
+    design.insert(a.path);
+    if (!swept.insert(a.path).second)
       throw InputError(a.where, "sweep." + a.path, "each sweep path once", "'" + a.path + "' twice",
                        "remove one of them");
     for (const LinkedValues& l : a.with) {
       evaluator.CheckNumericPath(l.path, "sweep." + a.path + ".with", l.where);
-      if (!design.insert(l.path).second)
+      design.insert(l.path);
+      if (!swept.insert(l.path).second)
         throw InputError(l.where, "sweep." + a.path + ".with." + l.path,
                          "a path that is not already an axis or linked to one",
                          "'" + l.path + "' set twice by the sweep",
