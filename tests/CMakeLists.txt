@@ -112,11 +112,12 @@ if(Python3_FOUND)
   set_tests_properties(seed_study_script PROPERTIES TIMEOUT 60)
 endif()
 if(TOUCHDOWN_BUILD_BENCH)
-  # The whip-band analysis of docs/study-seed.md runs on the turbo rotor (about a second): the
-  # statics line and one stability row per force.
+  # The whip-band analysis command of docs/study-seed.md (test 3b), as written there (a few
+  # seconds): the statics lines and one stability row per force.
   add_test(NAME seed_band_analysis_tool
            COMMAND seed_band_analysis ${PROJECT_SOURCE_DIR}/problems/turbo_2400kg.yaml
-                   --set axial_backup_bearings.ABB.ring_model=seed --forces 2000 6000 4000)
+                   --set axial_backup_bearings.ABB.ring_model=seed --forces 2000 26000 500
+                   --radii 0.08 0.12 0.16)
   set_tests_properties(seed_band_analysis_tool PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "holding moment M_0 [0-9.]+ N m.*\n +6000 +[0-9.e+-]+ +[0-9.]+ ")
 endif()
