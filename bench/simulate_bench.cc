@@ -8,6 +8,10 @@
 //   BM_TurboDropNoStaticCorrection  the same at the file tolerances without the static-correction
 //                             shapes.
 //   BM_TurboPhase/duration_us:D     the same run cut at D us: step budget by phase.
+//   BM_ContactEvents/stiff:S/events:E  the 1 s drop of turbo_2400kg.yaml (S = 0) or
+//                             turbo_2400kg_stiff.yaml (S = 1) with simulation.contact_events
+//                             off / on (E = 0 / 1); counters rejected, contact_starts,
+//                             rejected_at_starts from one more, tracked run.
 //   BM_MeshAssemble/scale_pct:P  LoadProblem + AssembleModel with every shaft section's
 //                             `elements` scaled by P/100 (rotor.shaft[i].elements overrides):
 //                             P = 25, 100, 425 -> 29, 118, 497 nodes; reduction stays modes: 20.
@@ -147,6 +151,33 @@ BENCHMARK(BM_TurboPhase)
     ->Arg(300000)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// simulation.contact_events off / on (docs/performance.md, "Contact events") on the 1 s turbo drop
+// at the file tolerances, stiff:0 = problems/turbo_2400kg.yaml, stiff:1 =
+// problems/turbo_2400kg_stiff.yaml. Timed runs as RunDrop; then one more run with
+// SimulateOptions::track_contact_starts (not timed) gives the counters rejected (trial steps
+// rejected by the error control), contact_starts and rejected_at_starts (rejections of the step
+// a contact start fell in and of the next one).
+void BM_ContactEvents(benchmark::State& state) {
+  const bool stiff = state.range(0) != 0, events = state.range(1) != 0;
+  const std::string file = std::string(TOUCHDOWN_SOURCE_DIR) + "/problems/" +
+                           (stiff ? "turbo_2400kg_stiff.yaml" : "turbo_2400kg.yaml");
+  const auto model = sim::AssembleModel(
+      sim::LoadProblem(file, {{"simulation.contact_events", events ? "true" : "false"}}));
+  RunDrop(state, *model);
+  sim::SimulateOptions tracked;
+  tracked.track_contact_starts = true;
+  const sim::SimulationSummary s = sim::Simulate(*model, tracked);
+  state.counters["rejected"] = static_cast<double>(s.integration.rejected_steps);
+  state.counters["contact_starts"] = static_cast<double>(s.integration.contact_starts);
+  state.counters["rejected_at_starts"] =
+      static_cast<double>(s.integration.rejected_at_contact_starts);
+}
+BENCHMARK(BM_ContactEvents)
+    ->ArgNames({"stiff", "events"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 void BM_MeshAssemble(benchmark::State& state) {
   const std::vector<sim::Override> o = MeshOverrides(static_cast<int>(state.range(0)));

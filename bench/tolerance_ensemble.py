@@ -12,9 +12,10 @@ standard error of the whole-record metrics.
       [--duration 0.3] [--schemes modal_1e-7,modal_1e-8]
 
 Each run goes to OUTDIR/<scheme>/m<k>/; finished runs are reused, so the study resumes. Every
-scheme is (rate_tolerance, rtol, integrator); an integrator other than dopri5 ("imex", "imex3",
-"imex5") sets simulation.integrator = imex and its order, for a build that has that key. The CPU
-s per run (user + system of the child) is kept in OUTDIR/<scheme>/m<k>/cpu_s.
+scheme is (rate_tolerance, rtol, integrator); "events" is dopri5 with contact starts as events
+(--set simulation.contact_events=true: the *_events schemes); another integrator ("imex",
+"imex3", "imex5") sets simulation.integrator = imex and its order, for a build that has that key.
+The CPU s per run (user + system of the child) is kept in OUTDIR/<scheme>/m<k>/cpu_s.
 """
 import argparse
 import csv
@@ -32,6 +33,8 @@ SCHEMES = {  # name: (rate_tolerance, rtol, integrator); atol = 1e-3 rtol as in 
     "modal_1e-6": ("modal", 1e-6, "dopri5"),
     "modal_1e-7": ("modal", 1e-7, "dopri5"),
     "modal_1e-8": ("modal", 1e-8, "dopri5"),
+    "modal_1e-7_events": ("modal", 1e-7, "events"),
+    "modal_1e-8_events": ("modal", 1e-8, "events"),
 }
 for extra in os.environ.get("EXTRA_SCHEMES", "").split():
     name, rate, rtol, *integ = extra.split(":")  # name:rate_tolerance:rtol[:integrator]
@@ -49,7 +52,9 @@ def run(exe, problem, out, scheme, member, members, duration):
            "--set", f"simulation.rate_tolerance={rate}",
            "--set", f"simulation.rtol={rtol}", "--set", f"simulation.atol={rtol * 1e-3}",
            "--set", f"loads.unbalance.U1.phase_deg={phase}"]
-    if integ != "dopri5":
+    if integ == "events":
+        cmd += ["--set", "simulation.contact_events=true"]
+    elif integ != "dopri5":
         order = integ[4:] or "4"
         cmd += ["--set", "simulation.integrator=imex", "--set", f"simulation.imex_order={order}"]
     if duration > 0:

@@ -46,8 +46,44 @@ const GaussLegendreRule& GaussLegendre(int n) {
   return cache.back();
 }
 
-AbbLoads EvaluateAbb(const AxialBackupBearingSpec& s, const AbbKinematics& k, double* pad_forces) {
-  return EvaluateAbbLaw<double>(s, {s.stiffness, s.damping, s.friction}, k, pad_forces);
+AbbLoads EvaluateAbb(const AxialBackupBearingSpec& s, const AbbKinematics& k, double* pad_forces,
+                     const unsigned char* open) {
+  return EvaluateAbbLaw<double>(s, {s.stiffness, s.damping, s.friction}, k, pad_forces, open);
+}
+
+int AbbContactCount(const AxialBackupBearingSpec& s) {
+  const int faces = s.side == AxialBackupBearingSpec::Side::kBoth ? 2 : 1;
+  return faces * (s.pads > 0 ? s.pads : 1);
+}
+
+void AbbContactGaps(const AxialBackupBearingSpec& s, const AbbKinematics& k, double* gap,
+                    double* gap_rate) {
+  const Eigen::Vector2d& th = k.tilt;
+  const Eigen::Vector2d& thd = k.tilt_rate;
+  const double R = s.radius, phi = th.norm();
+  const double phid = phi > 0 ? th.dot(thd) / phi : 0.0;
+  int j = 0;
+  for (int side : {+1, -1}) {
+    if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
+        (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
+      continue;
+    const double zr = side * k.z, zrd = side * k.z_rate;  // toward this face
+    if (s.pads == 0) {
+      // The penetration of the ring's first point to touch, as each ring law tests it.
+      const bool seed = s.ring_model == AxialBackupBearingSpec::RingModel::kSeed;
+      const double p = seed ? zr - (s.airgap - R * std::sin(phi)) : zr - s.airgap + R * phi;
+      const double pd = seed ? zrd + R * std::cos(phi) * phid : zrd + R * phid;
+      gap[j] = -p;
+      gap_rate[j++] = -pd;
+      continue;
+    }
+    for (int i = 0; i < s.pads; ++i) {  // the pad law's own p_i (abb_contact_law.h)
+      const double a = 2 * kPi * i / s.pads, ca = std::cos(a), sa = std::sin(a);
+      const double dz = R * (th(0) * sa - th(1) * ca), dzd = R * (thd(0) * sa - thd(1) * ca);
+      gap[j] = -(zr + side * dz - s.airgap);
+      gap_rate[j++] = -(zrd + side * dzd);
+    }
+  }
 }
 
 }  // namespace touchdown::sim

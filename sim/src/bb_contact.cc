@@ -40,4 +40,12 @@ BbLoads EvaluateBb(const BackupBearingSpec& s, const BbKinematics& k) {
   return l;
 }
 
+BbGap BbContactGap(const BackupBearingSpec& s, const BbKinematics& k) {
+  const double r = k.rel.norm();
+  BbGap g;
+  g.gap = s.clearance - r;
+  if (r > 0) g.rate = -k.rel.dot(k.rel_rate) / r;
+  return g;
+}
+
 }  // namespace touchdown::sim

@@ -47,10 +47,19 @@ class DopriStepper : public SegmentStepper {
     stepper_.initialize(x0, t0, std::min(s.first_step, s.max_step));
   }
   void Step() override {
-    stepper_.do_step(
-        [this](const State& x, State& dxdt, double t) { rhs_(x.data(), dxdt.data(), t); });
+    stepper_.do_step([this](const State& x, State& dxdt, double t) {
+      ++evaluations_;
+      rhs_(x.data(), dxdt.data(), t);
+    });
+    ++accepted_;
   }
   double time() const override { return stepper_.current_time(); }
+  double previous_time() const override { return stepper_.previous_time(); }
+  // Every trial of the FSAL pair costs 6 evaluations (stages 2-7), plus 1 for the derivative at
+  // the start; a step over max_step is cut before any evaluation and is not counted.
+  long rejected_steps() const override {
+    return evaluations_ > 0 ? (evaluations_ - 1) / kEvaluationsPerTrial - accepted_ : 0;
+  }
   double step_size() const override { return stepper_.current_time_step(); }
   const State& state() const override { return stepper_.current_state(); }
   void StateAt(double t, State* x) override { stepper_.calc_state(t, *x); }
@@ -59,8 +68,10 @@ class DopriStepper : public SegmentStepper {
   using Dopri = odeint::runge_kutta_dopri5<State>;
   using Controlled = odeint::controlled_runge_kutta<Dopri, WeightedErrorChecker,
                                                     odeint::default_step_adjuster<double, double>>;
+  static constexpr long kEvaluationsPerTrial = 6;
   SegmentRhs rhs_;
   odeint::dense_output_runge_kutta<Controlled> stepper_;
+  long evaluations_ = 0, accepted_ = 0;
 };
 
 }  // namespace

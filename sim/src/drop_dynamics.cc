@@ -66,6 +66,7 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
     if (b.type == BackupBearingSpec::Type::kRolling) bb.race_state = next++;
     bbs_.push_back(bb);
   }
+  contacts_ = static_cast<int>(bbs_.size());  // contact elements: each BB, then the ABBs
   for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings) {
     Abb abb{&b, red_.NodeRows(model.Find(b.name)->node), model.Find(b.name)->node};
     for (const Bb& bb : bbs_) {
@@ -79,6 +80,8 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
       abb.housing_state = bb.housing_state;
       abb.housing_mass = bb.spec->housing.mass;
     }
+    abb.contact = contacts_;
+    contacts_ += AbbContactCount(b);
     abbs_.push_back(abb);
   }
   for (const UnbalanceSpec& u : spec.loads.unbalance) {
@@ -349,7 +352,8 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
     k.spin = omega;
     const double race = bb.race_state >= 0 ? x[bb.race_state] : 0.0;
     k.race_speed = race;
-    const BbLoads l = EvaluateBb(s, k);
+    // A contact held open (simulation.contact_events) carries no load.
+    const BbLoads l = !ws.open.empty() && ws.open[b] ? BbLoads{} : EvaluateBb(s, k);
     const Eigen::Vector2d f_rotor = l.force;
     const double fn = l.normal_force, race_torque = l.race_torque;
     if (l.in_contact) {
@@ -399,7 +403,8 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
     const int ih = abbs_[b].housing_state;
     if (ih >= 0) k.lateral_rate -= Eigen::Vector2d(x[ih + 2], x[ih + 3]);  // slip on the face
     k.spin = omega;
-    const AbbLoads l = EvaluateAbb(s, k, ws.pad_force.data());
+    const AbbLoads l = EvaluateAbb(s, k, ws.pad_force.data(),
+                                   ws.open.empty() ? nullptr : ws.open.data() + abbs_[b].contact);
     fz += l.axial_force;
     torque += l.spin_torque;
     for (int d = 0; d < 4; ++d) pf[port[d]] += l.lateral(d);
@@ -578,6 +583,40 @@ std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {
   a[i_phi_] = a[i_omega_] = 1e3 * atol;  // rad, rad/s: the relative tolerance governs
   for (int i = i_energy_; i < size_; ++i) a[i] = 1e300;  // energy accounts: not controlled
   return a;
+}
+
+const std::string& DropDynamics::ContactOwner(int j) const {
+  TD_CHECK(j >= 0 && j < contacts_, "contact element index out of range");
+  if (j < static_cast<int>(bbs_.size())) return bbs_[j].spec->name;
+  for (size_t b = abbs_.size(); b-- > 0;)
+    if (j >= abbs_[b].contact) return abbs_[b].spec->name;
+  TD_CHECK(false, "contact element without an owner");
+  return bbs_.front().spec->name;
+}
+
+void DropDynamics::ContactGaps(const double* x, double* gap, double* gap_rate) const {
+  const Eigen::Map<const Eigen::VectorXd> q(x + i_q_, n_), qd(x + i_qd_, n_);
+  for (size_t b = 0; b < bbs_.size(); ++b) {
+    const Bb& bb = bbs_[b];
+    BbKinematics k;
+    k.rel.noalias() = bb.rows * q;
+    k.rel_rate.noalias() = bb.rows * qd;
+    if (bb.housing_state >= 0) {
+      k.rel -= Eigen::Vector2d(x[bb.housing_state], x[bb.housing_state + 1]);
+      k.rel_rate -= Eigen::Vector2d(x[bb.housing_state + 2], x[bb.housing_state + 3]);
+    }
+    const BbGap g = BbContactGap(*bb.spec, k);
+    gap[b] = g.gap;
+    gap_rate[b] = g.rate;
+  }
+  for (const Abb& ab : abbs_) {
+    AbbKinematics k;
+    k.z = x[i_z_];
+    k.z_rate = x[i_zd_];
+    k.tilt.noalias() = ab.rows.bottomRows<2>() * q;
+    k.tilt_rate.noalias() = ab.rows.bottomRows<2>() * qd;
+    AbbContactGaps(*ab.spec, k, gap + ab.contact, gap_rate + ab.contact);
+  }
 }
 
 Eigen::Vector4d DropDynamics::EnergyAccounts(const double* x) const {

@@ -46,6 +46,9 @@ struct DropWorkspace {
   std::vector<double> pad_force;  // per-pad force of one ABB, N
   std::vector<double> scratch;    // dx/dt of a Channels call (state size)
   DropOutputs out;                // contact results of a Channels call
+  // Per contact element (DropDynamics::contacts()), non-zero = held open: no load whatever the
+  // penetration (simulation.contact_events). Empty: every contact follows its law.
+  std::vector<unsigned char> open;
 };
 
 /// The compiled right-hand side of one Model (built by AssembleModel and owned by the Model,
@@ -90,6 +93,15 @@ class DropDynamics {
   std::vector<int> DroppedFeedbackStates() const;
 
   double SpinSpeed(const double* x) const { return x[i_omega_]; }
+  /// Contact elements, each with a gap and a mode for simulation.contact_events: each radial BB
+  /// (index b), then per ABB its AbbContactCount (abb_contact.h) elements (faces x ring or pads).
+  int contacts() const { return contacts_; }
+  /// Gap of every contact element, m (contacts()), <= 0 where its law loads it, and its rate,
+  /// m/s: a BB's clearance minus the journal's distance from the housing centre, an ABB
+  /// element's AbbContactGaps.
+  void ContactGaps(const double* x, double* gap, double* gap_rate) const;
+  /// Name of the BB or ABB contact element j belongs to.
+  const std::string& ContactOwner(int j) const;
   /// Absolute tolerance per state component for `atol` given in physical units (m at the force
   /// ports for the reduced coordinates, m/s for their rates); the energy accounts are not
   /// error-controlled.
@@ -124,6 +136,7 @@ class DropDynamics {
     // reaction on the housing.
     int housing_state = -1;
     double housing_mass = 0;  // kg
+    int contact = 0;          // its first contact element (ContactGaps)
   };
   struct Unbalance {
     double amount = 0, phase = 0;
@@ -168,6 +181,7 @@ class DropDynamics {
   Eigen::VectorXd c_diag_;
   std::vector<std::pair<int, Eigen::MatrixXd>> c_blocks_;  // (first coordinate, block)
   size_t max_pads_ = 0;                                    // pads of the largest ABB
+  int contacts_ = 0;                                       // contact elements (contacts())
   double omega0_ = 0;                                      // spin speed before the drop, rad/s
 };
 

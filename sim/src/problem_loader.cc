@@ -634,10 +634,11 @@ DropSpec ReadDrop(const YamlMap& root, const std::vector<std::string>& amb_names
 
 SimulationSpec ReadSimulation(const YamlMap& root) {
   SimulationSpec sim;
-  auto m = OptionalStrictMap(root, "simulation",
-                             {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step",
-                              "max_steps", "max_penetration", "max_abb_tilt", "rate_tolerance",
-                              "output_rate", "output_digits", "max_duration", "max_wall_time"});
+  auto m = OptionalStrictMap(
+      root, "simulation",
+      {"duration", "sample_rate", "rtol", "atol", "max_step", "min_step", "max_steps",
+       "max_penetration", "max_abb_tilt", "rate_tolerance", "output_rate", "output_digits",
+       "max_duration", "max_wall_time", "contact_events"});
   if (!m) return sim;
   sim.max_duration = m->Number("max_duration", sim.max_duration, Bounds::Positive());  // s
   if (auto d = m->Find("duration"); d && d->IsScalar() && d->node().Scalar() == "until_stop") {
@@ -661,6 +662,7 @@ SimulationSpec ReadSimulation(const YamlMap& root) {
   sim.max_abb_tilt =
       m->Number("max_abb_tilt", sim.max_abb_tilt, Bounds::NonNegative());  // R phi, x airgap
   sim.rate_tolerance = OptionalChoice(*m, "rate_tolerance", sim.rate_tolerance);
+  sim.contact_events = m->Bool("contact_events", sim.contact_events);
   return sim;
 }
 

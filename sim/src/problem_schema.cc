@@ -658,6 +658,8 @@ std::vector<Group> BuildGroups() {
                   "ABB tilt bound R phi, multiple of the airgap (0 = no check)"),
         Choice<S>("rate_tolerance", TD_REF(S, rate_tolerance),
                   "absolute tolerance of the reduced rates"),
+        Flag<S>("contact_events", TD_REF(S, contact_events),
+                "contact starts located as integration events"),
     };
     groups.push_back(Single<S>(
         "simulation", [](ProblemSpec& p) -> S& { return p.simulation; }, std::move(f)));

@@ -24,11 +24,14 @@ class SegmentStepper {
   virtual ~SegmentStepper() = default;
   /// One accepted step from time(); throws std::exception when the integrator gives up.
   virtual void Step() = 0;
-  virtual double time() const = 0;       ///< s, end of the last accepted step (t0 before any)
-  virtual double step_size() const = 0;  ///< s, the step the integrator proposes next
+  virtual double time() const = 0;           ///< s, end of the last accepted step (t0 before any)
+  virtual double previous_time() const = 0;  ///< s, start of the last accepted step
+  virtual double step_size() const = 0;      ///< s, the step the integrator proposes next
   virtual const std::vector<double>& state() const = 0;  ///< state at time()
   /// Dense output: the state at t in [start of the last step, time()] (after one Step()).
   virtual void StateAt(double t, std::vector<double>* x) = 0;
+  /// Trial steps the error control rejected so far (the accepted ones are the Step() calls).
+  virtual long rejected_steps() const = 0;
 };
 
 /// Boost.Odeint dense-output Dormand-Prince 5(4) with per-component absolute tolerances

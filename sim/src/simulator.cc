@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
+#include "contact_events.h"
 #include "drop_dynamics.h"
 #include "message_text.h"
 #include "run_metrics.h"
@@ -194,57 +196,148 @@ class Run {
     return "";
   }
 
-  // Stage 2: two segments, before the drop and after it (the drop is a discontinuity).
+  // Stage 2: two segments, before the drop and after it (the drop is a discontinuity, so no
+  // step crosses it). With simulation.contact_events, every located contact start ends a piece of
+  // a segment and the integrator restarts there (docs/physics.md, Integration).
   void Integrate() {
     SampleUpTo(0.0, 0.0, nullptr);  // the samples at t = 0, before any step
     const double max_step = sim_.max_step > 0 ? sim_.max_step : kDefaultMaxStep;
     StepperSettings settings{dyn_.AbsoluteTolerances(sim_.atol), sim_.rtol, max_step, 1e-6};
-    double next_progress = options_.progress_interval;
+    next_progress_ = options_.progress_interval;
+    events_ = sim_.contact_events && dyn_.contacts() > 0;
+    if (events_ || options_.track_contact_starts)
+      locator_ = std::make_unique<ContactEventLocator>(dyn_);
+    if (events_) ws_.open.assign(dyn_.contacts(), 0);
     for (int segment = 0; segment < 2 && failure_.empty() && sink_error_.empty() && !stopped_;
          ++segment) {
       failed_phase_ = segment == 1;
       const double seg_end = failed_phase_ ? t_end_ : t_drop_;
       if (!(seg_end > t_)) continue;  // a zero-length segment: nothing to integrate
-      const bool failed_phase = failed_phase_;
-      std::unique_ptr<SegmentStepper> st = MakeDopriStepper(
-          [this, failed_phase](const double* x, double* dxdt, double t) {
-            dyn_.Rhs(x, dxdt, t, failed_phase, ws_);
-          },
-          settings, x_, t_);
-      long steps = 0;
-      while (st->time() < seg_end && !stopped_) {
-        try {
-          st->Step();
-        } catch (const std::exception& e) {
-          failure_ =
-              "integrator gave up near t = " + std::to_string(st->time()) + " s: " + e.what();
-          break;
-        }
-        ++summary_.steps;
-        ++steps;
-        failure_ = CheckStep(*st);
-        if (!failure_.empty()) break;
-        SampleUpTo(std::min(st->time(), seg_end), seg_end, st.get());
-        if (!metrics_->invalid().empty()) failure_ = metrics_->invalid();
-        if (!sink_error_.empty()) failure_ = sink_error_;
-        if (failure_.empty()) failure_ = CheckBudget(*st);
-        if (!failure_.empty()) break;
-        if ((summary_.steps & 255) == 0 && options_.progress && Wall() >= next_progress) {
-          options_.progress(st->time(), t_end_);
-          next_progress = Wall() + options_.progress_interval;
-        }
+      StartPiece(-1);
+      settings.first_step = 1e-6;
+      while (IntegratePiece(seg_end, settings)) {
       }
-      if (steps == 0) continue;  // no step taken: x_ and t_ are those of the start
-      if (!failure_.empty()) {
-        t_ = st->time();
-        x_ = st->state();  // speed_final and energies at the failure, not the drop
-        break;
-      }
-      t_ = std::min(st->time(), seg_end);
-      if (stopped_ && metrics_->stop_time()) t_ = *metrics_->stop_time();
-      st->StateAt(t_, &x_);
+      if (!failure_.empty()) break;
     }
     if (failure_.empty() && !sink_error_.empty()) failure_ = sink_error_;
+  }
+
+  /// Contact modes at the start of a piece from the gaps at x_ (open where > 0); `closing` (an
+  /// element just located, gap ~0) is closed.
+  void StartPiece(int closing) {
+    if (!locator_) return;
+    locator_->Start(x_.data());
+    if (!events_) return;
+    for (int j = 0; j < dyn_.contacts(); ++j) ws_.open[j] = locator_->start_gaps()[j] > 0;
+    if (closing >= 0) ws_.open[closing] = 0;
+  }
+
+  /// The contact starts of the step `st` just accepted: with events the first located one (at
+  /// or before seg_end), else nothing (counted when tracking). Also books the rejections.
+  std::optional<ContactCrossing> ObserveContacts(SegmentStepper& st, double seg_end) {
+    IntegrationStats& is = summary_.integration;
+    const long rejected = st.rejected_steps() - rejected_in_piece_;
+    rejected_in_piece_ = st.rejected_steps();
+    const bool after_start = count_next_step_;
+    if (after_start) is.rejected_at_contact_starts += rejected;
+    count_next_step_ = false;
+    if (!locator_) return std::nullopt;
+    locator_->End(st);
+    std::optional<ContactCrossing> hit;
+    if (events_) {
+      hit = locator_->FirstClosing(st, ws_.open.data());
+      if (hit && !(hit->time <= seg_end)) hit.reset();
+      if (hit) {
+        ++is.contact_starts;
+        is.first_contact_start.emplace(dyn_.ContactOwner(hit->element), hit->time);
+      }
+    } else {
+      const std::vector<double>&g0 = locator_->start_gaps(), &g1 = locator_->end_gaps();
+      for (int j = 0; j < dyn_.contacts(); ++j) {
+        if (!(g0[j] > 0 && g1[j] <= 0)) continue;
+        if (!hit) hit = ContactCrossing{st.time(), j};
+        ++is.contact_starts;
+        const std::string& owner = dyn_.ContactOwner(j);
+        if (!is.first_contact_start.count(owner)) {
+          std::vector<unsigned char> watch(dyn_.contacts(), 0);
+          watch[j] = 1;
+          is.first_contact_start[owner] = locator_->FirstClosing(st, watch.data())->time;
+        }
+      }
+    }
+    if (hit) {
+      if (!after_start) is.rejected_at_contact_starts += rejected;
+      count_next_step_ = true;
+    }
+    if (!events_) hit.reset();
+    return hit;
+  }
+
+  /// One piece of a segment from (t_, x_) to seg_end, or to the first contact start located in
+  /// it (then true: x_, t_ and the modes are set for the restart).
+  bool IntegratePiece(double seg_end, StepperSettings& settings) {
+    const bool failed_phase = failed_phase_;
+    std::unique_ptr<SegmentStepper> st = MakeDopriStepper(
+        [this, failed_phase](const double* x, double* dxdt, double t) {
+          dyn_.Rhs(x, dxdt, t, failed_phase, ws_);
+        },
+        settings, x_, t_);
+    rejected_in_piece_ = 0;
+    std::optional<ContactCrossing> event;
+    long steps = 0;
+    while (st->time() < seg_end && !stopped_) {
+      try {
+        st->Step();
+      } catch (const std::exception& e) {
+        failure_ = "integrator gave up near t = " + std::to_string(st->time()) + " s: " + e.what();
+        break;
+      }
+      ++summary_.steps;
+      ++steps;
+      failure_ = CheckStep(*st);
+      if (!failure_.empty()) break;
+      const std::optional<ContactCrossing> hit = ObserveContacts(*st, seg_end);
+      const double reach = hit ? hit->time : std::min(st->time(), seg_end);
+      SampleUpTo(reach, hit ? hit->time : seg_end, st.get());
+      if (!metrics_->invalid().empty()) failure_ = metrics_->invalid();
+      if (!sink_error_.empty()) failure_ = sink_error_;
+      if (failure_.empty()) failure_ = CheckBudget(*st);
+      if (!failure_.empty()) break;
+      if ((summary_.steps & 255) == 0 && options_.progress && Wall() >= next_progress_) {
+        options_.progress(st->time(), t_end_);
+        next_progress_ = Wall() + options_.progress_interval;
+      }
+      if (hit) {
+        event = hit;
+        break;
+      }
+      if (events_) {  // release: a closed element open at the step end (both laws give 0 there)
+        const std::vector<double>& g1 = locator_->end_gaps();
+        for (int j = 0; j < dyn_.contacts(); ++j)
+          if (g1[j] > 0) ws_.open[j] = 1;
+      }
+      if (locator_) locator_->Advance();
+    }
+    summary_.integration.rejected_steps += st->rejected_steps();
+    if (steps == 0) return false;  // no step taken: x_ and t_ are those of the start
+    if (!failure_.empty()) {
+      t_ = st->time();
+      x_ = st->state();  // speed_final and energies at the failure, not the drop
+      return false;
+    }
+    if (event && !stopped_) {
+      t_ = event->time;
+      st->StateAt(t_, &x_);
+      // The restart's trial step: the step the controller proposed before the event (a smaller
+      // one saves about one rejection per event and costs more steps than it saves).
+      settings.first_step = std::min(st->step_size(), settings.max_step);
+      StartPiece(event->element);
+      return t_ < seg_end;
+    }
+    t_ = std::min(st->time(), seg_end);
+    if (stopped_ && metrics_->stop_time()) t_ = *metrics_->stop_time();
+    st->StateAt(t_, &x_);
+    return false;
   }
 
   void EndSink() {
@@ -321,9 +414,14 @@ class Run {
   State x_, xs_;
   std::vector<double> values_;
   double e0_ = 0, t_ = 0, t_end_ = 0, t_drop_ = 0;
-  double collapse_step_ = 0;
+  double collapse_step_ = 0, next_progress_ = 0;
   long small_steps_ = 0;
   bool failed_phase_ = false, stopped_ = false;
+  // Contact events (simulation.contact_events) and the contact-start diagnostics.
+  std::unique_ptr<ContactEventLocator> locator_;  // null: neither events nor tracking
+  bool events_ = false;
+  bool count_next_step_ = false;  // the next accepted step follows a contact start
+  long rejected_in_piece_ = 0;    // the current stepper's rejections already booked
   std::string failure_, sink_error_;
 };
 

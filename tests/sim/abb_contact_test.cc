@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/simulator.h"
@@ -212,6 +213,65 @@ ArcLoads ClosedFormArc(double K, double R, double d, double phi) {
           K / (4 * kPi) *
               (2 * d * d * psi0 + 4 * d * a * std::sin(psi0) +
                a * a * (psi0 + std::sin(2 * psi0) / 2))};
+}
+
+// The gaps of simulation.contact_events vanish exactly where each law starts to load (seed ring,
+// distributed ring, 6 pads; +z, -z and both faces): at random kinematics near the faces, an
+// element with a positive gap carries no load, one with a negative gap and an approaching rate
+// carries a positive force; the rate is the derivative of the gap (central difference).
+TEST(AbbContactGaps, VanishWhereTheLawStartsLoading) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uz(0.25e-3, 0.35e-3), ut(-3e-4, 3e-4), ur(-1, 1);
+  for (int law = 0; law < 3; ++law) {
+    for (auto side : {AxialBackupBearingSpec::Side::kPlus, AxialBackupBearingSpec::Side::kMinus,
+                      AxialBackupBearingSpec::Side::kBoth}) {
+      AxialBackupBearingSpec s = Ring();
+      s.side = side;
+      s.damping = 0;  // the elastic law: loads exactly where the penetration is > 0
+      if (law == 1) s.ring_model = AxialBackupBearingSpec::RingModel::kDistributed;
+      if (law == 2) s.pads = 6;
+      const int n = AbbContactCount(s);
+      ASSERT_EQ(n, (side == AxialBackupBearingSpec::Side::kBoth ? 2 : 1) * (law == 2 ? 6 : 1));
+      std::vector<double> gap(n), rate(n), gp(n), gm(n), r(n), pads(s.pads);
+      int loaded = 0, free = 0;
+      for (int trial = 0; trial < 400; ++trial) {
+        AbbKinematics k;
+        k.z = (trial % 2 ? 1 : -1) * uz(rng);
+        if (side == AxialBackupBearingSpec::Side::kPlus) k.z = std::abs(k.z);
+        if (side == AxialBackupBearingSpec::Side::kMinus) k.z = -std::abs(k.z);
+        k.tilt = {ut(rng), ut(rng)};
+        k.z_rate = ur(rng);
+        k.tilt_rate = {ur(rng), ur(rng)};
+        AbbContactGaps(s, k, gap.data(), rate.data());
+        // Each element alone: the others held open.
+        for (int j = 0; j < n; ++j) {
+          std::vector<unsigned char> open(n, 1);
+          open[j] = 0;
+          const AbbLoads l = EvaluateAbb(s, k, pads.data(), open.data());
+          if (gap[j] > 0) {
+            EXPECT_EQ(l.normal_force, 0.0) << "law " << law << " element " << j;
+            ++free;
+          } else if (gap[j] < -1e-9) {
+            EXPECT_GT(l.normal_force, 0.0) << "law " << law << " element " << j;
+            ++loaded;
+          }
+        }
+        std::vector<unsigned char> all_open(n, 1);
+        EXPECT_EQ(EvaluateAbb(s, k, pads.data(), all_open.data()).normal_force, 0.0);
+        const double h = 1e-9;  // s: truncation ~ (h theta' / theta)^2, round-off ~ 1e-16 g / h
+        AbbKinematics kp = k, km = k;
+        kp.z += h * k.z_rate;
+        kp.tilt += h * k.tilt_rate;
+        km.z -= h * k.z_rate;
+        km.tilt -= h * k.tilt_rate;
+        AbbContactGaps(s, kp, gp.data(), r.data());
+        AbbContactGaps(s, km, gm.data(), r.data());
+        for (int j = 0; j < n; ++j) EXPECT_NEAR(rate[j], (gp[j] - gm[j]) / (2 * h), 1e-7);
+      }
+      EXPECT_GT(loaded, 50) << "law " << law;
+      EXPECT_GT(free, 50) << "law " << law;
+    }
+  }
 }
 
 TEST(AbbDistributedRing, GaussLegendreIntegratesDegree2nMinus1Exactly) {

@@ -23,6 +23,22 @@ BackupBearingSpec Bush() {
   return s;
 }
 
+TEST(BbContact, GapIsMinusThePenetrationWithItsRate) {
+  // r = (0.2, -0.2) mm: |r| = 0.28284 mm, gap = c - |r| = -32.84 um (in contact, as the law
+  // says); rate = -n . r' with n = r / |r|.
+  BbKinematics k;
+  k.rel = {0.2e-3, -0.2e-3};
+  k.rel_rate = {0.3, 0.1};
+  const BbGap g = BbContactGap(Bush(), k);
+  EXPECT_NEAR(g.gap, 0.25e-3 - std::sqrt(2) * 0.2e-3, 1e-18);
+  EXPECT_NEAR(g.rate, -(0.3 - 0.1) / std::sqrt(2), 1e-15);
+  EXPECT_NEAR(EvaluateBb(Bush(), k).penetration, -g.gap, 1e-18);
+  EXPECT_TRUE(EvaluateBb(Bush(), k).in_contact);
+  k.rel = {0, 0};  // centred: no direction, rate 0
+  EXPECT_EQ(BbContactGap(Bush(), k).rate, 0.0);
+  EXPECT_EQ(BbContactGap(Bush(), k).gap, 0.25e-3);
+}
+
 TEST(BbContact, OutOfContactGivesNothing) {
   BbKinematics k;
   k.rel = {0.1e-3, -0.2e-3};  // |r| = 0.2236 mm < c

@@ -295,6 +295,9 @@ TEST(ProblemLoaderGood, MinimalProblemTakesDefaultsOfProblemSpec) {
   EXPECT_EQ(d.simulation.rtol, 1e-7);
   EXPECT_EQ(d.simulation.atol, 1e-10);
   EXPECT_EQ(d.simulation.rate_tolerance, SimulationSpec::RateTolerance::kModal);
+  EXPECT_FALSE(d.simulation.contact_events);
+  EXPECT_TRUE(LoadBaseWith("simulation.contact_events", "true").simulation.contact_events);
+  EXPECT_FALSE(LoadBaseWith("simulation.contact_events", "false").simulation.contact_events);
   EXPECT_EQ(p.metrics.window, d.metrics.window);
   EXPECT_TRUE(p.metrics.bearings.empty());
 }
@@ -528,6 +531,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"loads.axial_force", "{table: [[0, 1], [0, 2]]}",
                  "expected a time after the previous row's 0 s, found 0"}));
 
+TEST(ProblemLoaderErrors, ContactEventsIsABoolean) {
+  // simulation.contact_events: true or false (YAML 1.1 booleans), located in the file.
+  const std::string base = kMinimal;
+  TD_EXPECT_THROW_WITH(Load(base + "simulation: {contact_events: maybe}\n"), InputError,
+                       "p.yaml:4:30", "simulation.contact_events", "expected true or false",
+                       "maybe");
+  TD_EXPECT_THROW_WITH(Load(base + "simulation: {contact_events: {on: 1}}\n"), InputError,
+                       "p.yaml:4:30", "simulation.contact_events", "expected true or false");
+  TD_EXPECT_THROW_WITH(LoadBaseWith("simulation.contact_events", "2"), InputError,
+                       "--set simulation.contact_events=2", "expected true or false");
+  EXPECT_TRUE(Load(base + "simulation: {contact_events: yes}\n").simulation.contact_events);
+}
+
 TEST(ProblemLoaderErrors, MaxPenetrationIsANumberAtLeastZero) {
   // simulation.max_penetration is a multiple of the BB clearance; 0 switches the check off.
   const std::string base = kMinimal;
@@ -570,7 +586,10 @@ TEST(ProblemLoaderErrors, UnknownEnumValues) {
         Case{"rotor.reduction", "none", "expected one of full, found 'none'"},
         Case{"simulation.rate_tolerance", "modl", "expected one of modal, uniform, found 'modl'"},
         Case{"rotor.reduction", "{modes: 6, split_planes: maybe}",
-             "rotor.reduction.split_planes: expected true or false, found 'maybe'"}}) {
+             "rotor.reduction.split_planes: expected true or false, found 'maybe'"},
+        Case{"simulation.contact_events", "yes please", "expected true or false"},
+        Case{"simulation.contact_events", "1.5", "expected true or false"},
+        Case{"simulation.contact_events", "[true]", "expected true or false"}}) {
     TD_EXPECT_THROW_WITH(LoadBaseWith(c.path, c.value), InputError, c.path, c.expected);
   }
   const std::string yaml =

@@ -79,6 +79,20 @@ TEST(Simulator, EnergyBalanceCloses) {
       << "dE " << s.energy_change << " input " << s.energy_input << " dissipated " << dissipated;
 }
 
+TEST(Simulator, EnergyBalanceClosesWithContactEvents) {
+  // As above with simulation.contact_events: a contact element held open carries no load and no
+  // energy, so the accounts must close the same way across every restart.
+  const SimulationSummary s = RunDrop(
+      kShortRotor, {"speed_rpm=3000", "simulation.duration=0.1", "simulation.contact_events=true"});
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  const double dissipated = s.energy_friction + s.energy_contact_damping + s.energy_other_damping;
+  EXPECT_GT(s.energy_friction, 1.0);
+  EXPECT_GT(s.energy_contact_damping, 0.0);
+  EXPECT_GT(s.integration.contact_starts, 2);  // the run really restarted at contact starts
+  EXPECT_LT(std::abs(s.energy_balance_error), 1e-6 * dissipated)
+      << "dE " << s.energy_change << " input " << s.energy_input << " dissipated " << dissipated;
+}
+
 TEST(Simulator, FrictionOnlyDissipates) {
   // Friction always opposes slip: the friction account never decreases and the spin slows.
   const SimulationSummary s = RunDrop(kShortRotor, {"speed_rpm=3000", "simulation.duration=0.1"});
@@ -234,7 +248,12 @@ struct AbbRebound {
 };
 constexpr double kReboundLoad = 10, kReboundGap = 0.05, kReboundStiffness = 1e8;
 
-AbbRebound SimulateAbbRebound(double c, const std::string& dir_name) {
+AbbRebound SimulateAbbRebound(double c, const std::string& dir_name, bool events = false,
+                              double rtol = 1e-9) {
+  char tol[64];
+  std::snprintf(tol, sizeof tol, "simulation.rtol=%g,simulation.atol=%g", rtol, rtol * 1e-4);
+  const std::string tols(tol), rtol_set = tols.substr(0, tols.find(',')),
+                               atol_set = tols.substr(tols.find(',') + 1);
   const double F = kReboundLoad, Rag = kReboundGap, k = kReboundStiffness;
   const std::string dir = ::testing::TempDir() + "/" + dir_name;
   const SimulationSummary s =
@@ -242,7 +261,8 @@ AbbRebound SimulateAbbRebound(double c, const std::string& dir_name) {
               {"speed_rpm=0", "loads.axial_force=10", "axial_backup_bearings.ABB.airgap=0.05",
                "axial_backup_bearings.ABB.stiffness=1e8",
                "axial_backup_bearings.ABB.damping=" + std::to_string(c), "simulation.duration=1.45",
-               "simulation.sample_rate=20000", "simulation.rtol=1e-9", "simulation.atol=1e-13"},
+               "simulation.sample_rate=20000", rtol_set, atol_set,
+               std::string("simulation.contact_events=") + (events ? "true" : "false")},
               dir);
   EXPECT_TRUE(s.IsSuccess()) << s.message;
   AbbRebound r;
@@ -272,6 +292,15 @@ TEST(Simulator, RestitutionOfClampedKelvinVoigtContact) {
   // impact itself is resolved by the integrator at rtol 1e-9: tolerance 1e-4.
   EXPECT_TRUE(testing::IsNear(r.simulated, r.exact, 1e-4)) << "textbook " << e_textbook;
   EXPECT_GT(r.exact - e_textbook, 0.01);  // the clamp matters at zeta = 0.1 (earlier separation)
+}
+
+// The same rebound with simulation.contact_events (the contact start located and the integrator
+// restarted there), at the same tolerance and to the same bound as above.
+TEST(Simulator, RestitutionOfClampedKelvinVoigtContactWithContactEvents) {
+  const double k = kReboundStiffness, zeta = 0.1;
+  const double m = AssembleFromYaml(kAxialRotor)->rotor.mass, c = 2 * zeta * std::sqrt(k * m);
+  const AbbRebound r = SimulateAbbRebound(c, "td_restitution_events", true);
+  EXPECT_TRUE(testing::IsNear(r.simulated, r.exact, 1e-4));
 }
 
 // Round trip of the contact-parameter helper (contact_parameters.h): the damping it derives for

@@ -63,8 +63,21 @@ struct GaussLegendreRule {
 const GaussLegendreRule& GaussLegendre(int n);
 
 /// Evaluates the ABB with the spec's K, C and mu. `pad_forces` (size spec.pads, may be null)
-/// receives each pad's F_N. Same as EvaluateAbbLaw<double> (abb_contact_law.h).
+/// receives each pad's F_N; `open` (may be null) holds contact elements open, as for
+/// EvaluateAbbLaw<double> (abb_contact_law.h).
 AbbLoads EvaluateAbb(const AxialBackupBearingSpec& spec, const AbbKinematics& k,
-                     double* pad_forces = nullptr);
+                     double* pad_forces = nullptr, const unsigned char* open = nullptr);
+
+/// Contact elements of an ABB, each with its own gap and mode: per active face (one for +z or
+/// -z, two for both) the ring, or each of the n pads.
+int AbbContactCount(const AxialBackupBearingSpec& spec);
+
+/// Gap of each contact element of an ABB (AbbContactCount of them, in the order of
+/// EvaluateAbbLaw's `open`), m, with its rate, m/s: minus the penetration of the element's first
+/// point to touch, so that the law loads the element exactly where the gap is <= 0 (the seed ring
+/// p = Z_r - R_ag + R sin(phi), the distributed ring its deepest point Z_r - R_ag + R phi, a pad
+/// its own p_i).
+void AbbContactGaps(const AxialBackupBearingSpec& spec, const AbbKinematics& k, double* gap,
+                    double* gap_rate);
 
 }  // namespace touchdown::sim

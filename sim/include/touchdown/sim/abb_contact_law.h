@@ -136,10 +136,15 @@ void DistributedRingFace(const AxialBackupBearingSpec& s, const AbbLawParameters
 }  // namespace abb_law_detail
 
 /// The ABB law with parameters `law` (K, C, mu) in place of the spec's; the spec gives the
-/// geometry. `pad_forces` (size spec.pads, may be null) receives each pad's F_N.
+/// geometry. `pad_forces` (size spec.pads, may be null) receives each pad's F_N. `open` (may be
+/// null: every contact follows the law) holds one flag per contact element, AbbContactCount(s)
+/// of them in the order faces (+z, then -z, those of s.side) x (the ring, or pads 0..n-1): an
+/// element whose flag is non-zero is held open and carries no load whatever its penetration
+/// (the mode-frozen integration of simulation.contact_events, docs/physics.md).
 template <typename T>
 BasicAbbLoads<T> EvaluateAbbLaw(const AxialBackupBearingSpec& s, const AbbLawParameters<T>& law,
-                                const AbbKinematics& k, T* pad_forces = nullptr) {
+                                const AbbKinematics& k, T* pad_forces = nullptr,
+                                const unsigned char* open = nullptr) {
   constexpr double kPi = std::numbers::pi;
   BasicAbbLoads<T> out;
   const Eigen::Vector2d& th = k.tilt;
@@ -147,11 +152,16 @@ BasicAbbLoads<T> EvaluateAbbLaw(const AxialBackupBearingSpec& s, const AbbLawPar
   const double R = s.radius;
   out.tilt = th.norm();
   if (pad_forces) std::fill(pad_forces, pad_forces + s.pads, T(0));
+  const int per_face = s.pads > 0 ? s.pads : 1;
+  int face = -1;  // index of the active face
   for (int side : {+1, -1}) {
     if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
         (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
       continue;
+    ++face;
+    const unsigned char* face_open = open ? open + face * per_face : nullptr;
     if (s.pads == 0) {
+      if (face_open && face_open[0]) continue;
       if (s.ring_model == AxialBackupBearingSpec::RingModel::kDistributed)
         abb_law_detail::DistributedRingFace(s, law, k, side, &out);
       else
@@ -165,7 +175,7 @@ BasicAbbLoads<T> EvaluateAbbLaw(const AxialBackupBearingSpec& s, const AbbLawPar
       // Axial displacement of the collar face at angle a from the tilt (small rotations).
       const double dz = R * (th(0) * sa - th(1) * ca), dzd = R * (thd(0) * sa - thd(1) * ca);
       const double p = zr + side * dz - s.airgap;
-      if (p < 0) continue;
+      if (p < 0 || (face_open && face_open[i])) continue;
       const double pd = zrd + side * dzd;
       const T fn = abb_law_detail::AddElement<T>(
           s, law.friction, k, side, Eigen::Vector2d(R * ca, R * sa), kp, cp, p, pd, &out);

@@ -43,4 +43,12 @@ double BbElasticEnergy(const ContactSpec& contact, double delta);
 /// The law above for bearing `bb` (clearance, journal radius, contact, friction).
 BbLoads EvaluateBb(const BackupBearingSpec& bb, const BbKinematics& k);
 
+/// Gap of the BB, m: the clearance minus |r| (<= 0 in contact: -delta), and its rate -n . r',
+/// m/s (0 at r = 0).
+struct BbGap {
+  double gap = 0;   ///< c - |r|, m
+  double rate = 0;  ///< d(gap)/dt, m/s
+};
+BbGap BbContactGap(const BackupBearingSpec& bb, const BbKinematics& k);
+
 }  // namespace touchdown::sim

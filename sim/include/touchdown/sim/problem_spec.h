@@ -228,6 +228,11 @@ struct SimulationSpec {
   /// 1/s), `kUniform` (atol in m/s for every rate). See docs/problem-format.md.
   enum class RateTolerance { kModal, kUniform };
   RateTolerance rate_tolerance = RateTolerance::kModal;
+  /// Contact starts as integration events: each contact's mode (open / closed) is frozen during
+  /// a step, an open contact whose gap closes within a step is located on the dense output and
+  /// the integration restarts there (docs/physics.md, Integration). false = the contact laws
+  /// switch inside a step.
+  bool contact_events = false;
   double max_step = 0;         ///< s, 0 = 1e-4 s (independent of the sample rates)
   double min_step = 1e-14;     ///< s, a step below this fails the run
   long max_steps = 200000000;  ///< safety bound on accepted steps

@@ -28,6 +28,10 @@ struct SimulateOptions {
   /// with status kFailed and "interrupted" in the message; the samples so far are written and
   /// the summary covers them. Read once per accepted step.
   const std::atomic<bool>* interrupt = nullptr;
+  /// Without simulation.contact_events, still watch the contact gaps at every step end and fill
+  /// SimulationSummary::integration's contact-start counts (a diagnostic; costs a little per
+  /// step, changes no result).
+  bool track_contact_starts = false;
   /// False with the reason in `why` for an invalid option (Simulate then returns a failed
   /// summary with that reason).
   bool IsValid(std::string* why) const;
@@ -61,6 +65,22 @@ struct AbbResult {
   double max_tilt = 0;          ///< largest collar tilt phi, rad
 };
 
+/// How the integrator went (docs/physics.md, Integration); not part of summary.json.
+struct IntegrationStats {
+  long rejected_steps = 0;  ///< trial steps the error control rejected
+  /// Contact starts: a contact element (a BB, an ABB ring face or pad) whose gap closed within a
+  /// step. With simulation.contact_events every located event (each restarts the integrator);
+  /// without, a gap that turned <= 0 between two step ends, counted only with
+  /// SimulateOptions::track_contact_starts (0 otherwise).
+  long contact_starts = 0;
+  /// Rejected trials of the step in which each contact start fell and of the step after it
+  /// (with events: the step the start was located in and the first one after the restart).
+  long rejected_at_contact_starts = 0;
+  /// BB/ABB -> time its first contact element first closed, located on the dense output of the
+  /// step it fell in, s (with events the event time; without, tracked as above).
+  std::map<std::string, double> first_contact_start;
+};
+
 struct SimulationSummary {
   SimulationStatus status = SimulationStatus::kFailed;
   std::string message;                 ///< reason for the termination
@@ -85,6 +105,7 @@ struct SimulationSummary {
   double end_time = 0;              ///< simulated time reached, s
   long samples = 0;                 ///< samples at simulation.sample_rate given to the metrics
   long output_samples = 0;          ///< samples given to the sink (0 without one)
+  IntegrationStats integration;     ///< integrator diagnostics (not in summary.json)
   /// Energy accounts at the end (J): friction, contact damping, other damping, input work, and
   /// the change of mechanical energy; balance_error = dE - (input - dissipated).
   double energy_friction = 0, energy_contact_damping = 0, energy_other_damping = 0;
