@@ -18,11 +18,11 @@
 //   BM_MeshDrop/scale_pct:P   the same models, a 0.1 s run (drop at 0.05 s, first contact at
 //                             ~0.059 s): cost per accepted step should not depend on the node
 //                             count.
-// Counters: steps (accepted); vval_max (1/s, the run's severity: what a looser rtol costs in
-// accuracy); sim_per_wall / sim_per_cpu (simulated s per wall / thread-CPU s, > 1 = faster than
-// real time); us_per_step / cpu_us_per_step (wall / thread CPU per accepted step); nodes;
-// reduced_dofs; plane_split (1 if the basis is split into the bending planes); basis_max_hz
-// (highest frequency in the reduced basis).
+// Counters: steps (accepted); rejected (trial steps the error control rejected); vval_max (1/s, the
+// run's severity: what a looser rtol costs in accuracy); sim_per_wall / sim_per_cpu (simulated s
+// per wall / thread-CPU s, > 1 = faster than real time); us_per_step / cpu_us_per_step (wall /
+// thread CPU per accepted step); nodes; reduced_dofs; plane_split (1 if the basis is split into the
+// bending planes); basis_max_hz (highest frequency in the reduced basis).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -63,7 +63,7 @@ double ThreadCpuSeconds() {
 }
 
 void RunDrop(benchmark::State& state, const sim::Model& model) {
-  long steps = 0;
+  long steps = 0, rejected = 0;
   double wall = 0, cpu = 0, simulated = 0;
   double vval_max = 0;
   bool ok = true;
@@ -74,6 +74,7 @@ void RunDrop(benchmark::State& state, const sim::Model& model) {
     cpu += ThreadCpuSeconds() - c0;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     steps += s.steps;
+    rejected += s.integration.rejected_steps;
     simulated += s.end_time;
     ok = ok && s.IsSuccess();
     vval_max = s.vval_max;
@@ -83,6 +84,7 @@ void RunDrop(benchmark::State& state, const sim::Model& model) {
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["steps"] = static_cast<double>(steps) / n;
+  state.counters["rejected"] = static_cast<double>(rejected) / n;  // trial steps rejected
   state.counters["sim_per_wall"] = simulated / wall;
   state.counters["us_per_step"] = 1e6 * wall / static_cast<double>(steps);
   // Under load (2 cores shared with builds) thread CPU time is the steadier figure.
