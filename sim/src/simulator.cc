@@ -24,6 +24,11 @@ using State = std::vector<double>;
 constexpr long kCollapseSteps = 1000;
 /// A step below this fraction of the fastest basis period counts towards a collapse.
 constexpr double kCollapseFraction = 1e-7;
+/// Contact events (simulation.contact_events) closer than this fraction of the fastest basis
+/// period to the previous one count towards a chatter failure: kCollapseSteps of them in a row
+/// are more contact starts within one period of the fastest shape than any contact dynamics
+/// the model resolves (a Zeno sequence of ever shorter bounces).
+constexpr double kChatterFraction = 1e-3;
 
 /// The sample times of a run: the metric grid k / sample_rate merged with the sink's times (its
 /// own list, or the output grid j / output_rate). Next() is the earliest pending time; Pop()
@@ -129,6 +134,7 @@ class Run {
     t_drop_ = std::min(model_.spec.drop.time, t_end_);
     const double f_max = model_.reduced.max_frequency_hz;
     collapse_step_ = f_max > 0 ? kCollapseFraction / f_max : 0;
+    chatter_gap_ = f_max > 0 ? kChatterFraction / f_max : 0;
     return true;
   }
 
@@ -250,6 +256,8 @@ class Run {
       if (hit) {
         ++is.contact_starts;
         is.first_contact_start.emplace(dyn_.ContactOwner(hit->element), hit->time);
+        chatter_events_ = hit->time - last_event_ < chatter_gap_ ? chatter_events_ + 1 : 0;
+        last_event_ = hit->time;
       }
     } else {
       const std::vector<double>&g0 = locator_->start_gaps(), &g1 = locator_->end_gaps();
@@ -301,6 +309,14 @@ class Run {
       SampleUpTo(reach, hit ? hit->time : seg_end, st.get());
       if (!metrics_->invalid().empty()) failure_ = metrics_->invalid();
       if (!sink_error_.empty()) failure_ = sink_error_;
+      if (failure_.empty() && hit && chatter_events_ >= kCollapseSteps)
+        failure_ = "contact chatter: " + std::to_string(kCollapseSteps) +
+                   " contact starts in a row, each within " + Sig(chatter_gap_) +
+                   " s (1e-3 of the fastest basis period) of the previous one, the last of " +
+                   dyn_.ContactOwner(hit->element) + " at t = " + std::to_string(hit->time) +
+                   " s: the contact is far stiffer or more damped than the structure (check "
+                   "units: damping in N s/m, stiffness in N/m), or run without "
+                   "simulation.contact_events";
       if (failure_.empty()) failure_ = CheckBudget(*st);
       if (!failure_.empty()) break;
       if ((summary_.steps & 255) == 0 && options_.progress && Wall() >= next_progress_) {
@@ -420,8 +436,11 @@ class Run {
   // Contact events (simulation.contact_events) and the contact-start diagnostics.
   std::unique_ptr<ContactEventLocator> locator_;  // null: neither events nor tracking
   bool events_ = false;
-  bool count_next_step_ = false;  // the next accepted step follows a contact start
-  long rejected_in_piece_ = 0;    // the current stepper's rejections already booked
+  bool count_next_step_ = false;   // the next accepted step follows a contact start
+  long rejected_in_piece_ = 0;     // the current stepper's rejections already booked
+  double chatter_gap_ = 0;         // s, events closer than this count towards chatter
+  double last_event_ = -HUGE_VAL;  // s, time of the last located contact start
+  long chatter_events_ = 0;        // consecutive events within chatter_gap_ of the previous
   std::string failure_, sink_error_;
 };
 

@@ -38,8 +38,9 @@ const std::string kShortRotor = testing::ShortRotorDrop();
 
 TEST(Simulator, FreeFallTimeToContact) {
   // Instant total AMB failure of a non-spinning rotor: contact after sqrt(2 c / g). Resolution
-  // is one sample (5 us = 7e-4 of 7.14 ms); the static sag at the BBs (< 1e-8 m for this stiff
-  // shaft) shifts it by < 1e-4.
+  // is one sample (5 us = 7e-4 of 7.14 ms). The rotor's elastic motion after the release (its
+  // static deflection relative to the centre of mass, ~1.5e-7 m at the BBs) shifts the contact
+  // by 2.2 us (the located contact start of simulation.contact_events, 3e-4 of 7.14 ms).
   const SimulationSummary s = RunDrop(kShortRotor, {});
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const double expected = 0.01 + std::sqrt(2 * 0.25e-3 / 9.81);
@@ -925,6 +926,23 @@ TEST(Simulator, StepCollapseFailsFastWithADiagnosis) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(s.status, SimulationStatus::kFailed);
   EXPECT_THAT(s.message, ::testing::HasSubstr("collapsed"));
+  EXPECT_LT(wall, 30.0);
+}
+
+TEST(Simulator, ContactChatterWithEventsFailsFastWithADiagnosis) {
+  // The same contact with simulation.contact_events: the impact stops the journal within
+  // 1e-10 s and the BB node bounces off and back on the high shapes, ever faster (measured:
+  // 37 000 contact starts in 3.4e-6 s of simulated time per 2 s of wall time). 1000 starts in a
+  // row, each within 1e-3 of the fastest basis period of the last, fail the run.
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimulationSummary s =
+      RunDrop(kShortRotor, {"backup_bearings.BB1.contact.damping=1e12", "simulation.duration=0.05",
+                            "simulation.contact_events=true"});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(s.status, SimulationStatus::kFailed);
+  EXPECT_THAT(s.message, ::testing::HasSubstr("contact chatter"));
+  EXPECT_THAT(s.message, ::testing::HasSubstr("BB1"));
+  EXPECT_GE(s.integration.contact_starts, 1000);
   EXPECT_LT(wall, 30.0);
 }
 
