@@ -8,17 +8,21 @@
 //   BM_TurboDropNoStaticCorrection  the same at the file tolerances without the static-correction
 //                             shapes.
 //   BM_TurboPhase/duration_us:D     the same run cut at D us: step budget by phase.
+//   BM_ContactEvents/stiff:S/events:E  the 1 s drop of turbo_2400kg.yaml (S = 0) or
+//                             turbo_2400kg_stiff.yaml (S = 1) with simulation.contact_events
+//                             off / on (E = 0 / 1); counters rejected, contact_starts,
+//                             rejected_at_starts from one more, tracked run.
 //   BM_MeshAssemble/scale_pct:P  LoadProblem + AssembleModel with every shaft section's
 //                             `elements` scaled by P/100 (rotor.shaft[i].elements overrides):
 //                             P = 25, 100, 425 -> 29, 118, 497 nodes; reduction stays modes: 20.
 //   BM_MeshDrop/scale_pct:P   the same models, a 0.1 s run (drop at 0.05 s, first contact at
 //                             ~0.059 s): cost per accepted step should not depend on the node
 //                             count.
-// Counters: steps (accepted); vval_max (1/s, the run's severity: what a looser rtol costs in
-// accuracy); sim_per_wall / sim_per_cpu (simulated s per wall / thread-CPU s, > 1 = faster than
-// real time); us_per_step / cpu_us_per_step (wall / thread CPU per accepted step); nodes;
-// reduced_dofs; plane_split (1 if the basis is split into the bending planes); basis_max_hz
-// (highest frequency in the reduced basis).
+// Counters: steps (accepted); rejected (trial steps the error control rejected); vval_max (1/s, the
+// run's severity: what a looser rtol costs in accuracy); sim_per_wall / sim_per_cpu (simulated s
+// per wall / thread-CPU s, > 1 = faster than real time); us_per_step / cpu_us_per_step (wall /
+// thread CPU per accepted step); nodes; reduced_dofs; plane_split (1 if the basis is split into the
+// bending planes); basis_max_hz (highest frequency in the reduced basis).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -59,7 +63,7 @@ double ThreadCpuSeconds() {
 }
 
 void RunDrop(benchmark::State& state, const sim::Model& model) {
-  long steps = 0;
+  long steps = 0, rejected = 0;
   double wall = 0, cpu = 0, simulated = 0;
   double vval_max = 0;
   bool ok = true;
@@ -70,6 +74,7 @@ void RunDrop(benchmark::State& state, const sim::Model& model) {
     cpu += ThreadCpuSeconds() - c0;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     steps += s.steps;
+    rejected += s.integration.rejected_steps;
     simulated += s.end_time;
     ok = ok && s.IsSuccess();
     vval_max = s.vval_max;
@@ -79,6 +84,7 @@ void RunDrop(benchmark::State& state, const sim::Model& model) {
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["steps"] = static_cast<double>(steps) / n;
+  state.counters["rejected"] = static_cast<double>(rejected) / n;  // trial steps rejected
   state.counters["sim_per_wall"] = simulated / wall;
   state.counters["us_per_step"] = 1e6 * wall / static_cast<double>(steps);
   // Under load (2 cores shared with builds) thread CPU time is the steadier figure.
@@ -147,6 +153,33 @@ BENCHMARK(BM_TurboPhase)
     ->Arg(300000)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// simulation.contact_events off / on (docs/performance.md, "Contact events") on the 1 s turbo drop
+// at the file tolerances, stiff:0 = problems/turbo_2400kg.yaml, stiff:1 =
+// problems/turbo_2400kg_stiff.yaml. Timed runs as RunDrop; then one more run with
+// SimulateOptions::track_contact_starts (not timed) gives the counters rejected (trial steps
+// rejected by the error control), contact_starts and rejected_at_starts (rejections of the step
+// a contact start fell in and of the next one).
+void BM_ContactEvents(benchmark::State& state) {
+  const bool stiff = state.range(0) != 0, events = state.range(1) != 0;
+  const std::string file = std::string(TOUCHDOWN_SOURCE_DIR) + "/problems/" +
+                           (stiff ? "turbo_2400kg_stiff.yaml" : "turbo_2400kg.yaml");
+  const auto model = sim::AssembleModel(
+      sim::LoadProblem(file, {{"simulation.contact_events", events ? "true" : "false"}}));
+  RunDrop(state, *model);
+  sim::SimulateOptions tracked;
+  tracked.track_contact_starts = true;
+  const sim::SimulationSummary s = sim::Simulate(*model, tracked);
+  state.counters["rejected"] = static_cast<double>(s.integration.rejected_steps);
+  state.counters["contact_starts"] = static_cast<double>(s.integration.contact_starts);
+  state.counters["rejected_at_starts"] =
+      static_cast<double>(s.integration.rejected_at_contact_starts);
+}
+BENCHMARK(BM_ContactEvents)
+    ->ArgNames({"stiff", "events"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 void BM_MeshAssemble(benchmark::State& state) {
   const std::vector<sim::Override> o = MeshOverrides(static_cast<int>(state.range(0)));

@@ -38,8 +38,9 @@ const std::string kShortRotor = testing::ShortRotorDrop();
 
 TEST(Simulator, FreeFallTimeToContact) {
   // Instant total AMB failure of a non-spinning rotor: contact after sqrt(2 c / g). Resolution
-  // is one sample (5 us = 7e-4 of 7.14 ms); the static sag at the BBs (< 1e-8 m for this stiff
-  // shaft) shifts it by < 1e-4.
+  // is one sample (5 us = 7e-4 of 7.14 ms). The rotor's elastic motion after the release (its
+  // static deflection relative to the centre of mass, ~1.5e-7 m at the BBs) shifts the contact
+  // by 2.2 us (the located contact start of simulation.contact_events, 3e-4 of 7.14 ms).
   const SimulationSummary s = RunDrop(kShortRotor, {});
   ASSERT_EQ(s.status, SimulationStatus::kCompleted) << s.message;
   const double expected = 0.01 + std::sqrt(2 * 0.25e-3 / 9.81);
@@ -75,6 +76,20 @@ TEST(Simulator, EnergyBalanceCloses) {
   const double dissipated = s.energy_friction + s.energy_contact_damping + s.energy_other_damping;
   EXPECT_GT(s.energy_friction, 1.0);  // the drop really rubbed (J)
   EXPECT_GT(s.energy_contact_damping, 0.0);
+  EXPECT_LT(std::abs(s.energy_balance_error), 1e-6 * dissipated)
+      << "dE " << s.energy_change << " input " << s.energy_input << " dissipated " << dissipated;
+}
+
+TEST(Simulator, EnergyBalanceClosesWithContactEvents) {
+  // As above with simulation.contact_events: a contact element held open carries no load and no
+  // energy, so the accounts must close the same way across every restart.
+  const SimulationSummary s = RunDrop(
+      kShortRotor, {"speed_rpm=3000", "simulation.duration=0.1", "simulation.contact_events=true"});
+  ASSERT_TRUE(s.IsSuccess()) << s.message;
+  const double dissipated = s.energy_friction + s.energy_contact_damping + s.energy_other_damping;
+  EXPECT_GT(s.energy_friction, 1.0);
+  EXPECT_GT(s.energy_contact_damping, 0.0);
+  EXPECT_GT(s.integration.contact_starts, 2);  // the run really restarted at contact starts
   EXPECT_LT(std::abs(s.energy_balance_error), 1e-6 * dissipated)
       << "dE " << s.energy_change << " input " << s.energy_input << " dissipated " << dissipated;
 }
@@ -234,7 +249,12 @@ struct AbbRebound {
 };
 constexpr double kReboundLoad = 10, kReboundGap = 0.05, kReboundStiffness = 1e8;
 
-AbbRebound SimulateAbbRebound(double c, const std::string& dir_name) {
+AbbRebound SimulateAbbRebound(double c, const std::string& dir_name, bool events = false,
+                              double rtol = 1e-9) {
+  char tol[64];
+  std::snprintf(tol, sizeof tol, "simulation.rtol=%g,simulation.atol=%g", rtol, rtol * 1e-4);
+  const std::string tols(tol), rtol_set = tols.substr(0, tols.find(',')),
+                               atol_set = tols.substr(tols.find(',') + 1);
   const double F = kReboundLoad, Rag = kReboundGap, k = kReboundStiffness;
   const std::string dir = ::testing::TempDir() + "/" + dir_name;
   const SimulationSummary s =
@@ -242,7 +262,8 @@ AbbRebound SimulateAbbRebound(double c, const std::string& dir_name) {
               {"speed_rpm=0", "loads.axial_force=10", "axial_backup_bearings.ABB.airgap=0.05",
                "axial_backup_bearings.ABB.stiffness=1e8",
                "axial_backup_bearings.ABB.damping=" + std::to_string(c), "simulation.duration=1.45",
-               "simulation.sample_rate=20000", "simulation.rtol=1e-9", "simulation.atol=1e-13"},
+               "simulation.sample_rate=20000", rtol_set, atol_set,
+               std::string("simulation.contact_events=") + (events ? "true" : "false")},
               dir);
   EXPECT_TRUE(s.IsSuccess()) << s.message;
   AbbRebound r;
@@ -272,6 +293,15 @@ TEST(Simulator, RestitutionOfClampedKelvinVoigtContact) {
   // impact itself is resolved by the integrator at rtol 1e-9: tolerance 1e-4.
   EXPECT_TRUE(testing::IsNear(r.simulated, r.exact, 1e-4)) << "textbook " << e_textbook;
   EXPECT_GT(r.exact - e_textbook, 0.01);  // the clamp matters at zeta = 0.1 (earlier separation)
+}
+
+// The same rebound with simulation.contact_events (the contact start located and the integrator
+// restarted there), at the same tolerance and to the same bound as above.
+TEST(Simulator, RestitutionOfClampedKelvinVoigtContactWithContactEvents) {
+  const double k = kReboundStiffness, zeta = 0.1;
+  const double m = AssembleFromYaml(kAxialRotor)->rotor.mass, c = 2 * zeta * std::sqrt(k * m);
+  const AbbRebound r = SimulateAbbRebound(c, "td_restitution_events", true);
+  EXPECT_TRUE(testing::IsNear(r.simulated, r.exact, 1e-4));
 }
 
 // Round trip of the contact-parameter helper (contact_parameters.h): the damping it derives for
@@ -896,6 +926,23 @@ TEST(Simulator, StepCollapseFailsFastWithADiagnosis) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(s.status, SimulationStatus::kFailed);
   EXPECT_THAT(s.message, ::testing::HasSubstr("collapsed"));
+  EXPECT_LT(wall, 30.0);
+}
+
+TEST(Simulator, ContactChatterWithEventsFailsFastWithADiagnosis) {
+  // The same contact with simulation.contact_events: the impact stops the journal within
+  // 1e-10 s and the BB node bounces off and back on the high shapes, ever faster (measured:
+  // 37 000 contact starts in 3.4e-6 s of simulated time per 2 s of wall time). 1000 starts in a
+  // row, each within 1e-3 of the fastest basis period of the last, fail the run.
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimulationSummary s =
+      RunDrop(kShortRotor, {"backup_bearings.BB1.contact.damping=1e12", "simulation.duration=0.05",
+                            "simulation.contact_events=true"});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(s.status, SimulationStatus::kFailed);
+  EXPECT_THAT(s.message, ::testing::HasSubstr("contact chatter"));
+  EXPECT_THAT(s.message, ::testing::HasSubstr("BB1"));
+  EXPECT_GE(s.integration.contact_starts, 1000);
   EXPECT_LT(wall, 30.0);
 }
 
