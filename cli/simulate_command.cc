@@ -22,7 +22,6 @@
 namespace touchdown::cli {
 namespace {
 
-
 // Every file a simulate run writes (removed before a rerun).
 const std::vector<std::string>& SimulateOutputs() {
   static const std::vector<std::string> names = {

@@ -24,7 +24,7 @@ namespace {
 constexpr long kMaxElementsPerSection = kMaxRotorElements;  // the whole rotor's cap, too
 constexpr long kMaxModes = 100000;
 constexpr long kMaxPads = 1000;
-constexpr long kMaxRingPoints = 1000;        // Gauss-Legendre points of a distributed ring
+constexpr long kMaxRingPoints = 1000;  // Gauss-Legendre points of a distributed ring
 
 /// Input errors collected where reading can go on (another component, another section), so
 /// one run reports them all.

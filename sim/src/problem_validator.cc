@@ -13,7 +13,6 @@ namespace touchdown::sim {
 
 namespace {
 
-
 class Checker {
  public:
   explicit Checker(const ProblemSpec& spec) : spec_(spec) {}

@@ -97,8 +97,9 @@ TEST(ContactEvents, FirstImpactConvergesWithTolerance) {
     EXPECT_LT(e_peak, 0.5 * last) << rtol;  // falls with every decade
     EXPECT_LT(e_peak, 100 * rtol) << rtol;
     last = e_peak;
-    if (rtol <= 1e-8)
+    if (rtol <= 1e-8) {
       EXPECT_NEAR(s.integration.first_contact_start.at("BB1"), tc_ref, 1e-11) << rtol;
+    }
   }
   // Without events at rtol 1e-9 the same first impact to its own error (4.5e-7 measured).
   const SimulationSummary off = FirstImpact(1e-9, false);

@@ -37,7 +37,9 @@ TEST(Reduction, BasisIsMassOrthonormalAndStiffnessDiagonal) {
   off.diagonal().setZero();
   EXPECT_LT(off.cwiseAbs().maxCoeff(), 1e-9 * Kr.diagonal().maxCoeff());
   for (int i = 0; i < r.n; ++i)
-    if (r.omega2(i) != 0) EXPECT_TRUE(testing::IsNear(r.omega2(i), Kr(i, i), 1e-12)) << i;
+    if (r.omega2(i) != 0) {
+      EXPECT_TRUE(testing::IsNear(r.omega2(i), Kr(i, i), 1e-12)) << i;
+    }
   // 4 rigid + 6 flexible + 4 DOFs at each of the 4 port nodes.
   EXPECT_EQ(r.n, 4 + 6 + 16);
   EXPECT_EQ(r.static_shapes, 16);
@@ -134,7 +136,9 @@ TEST(Reduction, RigidCoordinatesAreTranslationAndRotationPerPlane) {
     for (int k = 0; k < m->n_nodes; ++k) {
       EXPECT_NEAR(t(Model::Dof(k, trans_dof)), t(Model::Dof(0, trans_dof)), 1e-12);
       for (int d = 0; d < 4; ++d)
-        if (d != trans_dof) EXPECT_EQ(t(Model::Dof(k, d)), 0.0);
+        if (d != trans_dof) {
+          EXPECT_EQ(t(Model::Dof(k, d)), 0.0);
+        }
       // The rotation: equal rotation DOFs at every node, translation linear in z.
       double th = 0;
       for (int d = 2; d < 4; ++d) th += rot(Model::Dof(k, d));

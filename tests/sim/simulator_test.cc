@@ -796,7 +796,7 @@ TEST(Simulator, AbbMetricsAndFrictionEnergyByBalance) {
   EXPECT_TRUE(testing::IsNear(s.friction_energy.at("ABB"), 0.5 * Ip * W0 * W0, 1e-3));
   // Per-bearing friction energies add up to the total account.
   double sum = 0;
-  for (const auto& [name, e] : s.friction_energy) sum += e;
+  for (const auto& [name, energy] : s.friction_energy) sum += energy;
   EXPECT_TRUE(testing::IsNear(sum, s.energy_friction, 1e-12));
   ASSERT_TRUE(s.peak_force_time.at("ABB").has_value());
   EXPECT_GE(*s.peak_force_time.at("ABB"), tc - 1e-3);
