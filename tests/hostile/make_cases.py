@@ -72,6 +72,7 @@ NUMERIC = [
     ("simulation.sample_rate", False, False, False),
     ("simulation.rtol", False, False, False),
     ("simulation.atol", False, False, False),
+    ("simulation.output_digits", True, False, True),  # 0 = shortest round-trip, else 1..17
     ("metrics.window", True, False, False),  # 0 = one window over the whole record
 ]
 
@@ -224,6 +225,9 @@ def magnitude_cases():
          "not smaller than the air gap of magnetic_bearings.AMB1", 30),
         ("amb_unstable_warns", "-", SIM + " --set " + amb % ("0.5e-3", "1e4"), "any",
          "the levitated rotor is unstable before the drop", 60),
+        ("output_digits_18", "-", INFO + "simulation.output_digits=18", "2", "output_digits", 30),
+        ("contact_events_not_bool", "-", INFO + "simulation.contact_events=maybe", "2",
+         "contact_events", 30),
         ("four_typos_four_errors", four_typos, "{TD} info " + T, "2", "4 errors", 30),
         ("set_creates_simulation", small, "{TD} info " + T + " --set simulation.duration=0.2",
          "0", "-", 30),
