@@ -17,6 +17,7 @@
 
 #include "report_browser_util.h"
 #include "report_data.h"
+#include "util/spec_builders.h"
 #include "util/test_util.h"
 
 namespace {
@@ -56,30 +57,8 @@ std::string Dir(const std::string& name) {
   return MadeDirs().back();
 }
 
-// A 0.2 m shaft with a 5 kg disk, vertical; the axial AMB fails at 1 ms and the rotor lands on a
-// 3-pad ABB (K 1e6 N/m, C 2e3 N s/m, mu 0.2) and spins down; 0.05 s at 2 kHz.
-constexpr const char* kProblem = R"(name: spin-down
-rotor:
-  material: {E: 211e9, G: 81.2e9, rho: 7810}
-  shaft:
-    - {length: 0.2, od: 0.05, elements: 4}
-  disks:
-    disk: {at: 0.1, mass: 5, Ip: 0.01, Id: 0.006}
-  reduction: {modes: 1, static_correction: false}
-magnetic_bearings:
-  AMB1: {type: radial, at: 0.05, stiffness: 1e6, damping: 1e3}
-  AMB2: {type: radial, at: 0.15, stiffness: 1e6, damping: 1e3}
-  AAMB: {type: axial, at: 0.2, stiffness: 1e6, damping: 2e3}
-axial_backup_bearings:
-  ABB: {at: 0.0, side: -z, radius: 0.03, airgap: 0.1e-3, stiffness: 1e6, damping: 2e3,
-        friction: 0.2, pads: 3}
-loads:
-  gravity: [0, 0, -9.81]
-speed_rpm: 150
-drop: {time: 0.001, fail: [AAMB], decay: 0, drive: off}
-simulation: {duration: 0.05, sample_rate: 2000, rtol: 1e-6, atol: 1e-9}
-metrics: {window: 0}
-)";
+// The spin-down rotor of util/spec_builders.h (5 kg disk on a 3-pad ABB), 0.05 s at 2 kHz.
+const std::string kProblem = touchdown::testing::SpinDownProblemYaml(0.05, 2000);
 
 constexpr const char* kEnsemble =
     "ensemble: {members: 2, seed: 1, vary: {axial_backup_bearings.ABB.damping: "

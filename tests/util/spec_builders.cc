@@ -8,8 +8,50 @@
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/simulator.h"
 #include "touchdown/sim/timeseries_writer.h"
+#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::testing {
+
+std::string SpinDownProblemYaml(double duration, int sample_rate) {
+  std::string yaml = R"(name: spin-down
+rotor:
+  material: {E: 211e9, G: 81.2e9, rho: 7810}
+  shaft:
+    - {length: 0.2, od: 0.05, elements: 4}
+  disks:
+    disk: {at: 0.1, mass: 5, Ip: 0.01, Id: 0.006}
+  reduction: {modes: 1, static_correction: false}
+magnetic_bearings:
+  AMB1: {type: radial, at: 0.05, stiffness: 1e6, damping: 1e3}
+  AMB2: {type: radial, at: 0.15, stiffness: 1e6, damping: 1e3}
+  AAMB: {type: axial, at: 0.2, stiffness: 1e6, damping: 2e3}
+axial_backup_bearings:
+  ABB: {at: 0.0, side: -z, radius: 0.03, airgap: 0.1e-3, stiffness: 1e6, damping: 2e3,
+        friction: 0.2, pads: 3}
+loads:
+  gravity: [0, 0, -9.81]
+speed_rpm: 150
+drop: {time: 0.001, fail: [AAMB], decay: 0, drive: off}
+simulation: {duration: DURATION, sample_rate: RATE, rtol: 1e-6, atol: 1e-9}
+metrics: {window: 0}
+)";
+  auto put = [&yaml](const std::string& key, const std::string& value) {
+    yaml.replace(yaml.find(key), key.size(), value);
+  };
+  put("DURATION", sim::FormatNumber(duration));
+  put("RATE", std::to_string(sample_rate));
+  return yaml;
+}
+
+double SpinDownMass() {
+  const double shaft = 0.2 * M_PI * 0.025 * 0.025 * 7810;
+  return shaft + 5.0;
+}
+
+double SpinDownIp() {
+  const double shaft = 0.2 * M_PI * 0.025 * 0.025 * 7810;
+  return 0.5 * shaft * 0.025 * 0.025 + 0.01;
+}
 
 sim::MaterialSpec Steel() { return {211e9, 81.2e9, 7810}; }
 
