@@ -35,28 +35,16 @@ std::string Num(double v) {
 // The short rotor (tests/util/spec_builders.h) pushed axially by a constant force F across the
 // airgap onto an ABB once the axial AMB fails (instantly, no gravity, no spin): the rigid axial
 // coordinate starts at z = 0 (the AMB's bias holds F) and moves as F t^2 / (2 m), so the ring
-// touches exactly at t_d + sqrt(2 R_ag m / F).
-const std::string kAxialPush = testing::ShortRotorYaml() + R"(magnetic_bearings:
-  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
-  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
-  AAMB: {type: axial, at: 0.4, stiffness: 1e6, damping: 2e3}
-axial_backup_bearings:
-  ABB: {at: 0.05, side: +z, radius: 0.08, airgap: 0.2e-3, stiffness: 1e8, damping: 2e4,
-        friction: 0.2, pads: 0}
-loads:
-  gravity: [0, 0, 0]
-  axial_force: 2000
-speed_rpm: 0
-drop: {time: 0.01, fail: [AAMB], decay: 0}
-simulation: {duration: 0.02, sample_rate: 20000, rtol: 1e-7, atol: 1e-11}
-metrics: {window: all}
-)";
+// touches exactly at t_d + sqrt(2 R_ag m / F). AxialShortRotorYaml without spin, 20 ms at 20 kHz.
+const std::string kAxialPush = testing::AxialShortRotorYaml();
+const std::vector<std::string> kAxialPushSets = {"speed_rpm=0", "simulation.duration=0.02",
+                                                 "simulation.sample_rate=20000"};
 
 TEST(ContactEvents, AxialFreeFlightTouchesAtTheClosedFormTime) {
-  const double m = AssembleFromYaml(kAxialPush)->rotor.mass;
+  const double m = AssembleFromYaml(kAxialPush, kAxialPushSets)->rotor.mass;
   const double expected = 0.01 + std::sqrt(2 * 0.2e-3 * m / 2000);
-  const SimulationSummary on = Tracked(kAxialPush, {}, true);
-  const SimulationSummary off = Tracked(kAxialPush, {}, false);
+  const SimulationSummary on = Tracked(kAxialPush, kAxialPushSets, true);
+  const SimulationSummary off = Tracked(kAxialPush, kAxialPushSets, false);
   ASSERT_EQ(on.status, SimulationStatus::kCompleted) << on.message;
   ASSERT_EQ(off.status, SimulationStatus::kCompleted) << off.message;
   const double t_on = on.integration.first_contact_start.at("ABB");

@@ -178,21 +178,7 @@ TEST(Simulator, InterruptEndsTheRunWithWhatItHas) {
 // the spin; momentum balance gives int F_N dt = F_ax (t - t_c) + m v_c, so the stop time is
 //   t_stop = t_c + (Ip Omega0 / (mu R) - m v_c) / F_ax,  v_c = sqrt(2 F_ax R_ag / m).
 // The same rotor without damping, its axial DOF on an AMB (radial AMBs as above).
-const std::string kAxialRotor = testing::ShortRotorYaml() + R"(magnetic_bearings:
-  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
-  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
-  AAMB: {type: axial, at: 0.4, stiffness: 1e6, damping: 2e3}
-axial_backup_bearings:
-  ABB: {at: 0.05, side: +z, radius: 0.08, airgap: 0.2e-3, stiffness: 1e8, damping: 2e4,
-        friction: 0.2, pads: 0}
-loads:
-  gravity: [0, 0, 0]
-  axial_force: 2000
-speed_rpm: 3000
-drop: {time: 0.01, fail: [AAMB], decay: 0, drive: off}
-simulation: {duration: 3.0, sample_rate: 2000, rtol: 1e-7, atol: 1e-11}
-metrics: {window: all}
-)";
+const std::string kAxialRotor = testing::AxialShortRotorYaml();
 
 TEST(Simulator, SpinDownUnderConstantAbbFrictionTorque) {
   const auto model = AssembleFromYaml(kAxialRotor);

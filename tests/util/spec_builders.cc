@@ -125,6 +125,24 @@ rotor:
 )" + rotor_extra;
 }
 
+std::string AxialShortRotorYaml() {
+  return ShortRotorYaml() + R"(magnetic_bearings:
+  AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}
+  AMB2: {type: radial, at: 0.4, stiffness: 2e6, damping: 2e3}
+  AAMB: {type: axial, at: 0.4, stiffness: 1e6, damping: 2e3}
+axial_backup_bearings:
+  ABB: {at: 0.05, side: +z, radius: 0.08, airgap: 0.2e-3, stiffness: 1e8, damping: 2e4,
+        friction: 0.2, pads: 0}
+loads:
+  gravity: [0, 0, 0]
+  axial_force: 2000
+speed_rpm: 3000
+drop: {time: 0.01, fail: [AAMB], decay: 0, drive: off}
+simulation: {duration: 3.0, sample_rate: 2000, rtol: 1e-7, atol: 1e-11}
+metrics: {window: all}
+)";
+}
+
 std::string ShortRotorDrop() {
   return ShortRotorYaml("  damping: {modal_ratio: 0.01}\n") + R"(magnetic_bearings:
   AMB1: {type: radial, at: 0.1, stiffness: 2e6, damping: 2e3}

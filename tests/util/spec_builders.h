@@ -59,6 +59,13 @@ std::string ShortRotorYaml(const std::string& rotor_extra = "");
 /// 200 kHz, rtol 1e-8, atol 1e-12, metrics window 10 ms. Overrides select the case.
 std::string ShortRotorDrop();
 
+/// ShortRotorYaml (no structural damping) on two radial AMBs that stay on (AMB1, AMB2 at z = 0.1
+/// and 0.4 m: 2e6 N/m, 2e3 N s/m) and an axial AMB (AAMB, 1e6 N/m, 2e3 N s/m) that fails at
+/// 10 ms (no decay); a constant axial force of 2000 N along +z then pushes the rotor across the
+/// 0.2 mm airgap onto a ring ABB at z = 0.05 m (side +z, R 0.08 m, 1e8 N/m, 2e4 N s/m, mu 0.2).
+/// No gravity, 3000 rpm, drive off; 3 s at 2 kHz, rtol 1e-7, atol 1e-11, one metrics window.
+std::string AxialShortRotorYaml();
+
 /// Loads `yaml` (source "<inline>") with the overrides `sets` ("PATH=VALUE", as for --set) and
 /// assembles the model.
 std::shared_ptr<const sim::Model> AssembleFromYaml(const std::string& yaml,
