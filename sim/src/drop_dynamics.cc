@@ -502,13 +502,7 @@ double DropDynamics::MechanicalEnergy(const double* x) const {
 
 DropDynamics::Levitation DropDynamics::LevitatedStability() const {
   Levitation result{std::complex<double>(std::nan(""), 0.0), 0.0};
-  std::vector<int> idx;
-  std::vector<bool> excluded(size_, false);
-  excluded[i_phi_] = excluded[i_omega_] = true;
-  for (const Bb& bb : bbs_)
-    if (bb.race_state >= 0) excluded[bb.race_state] = true;
-  for (int i = 0; i < i_energy_; ++i)
-    if (!excluded[i]) idx.push_back(i);
+  const std::vector<int> idx = FeedbackStates(/*without_failed_controllers=*/false);
   const int m = static_cast<int>(idx.size());
   DropWorkspace ws = NewWorkspace();
   std::vector<double> x = InitialState(), fp(size_), fm(size_);
@@ -538,13 +532,17 @@ DropDynamics::Levitation DropDynamics::LevitatedStability() const {
 }
 
 std::vector<int> DropDynamics::DroppedFeedbackStates() const {
+  return FeedbackStates(/*without_failed_controllers=*/true);
+}
+
+std::vector<int> DropDynamics::FeedbackStates(bool without_failed_controllers) const {
   std::vector<bool> excluded(size_, false);
   excluded[i_phi_] = excluded[i_omega_] = true;
   for (const Bb& bb : bbs_)
     if (bb.race_state >= 0) excluded[bb.race_state] = true;
   for (const auto* group : {&radial_ambs_, &axial_ambs_})
     for (const Amb& a : *group)
-      if (a.fails && a.pid_state >= 0)
+      if (without_failed_controllers && a.fails && a.pid_state >= 0)
         for (int k = 0; k < (a.spec->type == MagneticBearingSpec::Type::kRadial ? 4 : 2); ++k)
           excluded[a.pid_state + k] = true;
   std::vector<int> idx;

@@ -109,6 +109,11 @@ class DropDynamics {
   const Model& model() const { return model_; }
 
  private:
+  // The states that feed back (reduced coordinates and rates, axial position and rate, BB
+  // housings, AMB controller states; not the spin angle and speed, race speeds or energy
+  // accounts), optionally without the controller states of failed AMBs.
+  std::vector<int> FeedbackStates(bool without_failed_controllers) const;
+
   struct Amb {
     const MagneticBearingSpec* spec;
     Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n (x, y) for radial
