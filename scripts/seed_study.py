@@ -320,8 +320,7 @@ def bands(study):
     return out
 
 
-def bands_markdown(study, name):
-    rows = bands(study)
+def bands_markdown(study, name, rows):
     if not rows:
         return ""
     label, scale = units(study.axis)[:2]
@@ -432,7 +431,8 @@ def main(argv=None):
             study = Study(directory)
             x_from = trend_from.get(study.axis)
             parts.append(markdown(study, name, metrics, x_from))
-            band_table = bands_markdown(study, name)
+            band_rows = bands(study)
+            band_table = bands_markdown(study, name, band_rows)
             if band_table:
                 parts.append(band_table)
             single = all(len(r) == 1 for r in study.rows.values())
@@ -445,7 +445,7 @@ def main(argv=None):
                           [study.cell(p, s, metrics) for s in study.scenarios
                            for p in study.points])
                 if band_table:
-                    write_csv(os.path.join(args.csv_dir, name + "_bands.csv"), bands(study))
+                    write_csv(os.path.join(args.csv_dir, name + "_bands.csv"), band_rows)
                 write_csv(os.path.join(args.csv_dir, name + "_trend.csv"),
                           [study.trend(s, m, f) for f in [None] + (
                               [x_from] if x_from is not None else [])
