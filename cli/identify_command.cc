@@ -75,7 +75,8 @@ int RunSynthesize(const SynthesizeCliOptions& o) {
   const std::filesystem::path in(o.common.problem);
   identify::MeasuredData record;
   const std::string ext = in.extension().string();
-  if (std::filesystem::is_directory(in)) {
+  std::error_code ec;  // a path that cannot be stat'ed is not a directory; loading it says why
+  if (std::filesystem::is_directory(in, ec)) {
     record = identify::LoadMeasuredData((in / "timeseries.csv").string());
   } else if (ext == ".yaml" || ext == ".yml") {
     sim::SimulationSummary summary;

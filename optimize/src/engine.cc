@@ -28,7 +28,8 @@ const std::vector<std::string> kFixedColumns = {"point", "scenario", "member",
 
 void LoadCache(const std::string& path, const std::vector<std::string>& metric_names,
                std::map<std::string, SimulationResult>* cache) {
-  if (!fs::exists(path)) return;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return;  // an unreadable path is no cache; writing it reports why
   const CsvTable t = ReadCsvFile(path);
   const int key = t.Column("key"), status = t.Column("status"), reason = t.Column("reason");
   if (key < 0 || status < 0 || reason < 0)
@@ -141,7 +142,7 @@ Engine::Engine(const StudySpec& study, std::shared_ptr<const Evaluator> evaluato
     }
     scratch.Close();
     fs::rename(tmp, impl_->scratch_path);
-  } else if (fs::exists(evals)) {
+  } else if (std::error_code ec; fs::exists(evals, ec)) {
     throw sim::InputError(options_.output_dir + " already holds a study (" + kEvaluations +
                           "); continue it with --resume or choose another -o DIR");
   }

@@ -276,9 +276,13 @@ StudySpec Read(const sim::YamlDocument& doc, StudyKind kind, const std::string& 
   std::filesystem::path p(pv.AsString());
   if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
   s.problem = p.lexically_normal().string();
-  if (!std::filesystem::exists(s.problem))
+  // The error_code form: a path the OS cannot even stat (too long, bad component) is a
+  // missing file to the user, not a filesystem_error from deep inside the loader.
+  std::error_code ec;
+  if (!std::filesystem::exists(s.problem, ec))
     pv.Fail("an existing problem file (relative to the study file)",
-            "'" + pv.AsString() + "' (" + s.problem + " does not exist)");
+            "'" + pv.AsString() + "' (" + s.problem +
+                (ec ? " cannot be read: " + ec.message() : std::string(" does not exist")) + ")");
 
   if (auto sc = root.OptionalMap("scenarios")) {
     for (const auto& entry : sc->Entries()) {

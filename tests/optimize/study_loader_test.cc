@@ -214,6 +214,15 @@ TEST_F(StudyLoaderTest, MissingProblemFile) {
       InputError, "study.yaml:1", "problem", "an existing problem file");
 }
 
+// A name longer than the OS allows (ENAMETOOLONG) cannot even be stat'ed; found by the fuzzer,
+// it threw std::filesystem::filesystem_error out of the loader before the fix.
+TEST_F(StudyLoaderTest, UnstatableProblemPathIsAnInputError) {
+  const std::string name(5000, 'p');
+  TD_EXPECT_THROW_WITH(
+      Load("problem: " + name + ".yaml\nsweep: {speed_rpm: {values: [1]}}\n", StudyKind::kSweep),
+      InputError, "study.yaml:1", "an existing problem file", "cannot be read");
+}
+
 TEST_F(StudyLoaderTest, SweepNeedsSweepKey) {
   TD_EXPECT_THROW_WITH(Load("problem: rotor.yaml\n", StudyKind::kSweep), InputError, "sweep",
                        "no sweep key");
