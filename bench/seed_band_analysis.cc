@@ -3,9 +3,8 @@
 // 1. Quasi-static: the linear statics of the rotor lying in its radial backup bearings (contact
 //    in series with the housing, both BBs in contact) under gravity, with and without the tilt
 //    of the ABB node held at zero: the BB reactions, the free tilt, the moment M_0 that holds it,
-//    the holding moment per newton of lateral force there (h_F), and the estimates
-//    F_edge = M_0 / R (the seed ring's moment F_N R straightens the thrust end) and
-//    F_on = mu_BB N_BB1 / mu_ABB (its lateral friction mu_ABB F_N equals BB1's capacity).
+//    the holding moment per newton of lateral force there (h_F), and the force
+//    F_edge = M_0 / R where the seed ring's moment F_N R straightens the thrust end.
 // 2. With --forces: for each axial force, the dropped equilibrium (no unbalance) and the
 //    eigenvalue of largest real part of the linearised post-drop equations
 //    (touchdown/sim/dropped_stability.h): growth rate, frequency, ABB tilt, BB forces.
@@ -82,10 +81,6 @@ int Run(int argc, char** argv) {
       SolveRotorStatics(*rotor, springs, {abb_node}, {0, 0}, {{abb_node, {1, 0}}});
   const double h_f = unit.holding[0].norm();
   std::printf("holding moment per N of lateral force at %s: h_F = %.4f m\n", abb.name.c_str(), h_f);
-  const double n1 = free.reaction[0].norm();
-  const double mu_bb = spec.backup_bearings[0].friction;
-  std::printf("onset F_on = mu_BB N_BB1 / mu_ABB = %.3g * %.1f / %.3g = %.0f N\n", mu_bb, n1,
-              abb.friction, mu_bb * n1 / abb.friction);
   if (radii.empty()) radii.push_back(abb.radius);
   for (double r : radii) std::printf("R_ABB %.3f m: edge F_edge = M_0 / R = %.0f N\n", r, m0 / r);
   if (forces.empty()) return 0;
