@@ -68,6 +68,10 @@ nlohmann::json SummaryJson(const SimulationSummary& s) {
   j["speed_final"] = Number(s.speed_final);
   j["wall_time"] = s.wall_time;
   j["steps"] = s.steps;
+  j["rejected_steps"] = s.integration.rejected_steps;
+  j["contact_starts"] = s.integration.contact_starts_counted
+                            ? nlohmann::json(s.integration.contact_starts)
+                            : nlohmann::json(nullptr);
   j["end_time"] = s.end_time;
   j["samples"] = s.samples;
   j["output_samples"] = s.output_samples;
@@ -132,6 +136,10 @@ double SimulationSummary::Metric(std::string_view name) const {
     if (head == "drop_time") return drop_time;
     if (head == "wall_time") return wall_time;
     if (head == "steps") return static_cast<double>(steps);
+    if (head == "rejected_steps") return static_cast<double>(integration.rejected_steps);
+    if (head == "contact_starts")
+      return integration.contact_starts_counted ? static_cast<double>(integration.contact_starts)
+                                                : std::nan("");
     if (head == "end_time") return end_time;
     if (head == "samples") return static_cast<double>(samples);
     if (head == "output_samples") return static_cast<double>(output_samples);
@@ -187,8 +195,8 @@ std::vector<std::string> SimulationSummary::MetricNames() const {
   for (const auto& [k, v] : abb)
     for (const char* f : {"contact_fraction", "mean_force", "peak_force", "max_tilt"})
       n.push_back("abb." + k + "." + f);
-  for (const char* f :
-       {"stop_time", "speed_final", "wall_time", "steps", "end_time", "samples", "output_samples"})
+  for (const char* f : {"stop_time", "speed_final", "wall_time", "steps", "rejected_steps",
+                        "contact_starts", "end_time", "samples", "output_samples"})
     n.push_back(f);
   for (const char* f : {"friction", "contact_damping", "other_damping", "input_work",
                         "mechanical_change", "balance_error"})

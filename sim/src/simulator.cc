@@ -211,8 +211,10 @@ class Run {
     StepperSettings settings{dyn_.AbsoluteTolerances(sim_.atol), sim_.rtol, max_step, 1e-6};
     next_progress_ = options_.progress_interval;
     events_ = sim_.contact_events && dyn_.contacts() > 0;
-    if (events_ || options_.track_contact_starts)
+    if (events_ || options_.track_contact_starts) {
       locator_ = std::make_unique<ContactEventLocator>(dyn_);
+      summary_.integration.contact_starts_counted = true;
+    }
     if (events_) ws_.open.assign(dyn_.contacts(), 0);
     for (int segment = 0; segment < 2 && failure_.empty() && sink_error_.empty() && !stopped_;
          ++segment) {

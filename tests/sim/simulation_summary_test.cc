@@ -37,8 +37,8 @@ TEST(SimulationSummary, EveryMetricNameMatchesSummaryJson) {
   const nlohmann::json j = nlohmann::json::parse(s.ToJson());
   const std::vector<std::string> names = s.MetricNames();
   // drop_time, 2 vval, vval_max, 3 x (first contact, peak, peak time), 2 penetrations,
-  // 3 friction energies, 2 x 2 whirl, 4 ABB, 7 run counters and times, 6 energies.
-  EXPECT_EQ(names.size(), 39u);
+  // 3 friction energies, 2 x 2 whirl, 4 ABB, 9 run counters and times, 6 energies.
+  EXPECT_EQ(names.size(), 41u);
   for (const std::string& name : names) {
     const double ref = JsonAt(j, name), v = s.Metric(name);
     if (std::isnan(ref))
@@ -53,6 +53,29 @@ TEST(SimulationSummary, EveryMetricNameMatchesSummaryJson) {
   TD_EXPECT_THROW_WITH(s.Metric("whirl.BB1.direction"), InputError, "MetricNames");
   TD_EXPECT_THROW_WITH(s.Metric("vval"), InputError, "vval");
   TD_EXPECT_THROW_WITH(s.Metric("energy.nothing"), InputError, "energy.nothing");
+}
+
+// The integrator counters: rejected_steps always, contact_starts only where counted (null, NaN
+// as a metric, otherwise; 0 would claim that no contact started).
+TEST(SimulationSummary, IntegrationCountersInJson) {
+  const std::string drop = testing::ShortRotorDrop();
+  const std::vector<std::string> sets = {"simulation.duration=0.03"};
+  const SimulationSummary off = testing::RunDrop(drop, sets);
+  std::vector<std::string> with_events = sets;
+  with_events.push_back("simulation.contact_events=true");
+  const SimulationSummary on = testing::RunDrop(drop, with_events);
+  ASSERT_TRUE(off.IsSuccess()) << off.message;
+  ASSERT_TRUE(on.IsSuccess()) << on.message;
+  const nlohmann::json jo = nlohmann::json::parse(off.ToJson());
+  const nlohmann::json jn = nlohmann::json::parse(on.ToJson());
+  EXPECT_EQ(jo["rejected_steps"].get<long>(), off.integration.rejected_steps);
+  EXPECT_GT(off.integration.rejected_steps, 0);  // the contacts reject trials
+  EXPECT_TRUE(jo["contact_starts"].is_null());
+  EXPECT_TRUE(std::isnan(off.Metric("contact_starts")));
+  EXPECT_GT(on.integration.contact_starts, 0);
+  EXPECT_EQ(jn["contact_starts"].get<long>(), on.integration.contact_starts);
+  EXPECT_EQ(on.Metric("contact_starts"), static_cast<double>(on.integration.contact_starts));
+  EXPECT_EQ(on.Metric("rejected_steps"), static_cast<double>(on.integration.rejected_steps));
 }
 
 TEST(SimulationSummary, NonFiniteNumbersAreNullInJson) {

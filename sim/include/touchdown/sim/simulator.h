@@ -73,6 +73,8 @@ struct IntegrationStats {
   /// without, a gap that turned <= 0 between two step ends, counted only with
   /// SimulateOptions::track_contact_starts (0 otherwise).
   long contact_starts = 0;
+  /// True when contact_starts was counted (contact events on, or track_contact_starts).
+  bool contact_starts_counted = false;
   /// Rejected trials of the step in which each contact start fell and of the step after it
   /// (with events: the step the start was located in and the first one after the restart).
   long rejected_at_contact_starts = 0;
@@ -105,7 +107,9 @@ struct SimulationSummary {
   double end_time = 0;              ///< simulated time reached, s
   long samples = 0;                 ///< samples at simulation.sample_rate given to the metrics
   long output_samples = 0;          ///< samples given to the sink (0 without one)
-  IntegrationStats integration;     ///< integrator diagnostics (not in summary.json)
+  /// Integrator diagnostics; summary.json has rejected_steps and contact_starts (null when not
+  /// counted), not the per-start details.
+  IntegrationStats integration;
   /// Energy accounts at the end (J): friction, contact damping, other damping, input work, and
   /// the change of mechanical energy; balance_error = dE - (input - dissipated).
   double energy_friction = 0, energy_contact_damping = 0, energy_other_damping = 0;
