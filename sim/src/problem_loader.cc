@@ -1,4 +1,4 @@
-// Strict YAML problem loader: problems/*.yaml (SPEC section 4) -> ProblemSpec.
+// Strict YAML problem loader: problems/*.yaml (docs/problem-format.md) -> ProblemSpec.
 // Every reader first declares the keys its map may hold and rejects the others (so a typo is
 // reported as "unknown key, did you mean" before any "missing key"), then reads typed, checked
 // values. Units are SI; see docs/problem-format.md for every key.

@@ -631,7 +631,8 @@ ProblemSpec LoadAbb(const std::vector<std::string>& sets) {
 TEST(AbbRingModelKeys, DefaultsAndValues) {
   const ProblemSpec p = LoadAbb({});
   const AxialBackupBearingSpec& b = p.axial_backup_bearings.at(0);
-  EXPECT_EQ(b.ring_model, AxialBackupBearingSpec::RingModel::kSeed);  // SPEC section 5
+  EXPECT_EQ(b.ring_model,
+            AxialBackupBearingSpec::RingModel::kSeed);  // the default (docs/physics.md)
   EXPECT_EQ(b.ring_points, 16);
   EXPECT_EQ(p.simulation.max_abb_tilt, 1.0);
   const ProblemSpec q =

@@ -18,7 +18,7 @@ namespace {
 using ::touchdown::testing::IsNear;
 using ::touchdown::testing::SourcePath;
 
-// Every key of SPEC section 4 with a non-default value.
+// Every key of docs/problem-format.md with a non-default value.
 constexpr const char* kFullProblem = R"(name: full-test
 rotor:
   material: {E: 200e9, G: 80e9, rho: 7800}
@@ -733,7 +733,7 @@ TEST(ProblemLoaderFiles, TwoDiskMatchesFriswellExample) {
   EXPECT_EQ(p.rotor.shaft[0].od, 0.05);
   EXPECT_EQ(p.rotor.shaft[0].elements, 6);
   ASSERT_EQ(p.rotor.disks.size(), 2u);
-  // Friswell et al. Example 5.9.1 disks from geometry (SPEC section 4 lists disk 1's values).
+  // Friswell et al. Example 5.9.1 disks from geometry: mass and inertias of a steel disk by hand.
   EXPECT_TRUE(IsNear(p.rotor.disks[0].mass, 32.58973, 1e-6));
   EXPECT_TRUE(IsNear(p.rotor.disks[0].Ip, 0.329564, 1e-5));
   EXPECT_TRUE(IsNear(p.rotor.disks[0].Id, 0.178089, 1e-5));
