@@ -568,7 +568,9 @@ YamlDocument YamlDocument::FromFile(const std::string& path) {
   SourceLocation where;
   where.file = path;
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(where, "", "an existing YAML file", "no such file");
+  if (!fs::exists(path, ec))
+    throw InputError(where, "", "an existing YAML file",
+                     ec ? "a path that cannot be read (" + ec.message() + ")" : "no such file");
   if (fs::is_directory(path, ec)) throw InputError(where, "", "a YAML file", "a directory");
   if (const auto size = fs::file_size(path, ec); !ec && size > kMaxInputFileBytes) {
     throw InputError(where, "",

@@ -152,6 +152,12 @@ TEST(YamlReaderDocument, MissingFileIsInputError) {
                        "/nonexistent/dir/p.yaml", "no such file");
 }
 
+// A name longer than the OS allows (ENAMETOOLONG): the OS's reason, not "no such file".
+TEST(YamlReaderDocument, UnstatablePathSaysWhy) {
+  TD_EXPECT_THROW_WITH(YamlDocument::FromFile(std::string(5000, 'p') + ".yaml"), InputError,
+                       "an existing YAML file", "cannot be read", "too long");
+}
+
 TEST(YamlReaderDocument, ReadsAFile) {
   const std::string path = ::testing::TempDir() + "yaml_reader_test.yaml";
   {
