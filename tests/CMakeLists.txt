@@ -52,6 +52,7 @@ endif()
 
 file(GLOB OPTIMIZE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/optimize/*_test.cc)
 add_executable(optimize_tests ${OPTIMIZE_TESTS} optimize/fixtures.cc)
+target_include_directories(optimize_tests PRIVATE ${PROJECT_SOURCE_DIR}/optimize/src)  # csv.h
 target_link_libraries(optimize_tests PRIVATE touchdown::optimize touchdown_test_util GTest::gtest_main
                                              touchdown_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(optimize_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

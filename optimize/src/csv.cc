@@ -57,8 +57,13 @@ std::string CsvNumber(double v) { return std::isnan(v) ? "" : sim::FormatNumber(
 double CsvToNumber(const std::string& cell) {
   if (cell.empty()) return std::nan("");
   std::size_t used = 0;
-  const double v = std::stod(cell, &used);
-  if (used != cell.size()) throw std::runtime_error("not a number: '" + cell + "'");
+  double v = 0;
+  try {
+    v = std::stod(cell, &used);
+  } catch (const std::logic_error&) {  // std::invalid_argument, std::out_of_range
+    used = 0;
+  }
+  if (used == 0 || used != cell.size()) throw std::runtime_error("not a number: '" + cell + "'");
   return v;
 }
 
@@ -74,7 +79,10 @@ void CsvWriter::Open(const std::string& path, const std::vector<std::string>& he
 
 void CsvWriter::Write(const std::vector<std::string>& cells) {
   std::string line;
-  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + Quote(cells[i]);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) line += ',';
+    line += Quote(cells[i]);
+  }
   line += '\n';
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
     throw std::runtime_error("cannot write " + path_);
