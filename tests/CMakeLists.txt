@@ -28,8 +28,11 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${unit_ti
 
 file(GLOB IDENTIFY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/identify/*_test.cc)
 add_executable(identify_tests ${IDENTIFY_TESTS})
+find_package(Ceres REQUIRED)  # fit_analysis_test.cc builds a ceres::Problem
+target_include_directories(identify_tests PRIVATE ${PROJECT_SOURCE_DIR}/identify/src)  # fit_analysis.h
 target_link_libraries(identify_tests PRIVATE touchdown::identify touchdown_test_util GTest::gtest_main
-                                             touchdown_warnings yaml-cpp nlohmann_json::nlohmann_json)
+                                             touchdown_warnings yaml-cpp nlohmann_json::nlohmann_json
+                                             Ceres::ceres)
 target_compile_definitions(identify_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(identify_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${unit_timeout})
 
