@@ -16,6 +16,7 @@ bool SynthesizeOptions::IsValid(const MeasuredData& record, std::string* why) co
     if (why) *why = m;
     return false;
   };
+  if (record.rows() == 0) return fail(record.file + " has no samples");
   const auto known = [&](const std::string& c) { return record.Find(c) >= 0; };
   const auto unknown = [&](const std::string& what, const std::string& c) {
     std::string hint = sim::DidYouMeanHint(c, record.channels);
@@ -53,6 +54,12 @@ MeasuredData Synthesize(const MeasuredData& record, const SynthesizeOptions& o) 
     for (double t : record.time)
       if (t >= t0 && t <= t1) out.time.push_back(t);
   }
+  if (out.time.empty())
+    throw sim::InputError("synthesize: no sample of " + record.file + " (" +
+                          sim::FormatNumber(record.time.front()) + " to " +
+                          sim::FormatNumber(record.time.back()) + " s) lies in the window " +
+                          sim::FormatNumber(o.from) + " to " + sim::FormatNumber(o.to) +
+                          " s (expected a window that overlaps the record)");
   for (const std::string& c : out.channels) {
     if (o.sample_rate > 0) {
       out.columns.push_back(ChannelInterpolant(record, c).At(out.time));
