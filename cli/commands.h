@@ -18,6 +18,10 @@ struct CommonOptions {
 /// Adds `--set` (repeatable) and the positional PROBLEM to a subcommand.
 void AddCommonOptions(CLI::App* cmd, CommonOptions* options, const std::string& what);
 
+/// A CLI11 check for a finite number >= 0 whose message names what was found ("expected a
+/// finite number >= 0, found '-5'"), in place of CLI::NonNegativeNumber's 300-digit range.
+const CLI::Validator& NonNegative();
+
 /// Every subcommand stores its exit status here.
 extern int g_exit_status;
 

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "common.h"
+#include "output.h"
 #include "touchdown/identify/identify.h"
 #include "touchdown/identify/synthesize.h"
 #include "touchdown/sim/yaml_reader.h"
@@ -98,10 +99,16 @@ int RunSynthesize(const SynthesizeCliOptions& o) {
   so.to = o.to;
   const identify::MeasuredData out = identify::Synthesize(record, so);
   const std::filesystem::path parent = std::filesystem::path(o.output).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  std::error_code dir_error;
+  if (!parent.empty()) std::filesystem::create_directories(parent, dir_error);
   std::ofstream f(o.output);
   f << identify::ToCsv(out);
-  if (!f) throw std::runtime_error("cannot write " + o.output);
+  f.close();
+  if (!f)
+    throw OutputError(
+        "cannot write " + o.output +
+        (dir_error ? " (its directory: " + dir_error.message() + ")" : std::string()) +
+        ": expected a writable file path (check -o)");
   std::printf("wrote %s: %d rows, %zu channels\n", o.output.c_str(), out.rows(),
               out.channels.size());
   return 0;
@@ -116,7 +123,7 @@ void RegisterIdentify(CLI::App& app) {
   cmd->add_option("-o,--output", o->output_dir, "output directory")->capture_default_str();
   cmd->add_option("--threads", o->threads,
                   "simulations in parallel (default: the file's options.threads; 0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   cmd->add_flag("-q,--quiet", o->common.quiet, "no progress lines");
   cmd->callback([o] { RunCommand([o] { return RunIdentify(*o); }); });
 
@@ -128,7 +135,7 @@ void RegisterIdentify(CLI::App& app) {
                    "in memory, with --set)");
   syn->add_option("-o,--output", s->output, "CSV file to write")->required();
   syn->add_option("--rate", s->rate, "sample rate, Hz (default: the simulation's samples)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   syn->add_option("--channels", s->channels, "channels to keep (default: all)")->delimiter(',');
   syn->add_option("--noise", s->noise, "Gaussian sensor noise: CHANNEL=SIGMA (repeatable)");
   syn->add_option("--offset", s->offset, "constant sensor offset: CHANNEL=VALUE (repeatable)");

@@ -2,8 +2,11 @@
 //
 // Exit status: 0 success; 1 a failed run (status failed, interrupted, an output that could not
 // be written); 2 bad input (problem file, --set, CLI arguments, input files of `report`).
+#include <cmath>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 #include "commands.h"
 #include "common.h"
@@ -18,6 +21,24 @@ void AddCommonOptions(CLI::App* cmd, CommonOptions* options, const std::string& 
   cmd->add_option("problem", options->problem, what)->required();
   cmd->add_option("--set", options->sets, "override one problem value: PATH=VALUE (repeatable)")
       ->type_name("PATH=VALUE");
+}
+
+const CLI::Validator& NonNegative() {
+  static const CLI::Validator v(
+      [](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double x = -1;
+        try {
+          x = std::stod(text, &used);
+        } catch (const std::logic_error&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size() || !std::isfinite(x) || x < 0)
+          return "expected a finite number >= 0, found '" + text + "'";
+        return std::string();
+      },
+      "NONNEGATIVE");
+  return v;
 }
 }  // namespace touchdown::cli
 

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "commands.h"
 #include "touchdown/optimize/evaluator.h"
 #include "touchdown/sim/problem_loader.h"
 
@@ -58,7 +59,7 @@ void AddStudyOptions(CLI::App* cmd, StudyCliOptions* o, const std::string& defau
   cmd->add_option("study", o->study, "study file (YAML, docs/optimize.md)")->required();
   cmd->add_option("-o,--output", o->output_dir, "study directory")->capture_default_str();
   cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   cmd->add_flag("--resume", o->resume,
                 "continue the study in DIR without rerunning finished simulations");

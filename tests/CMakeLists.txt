@@ -66,6 +66,9 @@ gtest_discover_tests(optimize_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${un
 # The hostile-input table (tests/hostile/cases.tsv): one ctest test per case, each with its own
 # time budget inside; ctest's TIMEOUT is only a backstop.
 add_executable(hostile_tests hostile/hostile_test.cc)
+# The cases are read at run time, but discovery lists them at build time: a new table rebuilds.
+set_property(SOURCE hostile/hostile_test.cc APPEND PROPERTY OBJECT_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/hostile/cases.tsv)
 target_link_libraries(hostile_tests PRIVATE GTest::gtest nlohmann_json::nlohmann_json)
 target_compile_definitions(hostile_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  TOUCHDOWN_BIN="$<TARGET_FILE:touchdown>")

@@ -10,6 +10,9 @@
 #include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::identify {
+namespace {
+constexpr double kMaxSynthesizedRows = 2e7;  // 20 million samples per channel
+}  // namespace
 
 bool SynthesizeOptions::IsValid(const MeasuredData& record, std::string* why) const {
   const auto fail = [&](const std::string& m) {
@@ -35,6 +38,13 @@ bool SynthesizeOptions::IsValid(const MeasuredData& record, std::string* why) co
   }
   if (!(sample_rate >= 0) || !std::isfinite(sample_rate)) return fail("sample rate must be >= 0");
   if (!(to > from)) return fail("'to' must be after 'from'");
+  // Resampling makes (span x rate) rows in memory: bounded like a simulation's record.
+  const double span = std::min(to, record.time.back()) - std::max(from, record.time.front());
+  if (sample_rate > 0 && span > 0 && span * sample_rate > kMaxSynthesizedRows)
+    return fail("sample rate " + sim::FormatNumber(sample_rate) + " Hz over " +
+                sim::FormatNumber(span) + " s gives more than " +
+                sim::FormatNumber(kMaxSynthesizedRows) +
+                " rows (expected a rate that a sensor records; lower it or shorten the window)");
   return true;
 }
 

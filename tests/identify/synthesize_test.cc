@@ -94,6 +94,12 @@ TEST(Synthesize, BadOptionsAreInputErrors) {
                        "window 2 to 3 s");
   TD_EXPECT_THROW_WITH(Synthesize(MeasuredData{}, SynthesizeOptions{}), sim::InputError,
                        "has no samples");
+  o = {};
+  o.sample_rate = 1e300;  // would be 1e300 rows (and a long overflow in the sample index)
+  TD_EXPECT_THROW_WITH(Synthesize(rec, o), sim::InputError, "sample rate 1e+300 Hz over 1 s",
+                       "more than 2e+07 rows");
+  o.sample_rate = 2e7;  // exactly at the bound: allowed (checked, not run: 20 million rows)
+  EXPECT_TRUE(o.IsValid(rec, nullptr));
 }
 
 }  // namespace
