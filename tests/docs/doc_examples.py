@@ -36,6 +36,14 @@ import time
 TIME_SCALE = max(1.0, float(os.environ.get("TOUCHDOWN_TEST_TIME_SCALE", "1") or 1))
 COMMAND_TIMEOUT = 300 * TIME_SCALE
 
+# Commands too long for a sanitized build (TIME_SCALE > 1), with the reason: they are skipped
+# there and reported as skipped. Their code runs sanitized in the unit tests named.
+SANITIZED_SKIP = {
+    "touchdown optimize problems/abb_design.yaml":
+        "192 simulations: 50 s in a release build, over 20 min under ASan+UBSan (measured); "
+        "the study engine and optimizer run sanitized in optimize_tests",
+}
+
 FENCE = re.compile(r"^```(\w*)\s*$")
 
 
@@ -111,6 +119,12 @@ class Runner:
         self.help_cache = {}
 
     def run(self, where, command, expected):
+        if TIME_SCALE > 1:
+            for prefix, reason in SANITIZED_SKIP.items():
+                if command.startswith(prefix):
+                    self.skipped += 1
+                    print(f"{where}: skipped in a sanitized build ({reason})")
+                    return
         args = shlex.split(command)
         if args and args[0] == "touchdown":
             args[0] = self.exe
