@@ -40,7 +40,7 @@ COMMAND_TIMEOUT = 300 * TIME_SCALE
 # there and reported as skipped. Their code runs sanitized in the unit tests named.
 SANITIZED_SKIP = {
     "touchdown optimize problems/abb_design.yaml":
-        "192 simulations: 50 s in a release build, over 20 min under ASan+UBSan (measured); "
+        "192 simulations: 50 s in a release build, over 20 min under ASan+UBSan (it did not finish in 1200 s); "
         "the study engine and optimizer run sanitized in optimize_tests",
 }
 
