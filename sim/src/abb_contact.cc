@@ -58,30 +58,25 @@ int AbbContactCount(const AxialBackupBearingSpec& s) {
 
 void AbbContactGaps(const AxialBackupBearingSpec& s, const AbbKinematics& k, double* gap,
                     double* gap_rate) {
-  const Eigen::Vector2d& th = k.tilt;
-  const Eigen::Vector2d& thd = k.tilt_rate;
-  const double R = s.radius, phi = th.norm();
-  const double phid = phi > 0 ? th.dot(thd) / phi : 0.0;
+  using abb_law_detail::Penetration;
   int j = 0;
+  auto put = [&](const Penetration& e) {
+    gap[j] = -e.p;
+    gap_rate[j++] = -e.pd;
+  };
   for (int side : {+1, -1}) {
-    if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
-        (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
-      continue;
-    const double zr = side * k.z, zrd = side * k.z_rate;  // toward this face
-    if (s.pads == 0) {
-      // The penetration of the ring's first point to touch, as each ring law tests it.
-      const bool seed = s.ring_model == AxialBackupBearingSpec::RingModel::kSeed;
-      const double p = seed ? zr - (s.airgap - R * std::sin(phi)) : zr - s.airgap + R * phi;
-      const double pd = seed ? zrd + R * std::cos(phi) * phid : zrd + R * phid;
-      gap[j] = -p;
-      gap_rate[j++] = -pd;
-      continue;
-    }
-    for (int i = 0; i < s.pads; ++i) {  // the pad law's own p_i (abb_contact_law.h)
-      const double a = 2 * kPi * i / s.pads, ca = std::cos(a), sa = std::sin(a);
-      const double dz = R * (th(0) * sa - th(1) * ca), dzd = R * (thd(0) * sa - thd(1) * ca);
-      gap[j] = -(zr + side * dz - s.airgap);
-      gap_rate[j++] = -(zrd + side * dzd);
+    if (!abb_law_detail::HasFace(s, side)) continue;
+    if (s.pads > 0) {
+      for (int i = 0; i < s.pads; ++i) {  // the pad law's own p_i
+        const double a = 2 * kPi * i / s.pads;
+        put(abb_law_detail::PadPenetration(s, k, side, std::cos(a), std::sin(a)));
+      }
+    } else if (s.ring_model == AxialBackupBearingSpec::RingModel::kSeed) {
+      put(abb_law_detail::SeedRingPenetration(s, k, side));
+    } else {
+      // The distributed ring's deepest point: d + R phi (abb_law_detail::DistributedRingFace).
+      const double phi = k.tilt.norm(), phid = phi > 0 ? k.tilt.dot(k.tilt_rate) / phi : 0.0;
+      put({side * k.z - s.airgap + s.radius * phi, side * k.z_rate + s.radius * phid});
     }
   }
 }

@@ -41,16 +41,14 @@ void ContactEventLocator::End(const SegmentStepper& st) {
   dyn_.ContactGaps(st.state().data(), g1_.data(), r1_.data());
 }
 
-double ContactEventLocator::GapAt(SegmentStepper& st, int j, double t) {
+void ContactEventLocator::GapsAt(SegmentStepper& st, double t) {
   st.StateAt(t, &x_);
   dyn_.ContactGaps(x_.data(), g_.data(), r_.data());
-  return g_[j];
 }
 
-double ContactEventLocator::RateAt(SegmentStepper& st, int j, double t) {
-  st.StateAt(t, &x_);
-  dyn_.ContactGaps(x_.data(), g_.data(), r_.data());
-  return r_[j];
+double ContactEventLocator::GapAt(SegmentStepper& st, int j, double t) {
+  GapsAt(st, t);
+  return g_[j];
 }
 
 std::optional<ContactCrossing> ContactEventLocator::FirstClosing(SegmentStepper& st,
@@ -63,7 +61,10 @@ std::optional<ContactCrossing> ContactEventLocator::FirstClosing(SegmentStepper&
     if (g_end > 0) {
       // Both ends open: a graze closes the element only at a minimum inside the step.
       if (!(r0_[j] < 0 && r1_[j] > 0)) continue;
-      auto rate = [&](double t) { return RateAt(st, j, t); };
+      auto rate = [&](double t) {
+        GapsAt(st, t);
+        return r_[j];
+      };
       end = Bracketed(rate, t0, t1, r0_[j], r1_[j]);
       g_end = GapAt(st, j, end);
       if (g_end > 0) continue;

@@ -48,7 +48,7 @@ class ContactEventLocator {
   double GapAt(SegmentStepper& st, int j, double t);
 
  private:
-  double RateAt(SegmentStepper& st, int j, double t);
+  void GapsAt(SegmentStepper& st, double t);  // every gap and rate at t, into g_ and r_
 
   const DropDynamics& dyn_;
   std::vector<double> g0_, r0_, g1_, r1_;  // gaps (m) and rates (m/s) at the step start, end

@@ -20,6 +20,38 @@ T PositivePart(const T& x) {  // max(0, x), also for types without std::max (NaN
   return T(0) < x ? x : T(0);
 }
 
+// Whether the ABB has the face `side` (+1: the +z face, -1: the -z face).
+inline bool HasFace(const AxialBackupBearingSpec& s, int side) {
+  return !((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
+           (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus));
+}
+
+// Penetration p (m, > 0 loads the element) and its rate pd (m/s) of one contact element.
+struct Penetration {
+  double p = 0, pd = 0;
+};
+
+// The seed ring on face `side`: eq. (1) dZ_ag = R sin(phi), eq. (2) on p = Z_r - (R_ag - dZ_ag).
+inline Penetration SeedRingPenetration(const AxialBackupBearingSpec& s, const AbbKinematics& k,
+                                       int side) {
+  const Eigen::Vector2d& th = k.tilt;
+  const double phi = th.norm(), R = s.radius;
+  const double zr = side * k.z, zrd = side * k.z_rate;  // toward this face
+  const double phid = phi > 0 ? th.dot(k.tilt_rate) / phi : 0.0;
+  return {zr - (s.airgap - R * std::sin(phi)), zrd + R * std::cos(phi) * phid};
+}
+
+// Pad i of n on face `side`, at angle a = 2 pi i / n (cos a, sin a): the axial displacement of
+// the collar face there from the tilt (small rotations) on top of the axial one.
+inline Penetration PadPenetration(const AxialBackupBearingSpec& s, const AbbKinematics& k, int side,
+                                  double ca, double sa) {
+  const Eigen::Vector2d& th = k.tilt;
+  const Eigen::Vector2d& thd = k.tilt_rate;
+  const double R = s.radius;
+  const double dz = R * (th(0) * sa - th(1) * ca), dzd = R * (thd(0) * sa - thd(1) * ca);
+  return {side * k.z + side * dz - s.airgap, side * k.z_rate + side * dzd};
+}
+
 // One contact element of the pad law at r (radius R, angle of the element) on face `side`:
 // stiffness kp and damping cp, penetration p >= 0 and its rate pd. Adds the axial force, its
 // moment, the friction against the local slip and the energy rates; returns the element's F_N.
@@ -57,12 +89,8 @@ void SeedRingFace(const AxialBackupBearingSpec& s, const AbbLawParameters<T>& la
   const double phi = th.norm();
   const double R = s.radius;
   const double omega = k.spin;
-  const double zr = side * k.z, zrd = side * k.z_rate;  // toward this face
-  // Eq. (1) dZ_ag = R sin(phi), eq. (2) on p = Z_r - (R_ag - dZ_ag).
-  const double phid = phi > 0 ? th.dot(k.tilt_rate) / phi : 0.0;
-  const double p = zr - (s.airgap - R * std::sin(phi));
+  const auto [p, pd] = SeedRingPenetration(s, k, side);
   if (p < 0) return;
-  const double pd = zrd + R * std::cos(phi) * phid;
   const T fn = PositivePart(T(law.stiffness * p + law.damping * pd));
   const double reg = std::hypot(phi, kAbbTiltRegularisation);
   out->axial_force -= double(side) * fn;
@@ -147,17 +175,13 @@ BasicAbbLoads<T> EvaluateAbbLaw(const AxialBackupBearingSpec& s, const AbbLawPar
                                 const unsigned char* open = nullptr) {
   constexpr double kPi = std::numbers::pi;
   BasicAbbLoads<T> out;
-  const Eigen::Vector2d& th = k.tilt;
-  const Eigen::Vector2d& thd = k.tilt_rate;
   const double R = s.radius;
-  out.tilt = th.norm();
+  out.tilt = k.tilt.norm();
   if (pad_forces) std::fill(pad_forces, pad_forces + s.pads, T(0));
   const int per_face = s.pads > 0 ? s.pads : 1;
   int face = -1;  // index of the active face
   for (int side : {+1, -1}) {
-    if ((side > 0 && s.side == AxialBackupBearingSpec::Side::kMinus) ||
-        (side < 0 && s.side == AxialBackupBearingSpec::Side::kPlus))
-      continue;
+    if (!abb_law_detail::HasFace(s, side)) continue;
     ++face;
     const unsigned char* face_open = open ? open + face * per_face : nullptr;
     if (s.pads == 0) {
@@ -168,15 +192,11 @@ BasicAbbLoads<T> EvaluateAbbLaw(const AxialBackupBearingSpec& s, const AbbLawPar
         abb_law_detail::SeedRingFace(s, law, k, side, &out);
       continue;
     }
-    const double zr = side * k.z, zrd = side * k.z_rate;  // toward this face
     const T kp = law.stiffness / double(s.pads), cp = law.damping / double(s.pads);
     for (int i = 0; i < s.pads; ++i) {
       const double a = 2 * kPi * i / s.pads, ca = std::cos(a), sa = std::sin(a);
-      // Axial displacement of the collar face at angle a from the tilt (small rotations).
-      const double dz = R * (th(0) * sa - th(1) * ca), dzd = R * (thd(0) * sa - thd(1) * ca);
-      const double p = zr + side * dz - s.airgap;
+      const auto [p, pd] = abb_law_detail::PadPenetration(s, k, side, ca, sa);
       if (p < 0 || (face_open && face_open[i])) continue;
-      const double pd = zrd + side * dzd;
       const T fn = abb_law_detail::AddElement<T>(
           s, law.friction, k, side, Eigen::Vector2d(R * ca, R * sa), kp, cp, p, pd, &out);
       if (pad_forces) pad_forces[i] += fn;

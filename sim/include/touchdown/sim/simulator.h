@@ -65,7 +65,8 @@ struct AbbResult {
   double max_tilt = 0;          ///< largest collar tilt phi, rad
 };
 
-/// How the integrator went (docs/physics.md, Integration); not part of summary.json.
+/// How the integrator went (docs/physics.md, Integration); summary.json carries rejected_steps
+/// and contact_starts.
 struct IntegrationStats {
   long rejected_steps = 0;  ///< trial steps the error control rejected
   /// Contact starts: a contact element (a BB, an ABB ring face or pad) whose gap closed within a
