@@ -57,19 +57,12 @@ struct SynthesizeCliOptions {
 // "CH=VALUE" -> (CH, number); InputError naming the option otherwise.
 std::pair<std::string, double> ChannelValue(const std::string& option, const std::string& text) {
   const size_t eq = text.find('=');
-  double v = 0;
-  size_t used = 0;
-  if (eq != std::string::npos && eq > 0) {
-    try {
-      v = std::stod(text.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-  }
-  if (eq == std::string::npos || eq == 0 || used == 0 || used != text.size() - eq - 1)
+  const std::optional<double> v =
+      eq != std::string::npos && eq > 0 ? sim::ParseNumber(text.substr(eq + 1)) : std::nullopt;
+  if (!v)
     throw sim::InputError(sim::SourceLocation{"", 0, 0}, option, "CHANNEL=NUMBER",
                           "'" + text + "'");
-  return {text.substr(0, eq), v};
+  return {text.substr(0, eq), *v};
 }
 
 int RunSynthesize(const SynthesizeCliOptions& o) {

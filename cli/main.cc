@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <stdexcept>
+#include <optional>
 #include <string>
 
 #include "commands.h"
@@ -13,6 +13,7 @@
 #include "output.h"
 #include "provenance.h"
 #include "signals.h"
+#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::cli {
 int g_exit_status = 0;
@@ -26,14 +27,8 @@ void AddCommonOptions(CLI::App* cmd, CommonOptions* options, const std::string& 
 const CLI::Validator& NonNegative() {
   static const CLI::Validator v(
       [](std::string& text) -> std::string {
-        std::size_t used = 0;
-        double x = -1;
-        try {
-          x = std::stod(text, &used);
-        } catch (const std::logic_error&) {
-          used = 0;
-        }
-        if (used == 0 || used != text.size() || !std::isfinite(x) || x < 0)
+        const std::optional<double> x = sim::ParseNumber(text);
+        if (!x || !std::isfinite(*x) || *x < 0)
           return "expected a finite number >= 0, found '" + text + "'";
         return std::string();
       },

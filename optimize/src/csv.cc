@@ -56,15 +56,9 @@ std::string CsvNumber(double v) { return std::isnan(v) ? "" : sim::FormatNumber(
 
 double CsvToNumber(const std::string& cell) {
   if (cell.empty()) return std::nan("");
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(cell, &used);
-  } catch (const std::logic_error&) {  // std::invalid_argument, std::out_of_range
-    used = 0;
-  }
-  if (used == 0 || used != cell.size()) throw std::runtime_error("not a number: '" + cell + "'");
-  return v;
+  const std::optional<double> v = sim::ParseNumber(cell);
+  if (!v) throw std::runtime_error("not a number: '" + cell + "'");
+  return *v;
 }
 
 CsvWriter::~CsvWriter() { Close(); }

@@ -23,6 +23,18 @@ std::string FormatNumber(double v) {
   return std::string(buf, result.ptr);
 }
 
+std::optional<double> ParseNumber(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::logic_error&) {  // std::invalid_argument, std::out_of_range
+    return std::nullopt;
+  }
+  if (used != text.size()) return std::nullopt;
+  return v;
+}
+
 bool Bounds::Contains(double v) const {
   const bool above = lower_open ? v > lower : v >= lower;
   const bool below = upper_open ? v < upper : v <= upper;

@@ -48,6 +48,9 @@ struct Bounds {
 
 /// Shortest round-trip text of a double ("0.25", "1e-09").
 std::string FormatNumber(double v);
+/// The whole text as a double (std::stod: leading blanks, "inf", "nan" accepted); nullopt when
+/// it is not a number, has anything after the number, or is out of range.
+std::optional<double> ParseNumber(const std::string& text);
 
 /// Optimal-string-alignment edit distance (insert, delete, substitute, transpose adjacent).
 int EditDistance(const std::string& a, const std::string& b);
