@@ -264,7 +264,8 @@ TEST(RunMetrics, PenetrationBeyondOneClearanceMakesTheRunInvalid) {
   m.Add(T(2), row.values.data());
   EXPECT_EQ(m.invalid(), first);
   // max_penetration 0: no check.
-  RunMetrics off(*RadialModel({"simulation.max_penetration=0"}), row.names);
+  const auto unchecked = RadialModel({"simulation.max_penetration=0"});  // outlives `off`
+  RunMetrics off(*unchecked, row.names);
   off.Add(T(0), row.values.data());
   EXPECT_TRUE(off.invalid().empty());
 }
