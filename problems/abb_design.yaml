@@ -2,7 +2,8 @@
 # damping and pad friction of the axial backup bearing that minimise the drop severity vval_max
 # in the worst of three process thrusts, with the distributed ring law. Run with
 #     touchdown optimize problems/abb_design.yaml -o out/abb_design --threads 2
-# Outcome, cost and how it was sized: docs/optimize-abb.md.
+# What it measures: docs/optimize.md ("Ready studies"); one run's outcome, cost and sizing:
+# docs/notes/abb-design-study.md.
 problem: turbo_2400kg.yaml
 scenarios:
   # The thrust that pushes the rotor onto the +z ring when the AMBs fail; every scenario uses
