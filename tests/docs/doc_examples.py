@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Runs every example of README.md and docs/*.md (ctest: doc_examples).
 
+Only the top level of docs/ is reference and is run: docs/notes/ (measurement history, records
+of single runs) is not, nor is any other subdirectory.
+
 What counts as an example (fenced blocks only; indented blocks are prose):
   ```yaml   a problem file when it has a top-level `rotor:` key: written to a file and loaded
             with `touchdown info`; a study/identification file otherwise, run only when it
@@ -203,6 +206,7 @@ class Runner:
 
 
 def markdown_files(repo):
+    """README.md and docs/*.md; docs/notes/ and other subdirectories are history, not run."""
     yield os.path.join(repo, "README.md")
     docs = os.path.join(repo, "docs")
     for name in sorted(os.listdir(docs)):
