@@ -4,7 +4,7 @@
 //                             simulation.atol = 1e-(E+3); E = 7 is the file's own setting. No files
 //                             are written (output_dir ""), the metrics are still computed online.
 //   BM_TurboDropUniformRate/rtol_exp:E  the same with simulation.rate_tolerance = uniform (atol in
-//                             m/s on every rate, the scheme before 2026-12-13).
+//                             m/s on every rate).
 //   BM_TurboDropNoStaticCorrection  the same at the file tolerances without the static-correction
 //                             shapes.
 //   BM_TurboPhase/duration_us:D     the same run cut at D us: step budget by phase.
