@@ -50,6 +50,7 @@ add_library(touchdown_warnings INTERFACE)
 target_compile_options(touchdown_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>)
 
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(optimize)
 add_subdirectory(identify)

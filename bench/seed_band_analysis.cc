@@ -25,6 +25,7 @@ namespace {
 double Series(double a, double b) { return a > 0 && b > 0 ? 1 / (1 / a + 1 / b) : (a > 0 ? a : b); }
 
 int Run(int argc, char** argv) {
+  using namespace touchdown;
   using namespace touchdown::sim;
   if (argc < 2) {
     std::fprintf(stderr,

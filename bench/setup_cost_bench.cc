@@ -25,11 +25,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/optimize/evaluator.h"
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/problem_schema.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace {
 
@@ -37,24 +37,24 @@ namespace sim = touchdown::sim;
 
 const std::string kTurbo = std::string(TOUCHDOWN_SOURCE_DIR) + "/problems/turbo_2400kg.yaml";
 
-std::vector<sim::Override> Mesh(int scale_pct) {
+std::vector<touchdown::Override> Mesh(int scale_pct) {
   const sim::ProblemSpec spec = sim::LoadProblem(kTurbo);
-  std::vector<sim::Override> o;
+  std::vector<touchdown::Override> o;
   for (size_t i = 0; i < spec.rotor.shaft.size(); ++i) {
     const long e = std::max(1L, std::lround(spec.rotor.shaft[i].elements * scale_pct / 100.0));
-    o.push_back(
-        sim::ParseOverride("rotor.shaft[" + std::to_string(i) + "].elements=" + std::to_string(e)));
+    o.push_back(touchdown::ParseOverride("rotor.shaft[" + std::to_string(i) +
+                                         "].elements=" + std::to_string(e)));
   }
   return o;
 }
 
 void BM_SetupFullRebuild(benchmark::State& state) {
-  std::vector<sim::Override> o = Mesh(static_cast<int>(state.range(0)));
+  std::vector<touchdown::Override> o = Mesh(static_cast<int>(state.range(0)));
   o.push_back({});
   int i = 0;
   for (auto _ : state) {
-    o.back() = sim::ParseOverride("backup_bearings.BB1.contact.stiffness=" +
-                                  std::to_string(1e9 * (1 + 1e-3 * (++i % 100))));
+    o.back() = touchdown::ParseOverride("backup_bearings.BB1.contact.stiffness=" +
+                                        std::to_string(1e9 * (1 + 1e-3 * (++i % 100))));
     auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
     benchmark::DoNotOptimize(model);
   }
@@ -91,11 +91,11 @@ std::string TurboText() {
   return ss.str();
 }
 
-std::string Stiffness(int i) { return sim::FormatNumber(5e8 * (1 + 1e-3 * (i % 100))); }
+std::string Stiffness(int i) { return touchdown::FormatNumber(5e8 * (1 + 1e-3 * (i % 100))); }
 
 void BM_EvalSetupReparse(benchmark::State& state) {
   const std::string text = TurboText();
-  std::vector<sim::Override> o = Mesh(static_cast<int>(state.range(0)));
+  std::vector<touchdown::Override> o = Mesh(static_cast<int>(state.range(0)));
   const std::shared_ptr<const sim::Rotor> rotor =
       sim::AssembleRotor(sim::LoadProblemFromString(text, kTurbo, o));
   o.push_back({});
@@ -135,7 +135,7 @@ BENCHMARK(BM_EvalSetupTyped)
 
 void BM_StudyKey(benchmark::State& state) {
   std::vector<touchdown::optimize::Setting> base;
-  for (const sim::Override& o : Mesh(static_cast<int>(state.range(0))))
+  for (const touchdown::Override& o : Mesh(static_cast<int>(state.range(0))))
     base.push_back({o.path, o.value});
   const auto ev = touchdown::optimize::MakeSimulatorEvaluator(kTurbo, base);
   int i = 0;

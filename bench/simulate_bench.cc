@@ -45,9 +45,9 @@ namespace sim = touchdown::sim;
 const std::string kTurbo = std::string(TOUCHDOWN_SOURCE_DIR) + "/problems/turbo_2400kg.yaml";
 
 // rotor.shaft[i].elements = round(elements_i * scale_pct / 100), at least 1, read from the file.
-std::vector<sim::Override> MeshOverrides(int scale_pct) {
+std::vector<touchdown::Override> MeshOverrides(int scale_pct) {
   const sim::ProblemSpec spec = sim::LoadProblem(kTurbo);
-  std::vector<sim::Override> o;
+  std::vector<touchdown::Override> o;
   for (std::size_t i = 0; i < spec.rotor.shaft.size(); ++i) {
     const double scaled = spec.rotor.shaft[i].elements * scale_pct / 100.0;
     const int e = std::max(1, static_cast<int>(std::floor(scaled + 0.5)));
@@ -100,8 +100,8 @@ void RunDrop(benchmark::State& state, const sim::Model& model) {
 
 void BM_TurboDrop(benchmark::State& state) {
   const int e = static_cast<int>(state.range(0));
-  const std::vector<sim::Override> o = {{"simulation.rtol", "1e-" + std::to_string(e)},
-                                        {"simulation.atol", "1e-" + std::to_string(e + 3)}};
+  const std::vector<touchdown::Override> o = {{"simulation.rtol", "1e-" + std::to_string(e)},
+                                              {"simulation.atol", "1e-" + std::to_string(e + 3)}};
   const auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
   RunDrop(state, *model);
 }
@@ -115,9 +115,9 @@ BENCHMARK(BM_TurboDrop)
 
 void BM_TurboDropUniformRate(benchmark::State& state) {
   const int e = static_cast<int>(state.range(0));
-  const std::vector<sim::Override> o = {{"simulation.rtol", "1e-" + std::to_string(e)},
-                                        {"simulation.atol", "1e-" + std::to_string(e + 3)},
-                                        {"simulation.rate_tolerance", "uniform"}};
+  const std::vector<touchdown::Override> o = {{"simulation.rtol", "1e-" + std::to_string(e)},
+                                              {"simulation.atol", "1e-" + std::to_string(e + 3)},
+                                              {"simulation.rate_tolerance", "uniform"}};
   const auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
   RunDrop(state, *model);
 }
@@ -182,7 +182,7 @@ BENCHMARK(BM_ContactEvents)
     ->Unit(benchmark::kSecond);
 
 void BM_MeshAssemble(benchmark::State& state) {
-  const std::vector<sim::Override> o = MeshOverrides(static_cast<int>(state.range(0)));
+  const std::vector<touchdown::Override> o = MeshOverrides(static_cast<int>(state.range(0)));
   int nodes = 0, reduced = 0;
   for (auto _ : state) {
     const auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
@@ -201,7 +201,7 @@ BENCHMARK(BM_MeshAssemble)
     ->Unit(benchmark::kMillisecond);
 
 void BM_MeshDrop(benchmark::State& state) {
-  std::vector<sim::Override> o = MeshOverrides(static_cast<int>(state.range(0)));
+  std::vector<touchdown::Override> o = MeshOverrides(static_cast<int>(state.range(0)));
   o.push_back({"simulation.duration", "0.1"});
   const auto model = sim::AssembleModel(sim::LoadProblem(kTurbo, o));
   RunDrop(state, *model);

@@ -10,8 +10,8 @@
 namespace touchdown::cli {
 
 sim::ProblemSpec LoadSpec(const CommonOptions& options) {
-  std::vector<sim::Override> overrides;
-  for (const std::string& s : options.sets) overrides.push_back(sim::ParseOverride(s));
+  std::vector<touchdown::Override> overrides;
+  for (const std::string& s : options.sets) overrides.push_back(touchdown::ParseOverride(s));
   return sim::LoadProblem(options.problem, overrides);
 }
 
@@ -138,7 +138,7 @@ int ReportException(std::exception_ptr e) {
   auto print = [](const std::string& m) { std::fprintf(stderr, "error: %s\n", m.c_str()); };
   try {
     std::rethrow_exception(e);
-  } catch (const sim::InputError& x) {
+  } catch (const touchdown::InputError& x) {
     print(x.what());
     return 2;
   } catch (const OutputError& x) {

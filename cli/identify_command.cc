@@ -8,9 +8,9 @@
 
 #include "common.h"
 #include "output.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/identify/identify.h"
 #include "touchdown/identify/synthesize.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::cli {
 namespace {
@@ -24,8 +24,8 @@ struct IdentifyCliOptions {
 int RunIdentify(const IdentifyCliOptions& o) {
   identify::IdentificationSpec spec = identify::LoadIdentification(o.common.problem);
   if (!o.common.sets.empty()) {
-    std::vector<sim::Override> sets;
-    for (const std::string& s : o.common.sets) sets.push_back(sim::ParseOverride(s));
+    std::vector<touchdown::Override> sets;
+    for (const std::string& s : o.common.sets) sets.push_back(touchdown::ParseOverride(s));
     for (identify::DropTest& d : spec.data)
       d.overrides.insert(d.overrides.begin(), sets.begin(), sets.end());
     sim::LoadProblem(spec.problem, spec.data.front().overrides);  // checks the --set paths
@@ -57,11 +57,12 @@ struct SynthesizeCliOptions {
 // "CH=VALUE" -> (CH, number); InputError naming the option otherwise.
 std::pair<std::string, double> ChannelValue(const std::string& option, const std::string& text) {
   const size_t eq = text.find('=');
-  const std::optional<double> v =
-      eq != std::string::npos && eq > 0 ? sim::ParseNumber(text.substr(eq + 1)) : std::nullopt;
+  const std::optional<double> v = eq != std::string::npos && eq > 0
+                                      ? touchdown::ParseNumber(text.substr(eq + 1))
+                                      : std::nullopt;
   if (!v)
-    throw sim::InputError(sim::SourceLocation{"", 0, 0}, option, "CHANNEL=NUMBER",
-                          "'" + text + "'");
+    throw touchdown::InputError(touchdown::SourceLocation{"", 0, 0}, option, "CHANNEL=NUMBER",
+                                "'" + text + "'");
   return {text.substr(0, eq), *v};
 }
 

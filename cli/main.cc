@@ -13,7 +13,7 @@
 #include "output.h"
 #include "provenance.h"
 #include "signals.h"
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::cli {
 int g_exit_status = 0;
@@ -27,7 +27,7 @@ void AddCommonOptions(CLI::App* cmd, CommonOptions* options, const std::string& 
 const CLI::Validator& NonNegative() {
   static const CLI::Validator v(
       [](std::string& text) -> std::string {
-        const std::optional<double> x = sim::ParseNumber(text);
+        const std::optional<double> x = touchdown::ParseNumber(text);
         if (!x || !std::isfinite(*x) || *x < 0)
           return "expected a finite number >= 0, found '" + text + "'";
         return std::string();

@@ -74,22 +74,22 @@ int RunModes(const ModesOptions& o) {
   mo.max_modes = o.count;
   mo.basis_modes = o.full ? 0 : o.basis;
   std::string why;
-  if (!mo.IsValid(&why)) throw sim::InputError("modes: " + why);
+  if (!mo.IsValid(&why)) throw touchdown::InputError("modes: " + why);
   const sim::ModalAnalyzer analyzer(*model, mo);  // speed-independent part, computed once
   std::vector<double> speeds = o.speeds_rpm;
   if (speeds.empty()) speeds = {0.0, model->spec.speed_rpm};
   speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
   for (double s : speeds)
     if (!std::isfinite(s) || s < 0)
-      throw sim::InputError("--speed-rpm: expected a finite speed >= 0 (rpm), found " +
-                            std::to_string(s));
+      throw touchdown::InputError("--speed-rpm: expected a finite speed >= 0 (rpm), found " +
+                                  std::to_string(s));
   if (!std::isfinite(o.max_rpm) || o.max_rpm < 0)
-    throw sim::InputError(
+    throw touchdown::InputError(
         "--max-rpm: expected a finite speed >= 0 (rpm; 0 = 1.25 x the largest "
         "speed), found " +
         std::to_string(o.max_rpm));
   if (o.grid < 2)
-    throw sim::InputError(
+    throw touchdown::InputError(
         "--grid: expected at least 2 speeds for the critical-speed search, "
         "found " +
         std::to_string(o.grid));
@@ -118,8 +118,8 @@ int RunModes(const ModesOptions& o) {
   j["critical_speed_search_max_rpm"] = max_rpm;
   if (out) {
     if (o.campbell_points < 2)
-      throw sim::InputError("--campbell-points: expected at least 2, found " +
-                            std::to_string(o.campbell_points));
+      throw touchdown::InputError("--campbell-points: expected at least 2, found " +
+                                  std::to_string(o.campbell_points));
     nlohmann::json file = j;
     ProgressLine progress("modes", o.common.quiet);
     file["campbell"] = CampbellJson(*model, analyzer, max_rpm, o.campbell_points, &progress);

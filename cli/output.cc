@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 
 namespace touchdown::cli {
 namespace {
@@ -67,11 +67,11 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
 
 OutputDir::OutputDir(std::string dir) : dir_(std::move(dir)) {
   if (dir_.empty())
-    throw sim::InputError("-o/--output: expected a directory path, found an empty string");
+    throw touchdown::InputError("-o/--output: expected a directory path, found an empty string");
   std::error_code ec;
   const fs::file_status st = fs::status(dir_, ec);
   if (fs::exists(st) && !fs::is_directory(st))
-    throw sim::InputError("-o/--output: expected a directory, found a file: " + dir_);
+    throw touchdown::InputError("-o/--output: expected a directory, found a file: " + dir_);
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_, ec))
     throw OutputError("cannot create output directory " + dir_ + ": " +

@@ -21,10 +21,10 @@ struct ReportCliOptions {
 
 int RunReport(const ReportCliOptions& o) {
   if (o.max_points < 16)
-    throw sim::InputError("--max-points: expected at least 16, found " +
-                          std::to_string(o.max_points));
+    throw touchdown::InputError("--max-points: expected at least 16, found " +
+                                std::to_string(o.max_points));
   if (o.output_given && o.output.empty())
-    throw sim::InputError("-o/--output: expected an HTML file path, found an empty string");
+    throw touchdown::InputError("-o/--output: expected an HTML file path, found an empty string");
   report::CollectOptions co;
   co.max_points = o.max_points;
   Stage stage("reading " + o.dir);
@@ -33,10 +33,11 @@ int RunReport(const ReportCliOptions& o) {
   if (prov.value("mixed", false)) {
     const std::string m = prov.value("message", std::string("files from different problems"));
     if (!o.allow_mixed)
-      throw sim::InputError("report: " + m +
-                            ". Expected the outputs of one problem in one directory; rerun into "
-                            "separate directories, or pass --allow-mixed to draw them anyway "
-                            "(the page then says so)");
+      throw touchdown::InputError(
+          "report: " + m +
+          ". Expected the outputs of one problem in one directory; rerun into "
+          "separate directories, or pass --allow-mixed to draw them anyway "
+          "(the page then says so)");
     std::fprintf(stderr, "warning: %s (drawn anyway: --allow-mixed)\n", m.c_str());
   }
   for (const auto& w : data["warnings"])

@@ -15,7 +15,7 @@
 #include "report_csv.h"
 #include "report_study.h"
 #include "report_timeseries.h"
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 
 namespace touchdown::cli::report {
 namespace {
@@ -26,7 +26,7 @@ constexpr size_t kOrbitWindows = 6;  // orbit plots per bearing
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw sim::InputError("report: cannot read " + path);
+  if (!in) throw touchdown::InputError("report: cannot read " + path);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -79,15 +79,16 @@ std::string LibraryMessage(const std::string& m) {
 nlohmann::ordered_json ParseJsonText(const std::string& text, const std::string& label) {
   int line = 0, col = 0;
   if (JsonDepth(text, kMaxJsonDepth, &line, &col) > kMaxJsonDepth)
-    throw sim::InputError("report: " + label + ":" + std::to_string(line) + ":" +
-                          std::to_string(col) + ": expected JSON nested at most " +
-                          std::to_string(kMaxJsonDepth) +
-                          " levels deep (as touchdown writes it), found deeper nesting");
+    throw touchdown::InputError("report: " + label + ":" + std::to_string(line) + ":" +
+                                std::to_string(col) + ": expected JSON nested at most " +
+                                std::to_string(kMaxJsonDepth) +
+                                " levels deep (as touchdown writes it), found deeper nesting");
   try {
     return nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::ordered_json::exception& e) {
-    throw sim::InputError("report: " + label + ": expected a JSON file written by touchdown, " +
-                          "found malformed JSON (" + LibraryMessage(e.what()) + ")");
+    throw touchdown::InputError("report: " + label +
+                                ": expected a JSON file written by touchdown, " +
+                                "found malformed JSON (" + LibraryMessage(e.what()) + ")");
   }
 }
 
@@ -97,9 +98,9 @@ std::string ReadFileText(const std::string& path) { return ReadFile(path); }
 nlohmann::ordered_json ReadJsonFile(const std::string& path) {
   nlohmann::ordered_json j = ParseJsonText(ReadFile(path), path);
   if (!j.is_object())
-    throw sim::InputError("report: " + path +
-                          ": expected a JSON object (as touchdown writes it), " + "found " +
-                          j.type_name());
+    throw touchdown::InputError("report: " + path +
+                                ": expected a JSON object (as touchdown writes it), " + "found " +
+                                j.type_name());
   return j;
 }
 
@@ -181,7 +182,7 @@ nlohmann::ordered_json ProvenanceCheck(const nlohmann::ordered_json& data,
     try {
       add("timeseries.units.json",
           ReadJsonFile((fs::path(dir) / "timeseries.units.json").string()));
-    } catch (const sim::InputError&) {
+    } catch (const touchdown::InputError&) {
     }
   }
   // Distinct problems (problem files), distinct overrides of one problem, distinct runs of one
@@ -276,9 +277,10 @@ Table ReadCsv(const std::string& path, bool allow_truncated_tail) {
       return;
     }
     if (rec.size() != t.names.size())
-      throw sim::InputError("report: " + path + ":" + std::to_string(line) + ": expected " +
-                            std::to_string(t.names.size()) + " fields (as in the header), found " +
-                            std::to_string(rec.size()));
+      throw touchdown::InputError("report: " + path + ":" + std::to_string(line) + ": expected " +
+                                  std::to_string(t.names.size()) +
+                                  " fields (as in the header), found " +
+                                  std::to_string(rec.size()));
     double v;
     for (size_t c = 0; c < rec.size(); ++c)
       if (numeric[c] && !rec[c].empty() && !ParseCsvNumber(rec[c], &v)) numeric[c] = false;
@@ -286,7 +288,8 @@ Table ReadCsv(const std::string& path, bool allow_truncated_tail) {
   });
   if (header) {
     if (t.truncated) return t;  // not even a whole header line
-    throw sim::InputError("report: " + path + ": expected a header line, found an empty file");
+    throw touchdown::InputError("report: " + path +
+                                ": expected a header line, found an empty file");
   }
   // Pass 2: numbers (NaN where empty or not a number) and the text of text columns.
   const size_t nc = t.names.size();
@@ -368,9 +371,9 @@ std::string ExpectedFilesMessage() {
 nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOptions& o) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw sim::InputError("report: " + dir +
-                          " is not a directory; expected an output directory with " +
-                          ExpectedFilesMessage());
+    throw touchdown::InputError("report: " + dir +
+                                " is not a directory; expected an output directory with " +
+                                ExpectedFilesMessage());
   const std::vector<std::string> known = {
       "summary.json", "timeseries.csv",  "model.json",           "modes.json", "sweep.csv",
       "history.csv",  "evaluations.csv", "result.json",          "best.yaml",  "sensitivity.json",
@@ -416,10 +419,10 @@ nlohmann::ordered_json CollectReportData(const std::string& dir, const CollectOp
   if (kinds.empty() && has("result.json")) kinds.push_back("result");
   if (kinds.empty() && has("model.json")) kinds.push_back("model");
   if (kinds.empty())
-    throw sim::InputError("report: " + dir +
-                          " holds none of the files a report is made from; "
-                          "expected " +
-                          ExpectedFilesMessage());
+    throw touchdown::InputError("report: " + dir +
+                                " holds none of the files a report is made from; "
+                                "expected " +
+                                ExpectedFilesMessage());
   data["kinds"] = kinds;
   data["provenance"] = ProvenanceCheck(data, present, dir);
   if (data["provenance"]["mixed"].get<bool>())

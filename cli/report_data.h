@@ -28,8 +28,8 @@ struct Table {
 
 /// Reads a CSV file with a header line: LF or CRLF, optional UTF-8 BOM, blank lines skipped,
 /// "double-quoted" fields with "" escapes. A column is numeric when each of its non-empty cells
-/// parses as a number (empty cells are NaN). Throws sim::InputError naming the file (and line)
-/// for a missing file, a missing header or a row with a different number of fields.
+/// parses as a number (empty cells are NaN). Throws touchdown::InputError naming the file (and
+/// line) for a missing file, a missing header or a row with a different number of fields.
 /// allow_truncated_tail: a file that does not end with a line break (a run killed while
 /// writing) is read up to its last complete line and marked `truncated` (an incomplete header
 /// gives a table with no columns) instead of being refused.
@@ -38,8 +38,8 @@ Table ReadCsv(const std::string& path, bool allow_truncated_tail = false);
 /// Deepest nesting of JSON arrays/objects `report` reads (touchdown writes at most 6).
 constexpr int kMaxJsonDepth = 200;
 
-/// Parses JSON text; throws sim::InputError naming `label` (and line:column) for malformed JSON
-/// or nesting deeper than kMaxJsonDepth (checked before parsing, so no input can exhaust the
+/// Parses JSON text; throws touchdown::InputError naming `label` (and line:column) for malformed
+/// JSON or nesting deeper than kMaxJsonDepth (checked before parsing, so no input can exhaust the
 /// stack).
 nlohmann::ordered_json ParseJsonText(const std::string& text, const std::string& label);
 
@@ -56,11 +56,11 @@ std::vector<size_t> DecimationIndices(const std::vector<const std::vector<double
 /// `v` rounded to 6 significant digits (display data; keeps the JSON short). NaN/inf unchanged.
 double RoundForDisplay(double v);
 
-/// The whole file as text; throws sim::InputError when it cannot be read.
+/// The whole file as text; throws touchdown::InputError when it cannot be read.
 std::string ReadFileText(const std::string& path);
 
-/// Reads a JSON output file of a touchdown command (ParseJsonText); throws sim::InputError when
-/// it cannot be read, does not parse or is not a JSON object.
+/// Reads a JSON output file of a touchdown command (ParseJsonText); throws touchdown::InputError
+/// when it cannot be read, does not parse or is not a JSON object.
 nlohmann::ordered_json ReadJsonFile(const std::string& path);
 
 /// A table for the page: {rows, columns: [{name, numeric, values}]} (NaN as null).
@@ -87,7 +87,7 @@ struct CollectOptions {
 ///   "running"), a failed run, files without provenance;
 ///   sweep / history (tables: {rows, columns: [{name, numeric, values}]}); result (result.json);
 ///   fit (fit.csv, decimated like timeseries when it has a time column); best_yaml (text).
-/// Throws sim::InputError (exit status 2) when `dir` is not a directory or holds none of the
+/// Throws touchdown::InputError (exit status 2) when `dir` is not a directory or holds none of the
 /// known files (the message lists what was expected), or when a file does not parse.
 nlohmann::ordered_json CollectReportData(const std::string& dir,
                                          const CollectOptions& options = {});

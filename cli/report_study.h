@@ -24,7 +24,7 @@ std::string HistoryCommand(const Table& history);
 /// identification) to `kinds` and what a user must know (a failed, interrupted or killed study,
 /// failed simulations, a truncated file, an unidentifiable fit) to `warnings`. A study table
 /// that ends inside a line (a study killed while writing it) is read up to its last complete
-/// line, with a warning. Throws sim::InputError for a file that does not parse.
+/// line, with a warning. Throws touchdown::InputError for a file that does not parse.
 void CollectStudyData(const std::string& dir, const std::set<std::string>& present,
                       const CollectOptions& options, nlohmann::ordered_json* data,
                       nlohmann::ordered_json* kinds, nlohmann::ordered_json* warnings);

@@ -12,7 +12,7 @@
 #include "channel_units.h"
 #include "report_csv.h"
 #include "report_data.h"
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 
 namespace touchdown::cli::report {
 namespace {
@@ -188,7 +188,7 @@ TimeseriesDisplay ReadTimeseriesForDisplay(const std::string& path,
   TimeseriesDisplay out;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                        &std::fclose);
-  if (!file) throw sim::InputError("report: cannot read " + path);
+  if (!file) throw touchdown::InputError("report: cannot read " + path);
 
   // Set from the header.
   bool header = true;
@@ -205,8 +205,8 @@ TimeseriesDisplay ReadTimeseriesForDisplay(const std::string& path,
     for (size_t c = 0; c < rec.size(); ++c) out.names.push_back(rec[c]);
     time_col = FindColumn(out.names, "time");
     if (time_col < 0)
-      throw sim::InputError("report: " + path +
-                            ": expected a numeric `time` column (docs/outputs.md), found none");
+      throw touchdown::InputError(
+          "report: " + path + ": expected a numeric `time` column (docs/outputs.md), found none");
     speed_col = FindColumn(out.names, "rotor.speed");
     numeric.assign(out.names.size(), true);
     envelope.resize(out.names.size());
@@ -229,17 +229,18 @@ TimeseriesDisplay ReadTimeseriesForDisplay(const std::string& path,
       return;
     }
     if (rec.size() != out.names.size())
-      throw sim::InputError("report: " + path + ":" + std::to_string(line) + ": expected " +
-                            std::to_string(out.names.size()) +
-                            " fields (as in the header), found " + std::to_string(rec.size()));
+      throw touchdown::InputError("report: " + path + ":" + std::to_string(line) + ": expected " +
+                                  std::to_string(out.names.size()) +
+                                  " fields (as in the header), found " +
+                                  std::to_string(rec.size()));
     for (size_t c = 0; c < rec.size(); ++c) {
       row[c] = kNaN;
       if (!rec[c].empty() && !ParseCsvNumber(rec[c], &row[c])) {
         row[c] = kNaN;
         if (numeric[c] && static_cast<int>(c) == time_col)
-          throw sim::InputError("report: " + path + ":" + std::to_string(line) +
-                                ": expected a numeric `time` column (docs/outputs.md), found "
-                                "text");
+          throw touchdown::InputError("report: " + path + ":" + std::to_string(line) +
+                                      ": expected a numeric `time` column (docs/outputs.md), found "
+                                      "text");
         numeric[c] = false;
         envelope[c].reset();  // a text column is not drawn
       }
@@ -274,7 +275,7 @@ TimeseriesDisplay ReadTimeseriesForDisplay(const std::string& path,
     last = block[got - 1];
     parser.Feed(block.data() + skip, got - skip, on_record);
   }
-  if (std::ferror(file.get())) throw sim::InputError("report: cannot read " + path);
+  if (std::ferror(file.get())) throw touchdown::InputError("report: cannot read " + path);
   if (total > 0 && last != '\n') {
     out.truncated = true;  // the last line is incomplete: dropped
   } else {
@@ -282,7 +283,8 @@ TimeseriesDisplay ReadTimeseriesForDisplay(const std::string& path,
   }
   if (header) {
     if (out.truncated) return out;  // not even a whole header line
-    throw sim::InputError("report: " + path + ": expected a header line, found an empty file");
+    throw touchdown::InputError("report: " + path +
+                                ": expected a header line, found an empty file");
   }
 
   // The page's data.

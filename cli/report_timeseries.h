@@ -133,8 +133,8 @@ struct TimeseriesDisplay {
 /// it every <name> with .x, .y and .force columns. A column is numeric when each of its
 /// non-empty cells is a number. A file that does not end with a line break is read up to its
 /// last complete line and marked truncated (an incomplete header gives no columns). Throws
-/// sim::InputError naming the file (and line) for a file that cannot be read, an empty file, a
-/// row with another number of fields than the header, or a `time` column missing or not numeric.
+/// touchdown::InputError naming the file (and line) for a file that cannot be read, an empty file,
+/// a row with another number of fields than the header, or a `time` column missing or not numeric.
 TimeseriesDisplay ReadTimeseriesForDisplay(const std::string& path,
                                            const nlohmann::ordered_json* model, double drop_time,
                                            size_t max_points, size_t orbit_windows);

@@ -54,7 +54,7 @@ sim::SimulationSummary RunDrop(const sim::Model& model, const OutputDir& out,
     sim::CsvSampleSink csv(out.dir(), "timeseries.csv",
                            model.spec.simulation.output_digits);  // DIR/timeseries.csv
     return sim::Simulate(model, so, &csv);
-  } catch (const sim::InputError& e) {
+  } catch (const touchdown::InputError& e) {
     *input_error = true;
     return failed(e.what());
   } catch (const std::exception& e) {

@@ -76,7 +76,7 @@ int RunStudyCommand(
   const optimize::StudySpec study = optimize::LoadStudy(o.study, kind);
   std::vector<optimize::Setting> base;
   for (const std::string& s : o.sets) {
-    const sim::Override ov = sim::ParseOverride(s);
+    const touchdown::Override ov = touchdown::ParseOverride(s);
     base.push_back({ov.path, ov.value});
   }
   const auto evaluator = optimize::MakeSimulatorEvaluator(study.problem, base);

@@ -8,15 +8,15 @@
 #include <cstdint>
 #include <string>
 
+#include "touchdown/core/error.h"
 #include "touchdown/identify/identification_spec.h"
-#include "touchdown/sim/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     (void)touchdown::identify::LoadIdentificationFromString(text, "<fuzz>",
                                                             TOUCHDOWN_FUZZ_PROBLEMS_DIR);
-  } catch (const touchdown::sim::InputError&) {
+  } catch (const touchdown::InputError&) {
   }
   return 0;
 }

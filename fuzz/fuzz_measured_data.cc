@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "touchdown/core/error.h"
 #include "touchdown/identify/measured_data.h"
-#include "touchdown/sim/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace id = touchdown::identify;
@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         (void)f.Prime(d.time.front());
         (void)f.Prime(d.time.back());
       }
-    } catch (const touchdown::sim::InputError&) {
+    } catch (const touchdown::InputError&) {
     }
   }
   return 0;

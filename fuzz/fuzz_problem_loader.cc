@@ -7,11 +7,12 @@
 #include <cstdlib>
 #include <string>
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/problem_schema.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace touchdown;
   using namespace touchdown::sim;
   const std::string text(reinterpret_cast<const char*>(data), size);
   ProblemSpec p;

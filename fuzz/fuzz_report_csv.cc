@@ -10,7 +10,7 @@
 
 #include "report_data.h"
 #include "report_timeseries.h"
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = "/tmp/td_fuzz_report_" + std::to_string(::getpid()) + ".csv";
@@ -23,13 +23,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const touchdown::cli::report::Table t = touchdown::cli::report::ReadCsv(path, truncated);
       for (size_t c = 0; c < t.names.size(); ++c)
         if (t.IsNumeric(c)) (void)touchdown::cli::report::DecimationIndices({&t.numbers[c]}, 16);
-    } catch (const touchdown::sim::InputError&) {
+    } catch (const touchdown::InputError&) {
     }
   }
   for (double drop_time : {0.0, 1e-3}) {
     try {
       (void)touchdown::cli::report::ReadTimeseriesForDisplay(path, nullptr, drop_time, 16, 3);
-    } catch (const touchdown::sim::InputError&) {
+    } catch (const touchdown::InputError&) {
     }
   }
   return 0;

@@ -7,14 +7,14 @@
 
 #include "report_data.h"
 #include "report_html.h"
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const nlohmann::ordered_json j = touchdown::cli::report::ParseJsonText(text, "<fuzz>");
     (void)touchdown::cli::report::JsonForScript(j);
-  } catch (const touchdown::sim::InputError&) {
+  } catch (const touchdown::InputError&) {
   }
   return 0;
 }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 #include "touchdown/sim/problem_loader.h"
 
 namespace {
@@ -25,14 +25,14 @@ const std::string& BaseProblem() {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  std::vector<touchdown::sim::Override> overrides;
+  std::vector<touchdown::Override> overrides;
   std::istringstream lines(text);
   std::string line;
   try {
     while (std::getline(lines, line) && overrides.size() < 8)
-      overrides.push_back(touchdown::sim::ParseOverride(line));
+      overrides.push_back(touchdown::ParseOverride(line));
     (void)touchdown::sim::LoadProblemFromString(BaseProblem(), "<fuzz base>", overrides);
-  } catch (const touchdown::sim::InputError&) {
+  } catch (const touchdown::InputError&) {
   }
   return 0;
 }

@@ -10,9 +10,9 @@
 #include <memory>
 #include <string>
 
+#include "touchdown/core/error.h"
 #include "touchdown/optimize/evaluator.h"
 #include "touchdown/optimize/study.h"
-#include "touchdown/sim/error.h"
 
 namespace {
 
@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const opt::StudySpec study =
           opt::LoadStudyFromString(text, "<fuzz>", kind, TOUCHDOWN_FUZZ_PROBLEMS_DIR);
       if (const opt::Evaluator* e = ShippedEvaluator(study.problem)) opt::CheckStudy(study, *e);
-    } catch (const touchdown::sim::InputError&) {
+    } catch (const touchdown::InputError&) {
     }
   }
   return 0;

@@ -17,12 +17,19 @@ target_compile_definitions(touchdown_test_util PRIVATE TOUCHDOWN_SOURCE_DIR="${P
 
 # One test binary per library; ctest sees every test case (gtest_discover_tests) and runs them
 # in parallel.
-file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cc)
+file(GLOB_RECURSE CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cc)
+add_executable(core_tests ${CORE_TESTS})
+target_link_libraries(core_tests PRIVATE touchdown::core touchdown_test_util GTest::gtest_main
+                                         touchdown_warnings yaml-cpp)
+target_compile_definitions(core_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${unit_timeout})
+
+# sim tests mirror sim/src: tests/sim/<folder>/ (private headers by their path under sim/src).
+file(GLOB_RECURSE SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cc)
 add_executable(sim_tests ${SIM_TESTS})
 target_link_libraries(sim_tests PRIVATE touchdown_test_util GTest::gtest_main touchdown_warnings
                                         yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# yaml_reader_test.cc tests the YAML reader shared by the problem, study and identification loaders.
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${unit_timeout})
 

@@ -7,9 +7,9 @@
 #include <memory>
 
 #include "fit_analysis.h"
+#include "touchdown/core/error.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/sim/abb_contact_law.h"
-#include "touchdown/sim/error.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::identify {
 namespace {

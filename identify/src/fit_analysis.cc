@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::identify::internal {
 
@@ -32,7 +32,7 @@ void AnalyzeFit(ceres::Problem* problem, const std::vector<double*>& blocks,
       reasons.push_back(
           p.path + " is at its " +
           (std::abs(p.value - p.lower) <= std::abs(p.value - p.upper) ? "lower" : "upper") +
-          " bound " + sim::FormatNumber(p.value));
+          " bound " + touchdown::FormatNumber(p.value));
   }
   // Jacobian of the residuals in the scaled parameters.
   ceres::Problem::EvaluateOptions eo;
@@ -63,15 +63,15 @@ void AnalyzeFit(ceres::Problem* problem, const std::vector<double*>& blocks,
       for (size_t c = 0; c < free.size(); ++c) {
         if (std::abs(v(c)) < 0.05) continue;
         w << (first ? "" : " ") << (v(c) < 0 ? "-" : (first ? "" : "+")) << " "
-          << sim::FormatNumber(std::round(std::abs(v(c)) * 1000) / 1000) << " "
+          << touchdown::FormatNumber(std::round(std::abs(v(c)) * 1000) / 1000) << " "
           << result->parameters[free[c]].path;
         first = false;
       }
       const bool deficient = smin <= 1e-12 * smax;
       reasons.push_back(std::string(deficient ? "rank-deficient" : "ill-conditioned") +
                         " Jacobian (condition number " +
-                        sim::FormatNumber(std::round(result->condition_number * 1e3) / 1e3) +
-                        " > " + sim::FormatNumber(max_condition) +
+                        touchdown::FormatNumber(std::round(result->condition_number * 1e3) / 1e3) +
+                        " > " + touchdown::FormatNumber(max_condition) +
                         "; the data do not fix the scaled combination" + w.str() + ")");
     } else {
       rank_ok = true;
@@ -107,9 +107,9 @@ void AnalyzeFit(ceres::Problem* problem, const std::vector<double*>& blocks,
         const ParameterEstimate& p = result->parameters[a];
         if (p.std_error > max_relative_std_error * std::abs(p.value))
           reasons.push_back("the data fix " + p.path + " only to +-" +
-                            sim::FormatNumber(std::round(100 * p.std_error /
-                                                         std::max(std::abs(p.value), 1e-300))) +
-                            " % (standard error " + sim::FormatNumber(p.std_error) + ")");
+                            touchdown::FormatNumber(std::round(
+                                100 * p.std_error / std::max(std::abs(p.value), 1e-300))) +
+                            " % (standard error " + touchdown::FormatNumber(p.std_error) + ")");
       }
     } else {
       reasons.push_back("ceres::Covariance could not invert J^T J (rank-deficient)");

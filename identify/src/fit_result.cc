@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "touchdown/sim/error.h"
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/error.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::identify {
 namespace {
@@ -25,17 +25,17 @@ std::string FitResult::BriefReport() const {
   std::ostringstream s;
   s << method << ": " << termination << " after " << iterations << " iterations";
   if (simulations > 0) s << ", " << simulations << " simulations";
-  s << ", cost " << sim::FormatNumber(initial_cost) << " -> " << sim::FormatNumber(cost)
-    << " (reduced chi2 " << sim::FormatNumber(reduced_chi2) << "), condition number "
-    << sim::FormatNumber(condition_number) << ", wall "
-    << sim::FormatNumber(std::round(wall_time * 1000) / 1000) << " s\n";
+  s << ", cost " << touchdown::FormatNumber(initial_cost) << " -> " << touchdown::FormatNumber(cost)
+    << " (reduced chi2 " << touchdown::FormatNumber(reduced_chi2) << "), condition number "
+    << touchdown::FormatNumber(condition_number) << ", wall "
+    << touchdown::FormatNumber(std::round(wall_time * 1000) / 1000) << " s\n";
   for (const ParameterEstimate& p : parameters) {
-    s << "  " << p.path << " = " << sim::FormatNumber(p.value);
-    if (std::isfinite(p.std_error)) s << " +- " << sim::FormatNumber(p.std_error);
+    s << "  " << p.path << " = " << touchdown::FormatNumber(p.value);
+    if (std::isfinite(p.std_error)) s << " +- " << touchdown::FormatNumber(p.std_error);
     if (p.at_bound) s << " (at a bound)";
-    s << "  (initial " << sim::FormatNumber(p.initial) << ")\n";
+    s << "  (initial " << touchdown::FormatNumber(p.initial) << ")\n";
   }
-  for (const auto& [c, v] : rms) s << "  rms " << c << " " << sim::FormatNumber(v) << "\n";
+  for (const auto& [c, v] : rms) s << "  rms " << c << " " << touchdown::FormatNumber(v) << "\n";
   s << "  identifiable: " << (identifiable ? "true" : "false");
   if (!identifiable) s << " (" << identifiable_reason << ")";
   return s.str();

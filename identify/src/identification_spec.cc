@@ -7,15 +7,15 @@
 #include <filesystem>
 
 #include "simulation_adapter.h"
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::identify {
 namespace {
 
-using sim::Bounds;
-using sim::InputError;
-using sim::YamlMap;
-using sim::YamlValue;
+using touchdown::Bounds;
+using touchdown::InputError;
+using touchdown::YamlMap;
+using touchdown::YamlValue;
 
 std::string Resolve(const std::string& base_dir, const std::string& path) {
   const std::filesystem::path p(path);
@@ -42,8 +42,8 @@ FitWindow ReadWindow(const YamlValue& v) {
   m.CheckNoUnknownKeys();
   if (!(w.to > w.from))
     throw InputError(m.KeyWhere("to"), m.KeyPath("to"),
-                     "a time after from = " + sim::FormatNumber(w.from) + " s",
-                     sim::FormatNumber(w.to));
+                     "a time after from = " + touchdown::FormatNumber(w.from) + " s",
+                     touchdown::FormatNumber(w.to));
   return w;
 }
 
@@ -61,8 +61,8 @@ std::vector<FitWindow> ReadWindows(const YamlValue& v) {
   return out;
 }
 
-std::vector<sim::Override> ReadOverrides(const YamlValue& v) {
-  std::vector<sim::Override> o;
+std::vector<touchdown::Override> ReadOverrides(const YamlValue& v) {
+  std::vector<touchdown::Override> o;
   for (const YamlMap::Entry& e : v.AsMap().Entries()) {
     if (e.value.IsNull()) e.value.Fail("a value for the problem key " + e.key);
     o.push_back({e.key, FlowText(e.value.node())});
@@ -86,7 +86,7 @@ DropTest ReadDrop(const YamlValue& v, const std::string& base_dir) {
 }
 
 // Rethrows a problem-loader error at the identification file's key.
-[[noreturn]] void Rethrow(const sim::SourceLocation& where, const std::string& key,
+[[noreturn]] void Rethrow(const touchdown::SourceLocation& where, const std::string& key,
                           const InputError& e) {
   throw InputError(where.ToString() + ": " + key + ": " + e.what());
 }
@@ -113,7 +113,7 @@ void ReadOptions(const YamlMap& m, IdentificationOptions* o) {
   m.CheckNoUnknownKeys();
 }
 
-IdentificationSpec Read(const sim::YamlDocument& doc, const std::string& base_dir) {
+IdentificationSpec Read(const touchdown::YamlDocument& doc, const std::string& base_dir) {
   IdentificationSpec s;
   s.file = doc.file();
   const YamlMap root = doc.Root().AsMap();
@@ -151,13 +151,13 @@ IdentificationSpec Read(const sim::YamlDocument& doc, const std::string& base_di
     c.CheckNoUnknownKeys();
     if (!(p.lower < p.upper))
       throw InputError(c.KeyWhere("upper"), c.KeyPath("upper"),
-                       "a bound above lower = " + sim::FormatNumber(p.lower),
-                       sim::FormatNumber(p.upper));
+                       "a bound above lower = " + touchdown::FormatNumber(p.lower),
+                       touchdown::FormatNumber(p.upper));
     if (p.initial < p.lower || p.initial > p.upper)
-      throw InputError(
-          c.KeyWhere("initial"), c.KeyPath("initial"),
-          "a value in [" + sim::FormatNumber(p.lower) + ", " + sim::FormatNumber(p.upper) + "]",
-          sim::FormatNumber(p.initial));
+      throw InputError(c.KeyWhere("initial"), c.KeyPath("initial"),
+                       "a value in [" + touchdown::FormatNumber(p.lower) + ", " +
+                           touchdown::FormatNumber(p.upper) + "]",
+                       touchdown::FormatNumber(p.initial));
     for (const ParameterSpec& q : s.parameters)
       if (q.path == p.path) e.value.Fail("each parameter path once", p.path + " again");
     s.parameters.push_back(p);
@@ -192,7 +192,7 @@ void CheckAgainstProblem(const IdentificationSpec& s) {
   }
   for (const FitChannel& c : s.fit) {
     if (std::find(channels.begin(), channels.end(), c.name) != channels.end()) continue;
-    std::string hint = sim::DidYouMeanHint(c.name, channels);
+    std::string hint = touchdown::DidYouMeanHint(c.name, channels);
     if (hint.empty()) {
       hint = "the model's channels are";
       for (const std::string& k : channels) hint += " " + k;
@@ -207,14 +207,14 @@ void CheckAgainstProblem(const IdentificationSpec& s) {
 IdentificationSpec LoadIdentificationFromString(const std::string& yaml,
                                                 const std::string& file_label,
                                                 const std::string& base_dir) {
-  const sim::YamlDocument doc = sim::YamlDocument::FromString(yaml, file_label);
+  const touchdown::YamlDocument doc = touchdown::YamlDocument::FromString(yaml, file_label);
   IdentificationSpec s = Read(doc, base_dir);
   CheckAgainstProblem(s);
   return s;
 }
 
 IdentificationSpec LoadIdentification(const std::string& path) {
-  const sim::YamlDocument doc = sim::YamlDocument::FromFile(path);
+  const touchdown::YamlDocument doc = touchdown::YamlDocument::FromFile(path);
   IdentificationSpec s = Read(doc, std::filesystem::path(path).parent_path().string());
   CheckAgainstProblem(s);
   return s;

@@ -19,22 +19,22 @@
 
 #include "fit_analysis.h"
 #include "simulation_adapter.h"
+#include "touchdown/core/error.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/identify/equation_error.h"
 #include "touchdown/identify/measured_data.h"
-#include "touchdown/sim/error.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::identify {
 namespace {
 
-using sim::InputError;
+using touchdown::InputError;
 
 // One drop test prepared for the fit: its problem overrides, the simulation's samples inside
 // the windows and the measured channels resampled onto them.
 struct PreparedDrop {
   std::string file;
-  std::vector<sim::Override> overrides;  // the drop's, plus a shortened duration
-  sim::ProblemSpec problem;              // the problem file with `overrides` applied
+  std::vector<touchdown::Override> overrides;  // the drop's, plus a shortened duration
+  sim::ProblemSpec problem;                    // the problem file with `overrides` applied
   std::vector<double> time;
   std::vector<std::vector<double>> measured;  // [channel][sample]
 };
@@ -71,9 +71,9 @@ std::vector<PreparedDrop> Prepare(const IdentificationSpec& spec) {
       if (w.to > problem.simulation.duration)
         throw InputError(w.where, "window.to",
                          "a time within simulation.duration = " +
-                             sim::FormatNumber(problem.simulation.duration) + " s of " +
+                             touchdown::FormatNumber(problem.simulation.duration) + " s of " +
                              spec.problem,
-                         sim::FormatNumber(w.to));
+                         touchdown::FormatNumber(w.to));
       // The output samples k / fs inside [from, to] (a tolerance of 1e-9 samples for round-off).
       const long k0 = static_cast<long>(std::ceil(w.from * fs - 1e-9));
       const long k1 = static_cast<long>(std::floor(w.to * fs + 1e-9));
@@ -88,7 +88,7 @@ std::vector<PreparedDrop> Prepare(const IdentificationSpec& spec) {
         p.time.end());
     if (p.time.empty())
       throw InputError(test.where, "window",
-                       "at least one simulation sample (rate " + sim::FormatNumber(fs) +
+                       "at least one simulation sample (rate " + touchdown::FormatNumber(fs) +
                            " Hz) inside the windows",
                        "none");
     for (const FitChannel& c : spec.fit) {
@@ -97,7 +97,7 @@ std::vector<PreparedDrop> Prepare(const IdentificationSpec& spec) {
     }
     // The fit needs the drop only up to the last window: end the simulation there.
     const double end = std::min(problem.simulation.duration, t_end + 2 / fs);
-    p.overrides.push_back({"simulation.duration", sim::FormatNumber(end)});
+    p.overrides.push_back({"simulation.duration", touchdown::FormatNumber(end)});
     p.problem = internal::LoadDropProblem(spec.problem, p.overrides);  // once per drop
     drops.push_back(std::move(p));
   }
@@ -484,8 +484,9 @@ IdentificationOutput Identify(const IdentificationSpec& spec, const IdentifyOpti
     const OutputErrorModel* m;
     ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
       if (o->log)
-        o->log("iteration " + std::to_string(s.iteration) + ": cost " + sim::FormatNumber(s.cost) +
-               ", " + std::to_string(m->simulations()) + " simulations");
+        o->log("iteration " + std::to_string(s.iteration) + ": cost " +
+               touchdown::FormatNumber(s.cost) + ", " + std::to_string(m->simulations()) +
+               " simulations");
       return ceres::SOLVER_CONTINUE;
     }
   } progress;
@@ -569,10 +570,10 @@ void WriteIdentificationOutput(const IdentificationOutput& out, const std::strin
   for (size_t d = 0; d < out.series.size(); ++d) {
     const FitSeries& s = out.series[d];
     for (size_t i = 0; i < s.time.size(); ++i) {
-      f << sim::FormatNumber(s.time[i]) << "," << d;
+      f << touchdown::FormatNumber(s.time[i]) << "," << d;
       for (size_t c = 0; c < s.channels.size(); ++c)
-        f << "," << sim::FormatNumber(s.measured[c][i]) << ","
-          << sim::FormatNumber(s.simulated[c][i]);
+        f << "," << touchdown::FormatNumber(s.measured[c][i]) << ","
+          << touchdown::FormatNumber(s.simulated[c][i]);
       f << "\n";
     }
   }

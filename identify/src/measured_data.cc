@@ -9,14 +9,14 @@ using std::isnan;
 #include <fstream>
 #include <sstream>
 
-#include "touchdown/sim/error.h"
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/error.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::identify {
 namespace {
 
-using sim::InputError;
-using sim::SourceLocation;
+using touchdown::InputError;
+using touchdown::SourceLocation;
 
 std::string Trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r");
@@ -63,7 +63,7 @@ const std::vector<double>& MeasuredData::Column(const std::string& channel) cons
     for (const std::string& n : channels) have += (have.empty() ? "" : ", ") + n;
     throw InputError(SourceLocation{file, 1, 0}, "header",
                      "a column '" + channel + "' (a fitted or required channel)",
-                     "the columns time, " + have, sim::DidYouMeanHint(channel, channels));
+                     "the columns time, " + have, touchdown::DidYouMeanHint(channel, channels));
   }
   return columns[c];
 }
@@ -94,7 +94,7 @@ MeasuredData ParseMeasuredData(const std::string& text, const std::string& file_
     for (const Cell& c : header) names.push_back(c.text);
     if (std::find(names.begin(), names.end(), "time") == names.end())
       throw InputError(SourceLocation{file_label, line_no, 1}, "header", "a column 'time' (s)",
-                       "the columns " + Trim(line), sim::DidYouMeanHint("time", names));
+                       "the columns " + Trim(line), touchdown::DidYouMeanHint("time", names));
   }
   for (size_t i = 0; i < header.size(); ++i) {
     const Cell& c = header[i];
@@ -112,7 +112,7 @@ MeasuredData ParseMeasuredData(const std::string& text, const std::string& file_
     }
     if (!known_channels.empty() &&
         std::find(known_channels.begin(), known_channels.end(), c.text) == known_channels.end()) {
-      std::string hint = sim::DidYouMeanHint(c.text, known_channels);
+      std::string hint = touchdown::DidYouMeanHint(c.text, known_channels);
       if (hint.empty()) {
         hint = "the model's channels are";
         for (const std::string& k : known_channels) hint += " " + k;
@@ -161,11 +161,12 @@ MeasuredData ParseMeasuredData(const std::string& text, const std::string& file_
       if (tv == d.time.back())
         throw InputError(
             where, key,
-            "a time after the previous row's " + sim::FormatNumber(d.time.back()) + " s",
-            "the same time " + sim::FormatNumber(tv) + " (duplicated time)");
-      throw InputError(where, key,
-                       "a time after the previous row's " + sim::FormatNumber(d.time.back()) + " s",
-                       sim::FormatNumber(tv) + " (time not increasing)");
+            "a time after the previous row's " + touchdown::FormatNumber(d.time.back()) + " s",
+            "the same time " + touchdown::FormatNumber(tv) + " (duplicated time)");
+      throw InputError(
+          where, key,
+          "a time after the previous row's " + touchdown::FormatNumber(d.time.back()) + " s",
+          touchdown::FormatNumber(tv) + " (time not increasing)");
     }
     d.time.push_back(tv);
     for (size_t c = 0; c < data_col.size(); ++c) d.columns[c].push_back(values[data_col[c]]);
@@ -221,11 +222,11 @@ std::vector<double> ChannelInterpolant::At(const std::vector<double>& times) con
 
 void CheckCovers(const MeasuredData& data, double from, double to, const std::string& where) {
   if (from >= data.time.front() && to <= data.time.back()) return;
-  throw InputError(where + ": the window [" + sim::FormatNumber(from) + ", " +
-                   sim::FormatNumber(to) + "] s is not covered by " + data.file +
+  throw InputError(where + ": the window [" + touchdown::FormatNumber(from) + ", " +
+                   touchdown::FormatNumber(to) + "] s is not covered by " + data.file +
                    ": expected a record covering the window, found one from " +
-                   sim::FormatNumber(data.time.front()) + " to " +
-                   sim::FormatNumber(data.time.back()) +
+                   touchdown::FormatNumber(data.time.front()) + " to " +
+                   touchdown::FormatNumber(data.time.back()) +
                    " s (the file is shorter than the window)");
 }
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <mutex>
 
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/sample_sink.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::identify::internal {
 
@@ -14,22 +14,23 @@ std::vector<std::string> ChannelNames(const sim::ProblemSpec& spec) {
 }
 
 sim::ProblemSpec LoadDropProblem(const std::string& problem_file,
-                                 const std::vector<sim::Override>& overrides) {
+                                 const std::vector<touchdown::Override>& overrides) {
   return sim::LoadProblem(problem_file, overrides);
 }
 
 sim::ProblemSpec WithValues(const std::string& problem_file,
-                            const std::vector<sim::Override>& drop_overrides,
+                            const std::vector<touchdown::Override>& drop_overrides,
                             const std::vector<std::string>& paths,
                             const std::vector<double>& values) {
   TD_CHECK(paths.size() == values.size(), "one value per path");
-  std::vector<sim::Override> o = drop_overrides;
-  for (size_t i = 0; i < paths.size(); ++i) o.push_back({paths[i], sim::FormatNumber(values[i])});
+  std::vector<touchdown::Override> o = drop_overrides;
+  for (size_t i = 0; i < paths.size(); ++i)
+    o.push_back({paths[i], touchdown::FormatNumber(values[i])});
   return sim::LoadProblem(problem_file, o);
 }
 
 sim::ProblemSpec WithValues(const sim::ProblemSpec& base, const std::string& problem_file,
-                            const std::vector<sim::Override>& drop_overrides,
+                            const std::vector<touchdown::Override>& drop_overrides,
                             const std::vector<std::string>& paths,
                             const std::vector<double>& values) {
   TD_CHECK(paths.size() == values.size(), "one value per path");
@@ -37,12 +38,12 @@ sim::ProblemSpec WithValues(const sim::ProblemSpec& base, const std::string& pro
   try {
     for (size_t i = 0; i < paths.size(); ++i) {
       // Structural keys rebuild the rotor anyway; the loader derives values from some of them.
-      if (sim::DescribeField(spec, paths[i]).structural) throw sim::InputError("structural");
+      if (sim::DescribeField(spec, paths[i]).structural) throw touchdown::InputError("structural");
       sim::SetNumber(&spec, paths[i], values[i]);
     }
     sim::ValidateProblem(spec);
     return spec;
-  } catch (const sim::InputError&) {
+  } catch (const touchdown::InputError&) {
     return WithValues(problem_file, drop_overrides, paths, values);
   }
 }

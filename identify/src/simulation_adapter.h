@@ -17,12 +17,12 @@ std::vector<std::string> ChannelNames(const sim::ProblemSpec& spec);
 /// A problem of one drop test: the problem file with `overrides` (the drop's, then the
 /// parameters') applied. Throws InputError for a bad path or value.
 sim::ProblemSpec LoadDropProblem(const std::string& problem_file,
-                                 const std::vector<sim::Override>& overrides);
+                                 const std::vector<touchdown::Override>& overrides);
 
 /// The problem file with the drop's overrides, then the values at `paths` set to `values` (same
 /// sizes).
 sim::ProblemSpec WithValues(const std::string& problem_file,
-                            const std::vector<sim::Override>& drop_overrides,
+                            const std::vector<touchdown::Override>& drop_overrides,
                             const std::vector<std::string>& paths,
                             const std::vector<double>& values);
 
@@ -31,7 +31,7 @@ sim::ProblemSpec WithValues(const std::string& problem_file,
 /// file read or YAML parse; a path the schema cannot set in place (a key absent from the
 /// problem) or a structural one (rotor.*, `at`) falls back to WithValues above.
 sim::ProblemSpec WithValues(const sim::ProblemSpec& base, const std::string& problem_file,
-                            const std::vector<sim::Override>& drop_overrides,
+                            const std::vector<touchdown::Override>& drop_overrides,
                             const std::vector<std::string>& paths,
                             const std::vector<double>& values);
 

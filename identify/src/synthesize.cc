@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "simulation_adapter.h"
-#include "touchdown/sim/error.h"
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/error.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::identify {
 namespace {
@@ -22,7 +22,7 @@ bool SynthesizeOptions::IsValid(const MeasuredData& record, std::string* why) co
   if (record.rows() == 0) return fail(record.file + " has no samples");
   const auto known = [&](const std::string& c) { return record.Find(c) >= 0; };
   const auto unknown = [&](const std::string& what, const std::string& c) {
-    std::string hint = sim::DidYouMeanHint(c, record.channels);
+    std::string hint = touchdown::DidYouMeanHint(c, record.channels);
     return fail(what + ": '" + c + "' is not a channel of " + record.file +
                 (hint.empty() ? "" : " (" + hint + ")"));
   };
@@ -41,16 +41,16 @@ bool SynthesizeOptions::IsValid(const MeasuredData& record, std::string* why) co
   // Resampling makes (span x rate) rows in memory: bounded like a simulation's record.
   const double span = std::min(to, record.time.back()) - std::max(from, record.time.front());
   if (sample_rate > 0 && span > 0 && span * sample_rate > kMaxSynthesizedRows)
-    return fail("sample rate " + sim::FormatNumber(sample_rate) + " Hz over " +
-                sim::FormatNumber(span) + " s gives more than " +
-                sim::FormatNumber(kMaxSynthesizedRows) +
+    return fail("sample rate " + touchdown::FormatNumber(sample_rate) + " Hz over " +
+                touchdown::FormatNumber(span) + " s gives more than " +
+                touchdown::FormatNumber(kMaxSynthesizedRows) +
                 " rows (expected a rate that a sensor records; lower it or shorten the window)");
   return true;
 }
 
 MeasuredData Synthesize(const MeasuredData& record, const SynthesizeOptions& o) {
   std::string why;
-  if (!o.IsValid(record, &why)) throw sim::InputError("synthesize: " + why);
+  if (!o.IsValid(record, &why)) throw touchdown::InputError("synthesize: " + why);
   MeasuredData out;
   out.file = "synthetic";
   out.channels = o.channels.empty() ? record.channels : o.channels;
@@ -65,11 +65,12 @@ MeasuredData Synthesize(const MeasuredData& record, const SynthesizeOptions& o) 
       if (t >= t0 && t <= t1) out.time.push_back(t);
   }
   if (out.time.empty())
-    throw sim::InputError("synthesize: no sample of " + record.file + " (" +
-                          sim::FormatNumber(record.time.front()) + " to " +
-                          sim::FormatNumber(record.time.back()) + " s) lies in the window " +
-                          sim::FormatNumber(o.from) + " to " + sim::FormatNumber(o.to) +
-                          " s (expected a window that overlaps the record)");
+    throw touchdown::InputError("synthesize: no sample of " + record.file + " (" +
+                                touchdown::FormatNumber(record.time.front()) + " to " +
+                                touchdown::FormatNumber(record.time.back()) +
+                                " s) lies in the window " + touchdown::FormatNumber(o.from) +
+                                " to " + touchdown::FormatNumber(o.to) +
+                                " s (expected a window that overlaps the record)");
   for (const std::string& c : out.channels) {
     if (o.sample_rate > 0) {
       out.columns.push_back(ChannelInterpolant(record, c).At(out.time));
@@ -111,8 +112,8 @@ std::string ToCsv(const MeasuredData& d) {
   for (const std::string& c : d.channels) s << "," << c;
   s << "\n";
   for (size_t i = 0; i < d.time.size(); ++i) {
-    s << sim::FormatNumber(d.time[i]);
-    for (const std::vector<double>& col : d.columns) s << "," << sim::FormatNumber(col[i]);
+    s << touchdown::FormatNumber(d.time[i]);
+    for (const std::vector<double>& col : d.columns) s << "," << touchdown::FormatNumber(col[i]);
     s << "\n";
   }
   return s.str();

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::optimize {
 namespace {
@@ -52,11 +52,11 @@ bool SplitLine(const std::string& line, std::vector<std::string>* cells) {
 
 }  // namespace
 
-std::string CsvNumber(double v) { return std::isnan(v) ? "" : sim::FormatNumber(v); }
+std::string CsvNumber(double v) { return std::isnan(v) ? "" : touchdown::FormatNumber(v); }
 
 double CsvToNumber(const std::string& cell) {
   if (cell.empty()) return std::nan("");
-  const std::optional<double> v = sim::ParseNumber(cell);
+  const std::optional<double> v = touchdown::ParseNumber(cell);
   if (!v) throw std::runtime_error("not a number: '" + cell + "'");
   return *v;
 }

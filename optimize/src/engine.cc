@@ -15,7 +15,7 @@
 
 #include "csv.h"
 #include "study_output.h"
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::optimize {
 namespace fs = std::filesystem;
@@ -33,9 +33,9 @@ void LoadCache(const std::string& path, const std::vector<std::string>& metric_n
   const CsvTable t = ReadCsvFile(path);
   const int key = t.Column("key"), status = t.Column("status"), reason = t.Column("reason");
   if (key < 0 || status < 0 || reason < 0)
-    throw sim::InputError(path +
-                          ": not an evaluations.csv of a study (no key/status/reason "
-                          "columns); remove it or choose another -o");
+    throw touchdown::InputError(path +
+                                ": not an evaluations.csv of a study (no key/status/reason "
+                                "columns); remove it or choose another -o");
   std::vector<std::pair<std::string, int>> columns;
   for (const std::string& m : metric_names) columns.push_back({m, t.Column(m)});
   for (const auto& row : t.rows) {
@@ -109,7 +109,7 @@ Engine::Engine(const StudySpec& study, std::shared_ptr<const Evaluator> evaluato
       options_(std::move(options)),
       impl_(std::make_unique<Impl>()) {
   std::string why;
-  if (!options_.IsValid(&why)) throw sim::InputError("engine options: " + why);
+  if (!options_.IsValid(&why)) throw touchdown::InputError("engine options: " + why);
   metric_names_ = evaluator_->MetricNames();
   const int threads = options_.threads > 0
                           ? options_.threads
@@ -143,8 +143,8 @@ Engine::Engine(const StudySpec& study, std::shared_ptr<const Evaluator> evaluato
     scratch.Close();
     fs::rename(tmp, impl_->scratch_path);
   } else if (std::error_code ec; fs::exists(evals, ec)) {
-    throw sim::InputError(options_.output_dir + " already holds a study (" + kEvaluations +
-                          "); continue it with --resume or choose another -o DIR");
+    throw touchdown::InputError(options_.output_dir + " already holds a study (" + kEvaluations +
+                                "); continue it with --resume or choose another -o DIR");
   }
   std::vector<std::string> header = kFixedColumns;
   header.insert(header.end(), metric_names_.begin(), metric_names_.end());
@@ -154,7 +154,7 @@ Engine::Engine(const StudySpec& study, std::shared_ptr<const Evaluator> evaluato
   try {
     const std::string problem = evaluator_->ProblemYaml({});
     if (!problem.empty()) WriteTextAtomically(options_.output_dir, "problem.yaml", problem);
-  } catch (const sim::InputError&) {
+  } catch (const touchdown::InputError&) {
     // The base problem does not load: every simulation reports why.
   }
 }
@@ -191,7 +191,7 @@ std::vector<Setting> Engine::DesignSettings(const std::vector<Variable>& variabl
                                             const std::vector<double>& x) {
   std::vector<Setting> s;
   for (std::size_t i = 0; i < variables.size(); ++i)
-    s.push_back({variables[i].path, sim::FormatNumber(x[i])});
+    s.push_back({variables[i].path, touchdown::FormatNumber(x[i])});
   return s;
 }
 

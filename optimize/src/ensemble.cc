@@ -4,7 +4,7 @@
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
 
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::optimize {
 namespace {
@@ -77,7 +77,7 @@ std::vector<std::vector<Setting>> DrawEnsemble(const EnsembleSpec& ensemble) {
   for (int m = 0; m < ensemble.members; ++m) {
     for (const EnsembleVary& v : ensemble.vary) {
       const double u = UnitFromBits(rng());
-      members[m].push_back({v.path, sim::FormatNumber(Transform(v.distribution, u, m))});
+      members[m].push_back({v.path, touchdown::FormatNumber(Transform(v.distribution, u, m))});
     }
   }
   return members;

@@ -13,11 +13,11 @@
 #include <set>
 #include <sstream>
 
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/simulator.h"
-#include "touchdown/sim/yaml_reader.h"
 
 #ifndef TOUCHDOWN_CODE_VERSION
 #define TOUCHDOWN_CODE_VERSION "touchdown (unknown version)"
@@ -26,7 +26,7 @@
 namespace touchdown::optimize {
 namespace {
 
-using sim::InputError;
+using touchdown::InputError;
 
 // Every scalar number of summary.json by dotted name (arrays skipped, null = NaN). wall_time is
 // left out: it is not a property of the design and differs from run to run.
@@ -53,9 +53,9 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
-std::vector<sim::Override> ToOverrides(const std::vector<Setting>& a,
-                                       const std::vector<Setting>& b) {
-  std::vector<sim::Override> o;
+std::vector<touchdown::Override> ToOverrides(const std::vector<Setting>& a,
+                                             const std::vector<Setting>& b) {
+  std::vector<touchdown::Override> o;
   for (const Setting& s : a) o.push_back({s.path, s.value});
   for (const Setting& s : b) o.push_back({s.path, s.value});
   return o;
@@ -104,7 +104,7 @@ class SimulatorEvaluator final : public Evaluator {
   SimulatorEvaluator(std::string path, std::vector<Setting> base)
       : path_(std::move(path)), base_(std::move(base)), text_(ReadFile(path_)) {
     spec_ = sim::LoadProblemFromString(text_, path_, ToOverrides(base_, {}));
-    doc_tree_ = sim::ParseYaml(text_, path_);
+    doc_tree_ = touchdown::ParseYaml(text_, path_);
     // One rotor (FE matrices, modes, reduction) for the whole study; AssembleModel reuses it for
     // every simulation whose overrides leave the rotor structure alone and rebuilds otherwise.
     try {
@@ -192,7 +192,7 @@ class SimulatorEvaluator final : public Evaluator {
   }
 
   void CheckNumericPath(const std::string& path, const std::string& role,
-                        const sim::SourceLocation& where) const override {
+                        const touchdown::SourceLocation& where) const override {
     const YAML::Node node = FindNode(doc_tree_, path);
     if (node.IsDefined()) {
       bool numeric = node.IsScalar();
@@ -238,7 +238,7 @@ class SimulatorEvaluator final : public Evaluator {
 
   // Scenario settings must load (checked by CheckStudy through this).
   void CheckLoad(const std::vector<Setting>& settings, const std::string& role,
-                 const sim::SourceLocation& where) const {
+                 const touchdown::SourceLocation& where) const {
     try {
       sim::LoadProblemFromString(text_, path_, ToOverrides(base_, settings));
     } catch (const InputError& e) {
@@ -286,12 +286,12 @@ class FunctionEvaluator final : public Evaluator {
     return r;
   }
   void CheckNumericPath(const std::string& path, const std::string& role,
-                        const sim::SourceLocation& where) const override {
+                        const touchdown::SourceLocation& where) const override {
     if (defaults_.count(path)) return;
     std::vector<std::string> known;
     for (const auto& [k, v] : defaults_) known.push_back(k);
     throw InputError(where, role + "." + path, "a numeric value of the problem", "'" + path + "'",
-                     sim::DidYouMeanHint(path, known));
+                     touchdown::DidYouMeanHint(path, known));
   }
   std::string ProblemYaml(const std::vector<Setting>& settings) const override {
     std::string y;
@@ -306,13 +306,13 @@ class FunctionEvaluator final : public Evaluator {
 };
 
 void CheckMetric(const std::string& metric, const std::string& key_path,
-                 const sim::SourceLocation& where, const std::vector<std::string>& names) {
+                 const touchdown::SourceLocation& where, const std::vector<std::string>& names) {
   for (const std::string& n : names)
     if (n == metric) return;
   throw InputError(where, key_path,
                    "a scalar metric of summary.json (vval_max, vval.<BB>, peak_force.<BB or ABB>, "
                    "whirl.<BB>.frequency_hz, stop_time, ...)",
-                   "'" + metric + "'", sim::DidYouMeanHint(metric, names));
+                   "'" + metric + "'", touchdown::DidYouMeanHint(metric, names));
 }
 
 }  // namespace
@@ -399,10 +399,10 @@ void CheckStudy(const StudySpec& study, const Evaluator& evaluator) {
     CheckMetric(study.constraints[i].value.metric, "constraints[" + std::to_string(i) + "].metric",
                 study.constraints[i].value.where, names);
   for (const std::string& m : study.metrics)
-    CheckMetric(m, "metrics", sim::SourceLocation{study.file, 0, 0}, names);
+    CheckMetric(m, "metrics", touchdown::SourceLocation{study.file, 0, 0}, names);
   if (study.sensitivity)
     for (const std::string& m : study.sensitivity->metrics)
-      CheckMetric(m, "sensitivity.metrics", sim::SourceLocation{study.file, 0, 0}, names);
+      CheckMetric(m, "sensitivity.metrics", touchdown::SourceLocation{study.file, 0, 0}, names);
 }
 
 }  // namespace touchdown::optimize

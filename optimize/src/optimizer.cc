@@ -14,8 +14,8 @@
 
 #include "csv.h"
 #include "study_output.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/optimize/ensemble.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::optimize {
 namespace {
@@ -269,10 +269,10 @@ OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evalua
   TD_CHECK(study.objective.has_value(), "LoadStudy(kOptimize) requires an objective");
   const int n = static_cast<int>(study.variables.size());
   if (study.starts > 1 && !IsLocal(study.algorithm))
-    throw sim::InputError(sim::SourceLocation{study.file, 0, 0}, "multistart.starts",
-                          "1 for the global algorithm " + study.algorithm,
-                          std::to_string(study.starts),
-                          "multi-start is for local algorithms (LN_*, LD_*)");
+    throw touchdown::InputError(touchdown::SourceLocation{study.file, 0, 0}, "multistart.starts",
+                                "1 for the global algorithm " + study.algorithm,
+                                std::to_string(study.starts),
+                                "multi-start is for local algorithms (LN_*, LD_*)");
   // Does the algorithm take constraints? Ask NLopt before any simulation runs.
   auto make_opt = [&](int maxeval) {
     nlopt::opt opt(study.algorithm.c_str(), static_cast<unsigned>(n));
@@ -294,8 +294,8 @@ OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evalua
         probe.add_inequality_constraint([](unsigned, const double*, double*, void*) { return 0.0; },
                                         nullptr, 0.0);
     } catch (const std::invalid_argument&) {
-      throw sim::InputError(
-          sim::SourceLocation{study.file, 0, 0}, "algorithm",
+      throw touchdown::InputError(
+          touchdown::SourceLocation{study.file, 0, 0}, "algorithm",
           "an NLopt algorithm that supports inequality constraints (LN_COBYLA, GN_ISRES, "
           "GN_AGS, AUGLAG with local_algorithm, LD_MMA, LD_SLSQP)",
           study.algorithm + " with " + std::to_string(study.constraints.size()) + " constraint(s)");
@@ -368,7 +368,7 @@ OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evalua
     } catch (const nlopt::roundoff_limited&) {
       last_result = "ROUNDOFF_LIMITED";
     } catch (const std::invalid_argument& e) {
-      throw sim::InputError(std::string("NLopt rejected the problem: ") + e.what());
+      throw touchdown::InputError(std::string("NLopt rejected the problem: ") + e.what());
     } catch (const std::runtime_error& e) {
       last_result = std::string("FAILURE (") + e.what() + ")";
     }

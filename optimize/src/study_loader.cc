@@ -9,8 +9,8 @@
 #include <limits>
 #include <set>
 
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/optimize/study.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::optimize {
 namespace {
@@ -45,11 +45,11 @@ double GridPoint(double from, double to, long i, long n, bool log) {
   return ShortestNear(x, 2 * kEps * std::max(std::abs(from), std::abs(to)));
 }
 
-using sim::Bounds;
-using sim::FormatNumber;
-using sim::InputError;
-using sim::YamlMap;
-using sim::YamlValue;
+using touchdown::Bounds;
+using touchdown::FormatNumber;
+using touchdown::InputError;
+using touchdown::YamlMap;
+using touchdown::YamlValue;
 
 const std::vector<std::string> kEnsembleAggregates = {"mean", "max", "p90", "p95"};
 const std::vector<std::string> kScenarioAggregates = {"max", "mean"};
@@ -259,10 +259,10 @@ void CheckAlgorithm(const YamlMap& root, const std::string& key, const std::stri
   throw InputError(v ? v->where() : root.where(), key,
                    "an NLopt algorithm name (LN_BOBYQA, LN_COBYLA, LN_NELDERMEAD, GN_DIRECT_L, "
                    "GN_ISRES, ...)",
-                   "'" + name + "'", sim::DidYouMeanHint(name, NloptAlgorithmNames()));
+                   "'" + name + "'", touchdown::DidYouMeanHint(name, NloptAlgorithmNames()));
 }
 
-StudySpec Read(const sim::YamlDocument& doc, StudyKind kind, const std::string& base_dir) {
+StudySpec Read(const touchdown::YamlDocument& doc, StudyKind kind, const std::string& base_dir) {
   StudySpec s;
   s.file = doc.file();
   const YamlMap root(doc.Root());
@@ -440,14 +440,14 @@ std::vector<std::string> NloptAlgorithmNames() {
 }
 
 StudySpec LoadStudy(const std::string& path, StudyKind kind) {
-  const sim::YamlDocument doc = sim::YamlDocument::FromFile(path);
+  const touchdown::YamlDocument doc = touchdown::YamlDocument::FromFile(path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   return Read(doc, kind, dir.empty() ? "." : dir);
 }
 
 StudySpec LoadStudyFromString(const std::string& yaml, const std::string& file_label,
                               StudyKind kind, const std::string& base_dir) {
-  return Read(sim::YamlDocument::FromString(yaml, file_label), kind, base_dir);
+  return Read(touchdown::YamlDocument::FromString(yaml, file_label), kind, base_dir);
 }
 
 }  // namespace touchdown::optimize

@@ -7,9 +7,9 @@
 
 #include "csv.h"
 #include "study_output.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/optimize/ensemble.h"
 #include "touchdown/optimize/statistics.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::optimize {
 
@@ -46,12 +46,12 @@ SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> e
     for (std::size_t a = 0; a < ix.size(); ++a) {
       const SweepAxis& axis = study.sweep[a];
       x.push_back(axis.values[ix[a]]);
-      d.push_back({axis.path, sim::FormatNumber(x.back())});
+      d.push_back({axis.path, touchdown::FormatNumber(x.back())});
     }
     for (std::size_t a = 0; a < ix.size(); ++a)
       for (const LinkedValues& l : study.sweep[a].with) {
         w.push_back(l.values[ix[a]]);
-        d.push_back({l.path, sim::FormatNumber(w.back())});
+        d.push_back({l.path, touchdown::FormatNumber(w.back())});
       }
     grid.push_back(std::move(x));
     linked.push_back(std::move(w));

@@ -14,7 +14,7 @@
 
 #include "report_data.h"
 #include "report_html.h"
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 #include "util/test_util.h"
 
 namespace {
@@ -24,12 +24,12 @@ touchdown::testing::ShellResult RunCli(const std::string& args) {
 }
 
 namespace fs = std::filesystem;
+using touchdown::InputError;
 using touchdown::cli::report::CollectReportData;
 using touchdown::cli::report::DecimationIndices;
 using touchdown::cli::report::JsonForScript;
 using touchdown::cli::report::ReadCsv;
 using touchdown::cli::report::RoundForDisplay;
-using touchdown::sim::InputError;
 
 std::string FreshDir(const std::string& name) {
   const fs::path d = fs::path(::testing::TempDir()) / ("td_report_" + name);

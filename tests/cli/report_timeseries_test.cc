@@ -14,12 +14,13 @@
 
 #include "report_csv.h"
 #include "report_data.h"
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 #include "util/test_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using touchdown::InputError;
 using touchdown::cli::report::CsvRecord;
 using touchdown::cli::report::CsvRecordParser;
 using touchdown::cli::report::EnvelopeDecimator;
@@ -27,7 +28,6 @@ using touchdown::cli::report::KeptSample;
 using touchdown::cli::report::OrbitSampler;
 using touchdown::cli::report::ReadTimeseriesForDisplay;
 using touchdown::cli::report::TimeseriesDisplay;
-using touchdown::sim::InputError;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

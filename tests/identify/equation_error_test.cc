@@ -6,9 +6,9 @@
 #include <numbers>
 #include <random>
 
+#include "touchdown/core/error.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/sim/abb_contact.h"
-#include "touchdown/sim/error.h"
-#include "touchdown/sim/yaml_reader.h"
 #include "util/test_util.h"
 
 namespace touchdown::identify {
@@ -146,12 +146,12 @@ TEST(AbbEquationError, FrictionWithoutSpinIsNotIdentifiable) {
 TEST(AbbEquationError, MissingChannelsAndShortRecords) {
   const sim::AxialBackupBearingSpec abb = Abb(0, sim::AxialBackupBearingSpec::Side::kPlus);
   MeasuredData d = Record(abb, 1500);
-  FitWindow w{0.05, 0.5, sim::SourceLocation{"id.yaml", 4, 9}};
+  FitWindow w{0.05, 0.5, touchdown::SourceLocation{"id.yaml", 4, 9}};
   TD_EXPECT_THROW_WITH(FitAbbEquationError({{&d, {w}, abb, kIp}}, StartFar(), "abb."),
-                       sim::InputError, "id.yaml:4:9", "shorter than the window");
+                       touchdown::InputError, "id.yaml:4:9", "shorter than the window");
   d.channels[1] = "ABB.x";
   TD_EXPECT_THROW_WITH(FitAbbEquationError({{&d, {}, abb, kIp}}, StartFar(), "abb."),
-                       sim::InputError, "a column 'ABB.tilt'");
+                       touchdown::InputError, "a column 'ABB.tilt'");
 }
 
 }  // namespace

@@ -2,13 +2,13 @@
 // path, expected vs found and did-you-mean for keys, parameter paths and channel names.
 #include "touchdown/identify/identification_spec.h"
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 #include "util/test_util.h"
 
 namespace touchdown::identify {
 namespace {
 
-using sim::InputError;
+using touchdown::InputError;
 
 std::string Problem() { return testing::SourcePath("problems/vertical_flywheel.yaml"); }
 

@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "identify_test_util.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/identify/synthesize.h"
-#include "touchdown/sim/yaml_reader.h"
 #include "util/test_util.h"
 
 namespace touchdown::identify {
@@ -26,8 +26,8 @@ using testing_util::WriteFile;
 std::string MakeDrop(const Scratch& dir, const std::string& name,
                      const std::vector<std::string>& sets, double z_noise = 0, double f_noise = 0,
                      double w_noise = 0, unsigned seed = 1) {
-  std::vector<sim::Override> o;
-  for (const std::string& s : sets) o.push_back(sim::ParseOverride(s));
+  std::vector<touchdown::Override> o;
+  for (const std::string& s : sets) o.push_back(touchdown::ParseOverride(s));
   const std::string problem = dir.path + "/vertical.yaml";
   const MeasuredData record = SimulateRecord(sim::LoadProblem(problem, o), nullptr);
   SynthesizeOptions so;
@@ -48,10 +48,10 @@ std::string IdFile(const std::string& data, const std::string& extra = "",
          "window: {from: 0.004, to: 0.03}\n"
          "parameters:\n"
          "  axial_backup_bearings.ABB.stiffness: {initial: " +
-         sim::FormatNumber(initial[0]) + ", lower: 1e6, upper: 1e10}\n" +
-         "  axial_backup_bearings.ABB.damping: {initial: " + sim::FormatNumber(initial[1]) +
+         touchdown::FormatNumber(initial[0]) + ", lower: 1e6, upper: 1e10}\n" +
+         "  axial_backup_bearings.ABB.damping: {initial: " + touchdown::FormatNumber(initial[1]) +
          ", lower: 0, upper: 1e6}\n" +
-         "  axial_backup_bearings.ABB.friction: {initial: " + sim::FormatNumber(initial[2]) +
+         "  axial_backup_bearings.ABB.friction: {initial: " + touchdown::FormatNumber(initial[2]) +
          ", lower: 0, upper: 1}\n" + extra;
 }
 

@@ -4,14 +4,14 @@
 
 #include <cmath>
 
-#include "touchdown/sim/error.h"
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/error.h"
+#include "touchdown/core/yaml_reader.h"
 #include "util/test_util.h"
 
 namespace touchdown::identify {
 namespace {
 
-using sim::InputError;
+using touchdown::InputError;
 const std::vector<std::string> kChannels = {"ABB.z", "ABB.tilt", "ABB.force", "rotor.speed"};
 
 constexpr const char* kGood = R"(time,ABB.z,ABB.force
@@ -124,7 +124,8 @@ TEST(MeasuredData, PchipResampling) {
   // linear functions: every slope estimate equals the common secant slope); non-uniform times.
   std::string csv = "time,ABB.z\n";
   std::vector<double> t = {0, 0.001, 0.0013, 0.002, 0.0031, 0.004};
-  for (double x : t) csv += sim::FormatNumber(x) + "," + sim::FormatNumber(3 + 2 * x) + "\n";
+  for (double x : t)
+    csv += touchdown::FormatNumber(x) + "," + touchdown::FormatNumber(3 + 2 * x) + "\n";
   const MeasuredData d = ParseMeasuredData(csv, "lin.csv", kChannels);
   const ChannelInterpolant f(d, "ABB.z");
   for (size_t i = 0; i < t.size(); ++i) EXPECT_EQ(f(t[i]), d.Column("ABB.z")[i]);

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "identify_test_util.h"
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 #include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/sample_sink.h"
 #include "util/spec_builders.h"
@@ -49,14 +49,14 @@ TEST(SimulationAdapter, LoadDropProblemAppliesTheDropOverrides) {
   const sim::ProblemSpec later = LoadDropProblem(file.path, {{"drop.time", "0.02"}});
   EXPECT_EQ(later.drop.time, 0.02);
   // A bad value is the loader's input error, naming the key.
-  TD_EXPECT_THROW_WITH(LoadDropProblem(file.path, {{"drop.time", "-1"}}), sim::InputError,
+  TD_EXPECT_THROW_WITH(LoadDropProblem(file.path, {{"drop.time", "-1"}}), touchdown::InputError,
                        "drop.time");
 }
 
 TEST(SimulationAdapter, WithValuesFromTheFileSetsTheParametersAfterTheDropOverrides) {
   const ShortRotorFile file;
-  const std::vector<sim::Override> drop = {{"backup_bearings.BB1.friction", "0.3"},
-                                           {"drop.time", "0.02"}};
+  const std::vector<touchdown::Override> drop = {{"backup_bearings.BB1.friction", "0.3"},
+                                                 {"drop.time", "0.02"}};
   // The parameter's value wins over the drop's for the same key; 1/3 survives the text round
   // trip exactly (shortest round-trip formatting).
   const sim::ProblemSpec s = WithValues(
@@ -71,7 +71,7 @@ TEST(SimulationAdapter, WithValuesFromTheFileSetsTheParametersAfterTheDropOverri
 
 TEST(SimulationAdapter, WithValuesOnTheLoadedProblemSetsInPlaceAndFallsBackToTheFile) {
   const ShortRotorFile file;
-  const std::vector<sim::Override> drop = {{"drop.time", "0.02"}};
+  const std::vector<touchdown::Override> drop = {{"drop.time", "0.02"}};
   sim::ProblemSpec base = LoadDropProblem(file.path, drop);
   // A marker only the in-memory copy has: it survives the in-place path, and a re-read of the
   // file (the fallback) loses it.
@@ -95,10 +95,10 @@ TEST(SimulationAdapter, WithValuesOnTheLoadedProblemSetsInPlaceAndFallsBackToThe
 
   // A value valid alone but not across keys (drop.time past the 0.05 s duration) is caught by
   // the validation, falls back, and the file gives the loader's error.
-  TD_EXPECT_THROW_WITH(WithValues(base, file.path, drop, {"drop.time"}, {1.0}), sim::InputError,
-                       "drop.time");
+  TD_EXPECT_THROW_WITH(WithValues(base, file.path, drop, {"drop.time"}, {1.0}),
+                       touchdown::InputError, "drop.time");
   // A value the schema rejects falls back too, and the file gives the loader's error.
-  TD_EXPECT_THROW_WITH(WithValues(base, file.path, drop, cheap, {-1.0}), sim::InputError,
+  TD_EXPECT_THROW_WITH(WithValues(base, file.path, drop, cheap, {-1.0}), touchdown::InputError,
                        "backup_bearings.BB1.friction");
 }
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 #include "util/test_util.h"
 
 namespace touchdown::identify {
@@ -78,25 +78,26 @@ TEST(Synthesize, BadOptionsAreInputErrors) {
   const MeasuredData rec = Record(11);
   SynthesizeOptions o;
   o.noise = {{"aa", 1.0}};
-  TD_EXPECT_THROW_WITH(Synthesize(rec, o), sim::InputError, "noise: 'aa' is not a channel",
+  TD_EXPECT_THROW_WITH(Synthesize(rec, o), touchdown::InputError, "noise: 'aa' is not a channel",
                        "record.csv");
   o = {};
   o.noise = {{"a", -1.0}};
-  TD_EXPECT_THROW_WITH(Synthesize(rec, o), sim::InputError, "noise of a must be a number >= 0");
+  TD_EXPECT_THROW_WITH(Synthesize(rec, o), touchdown::InputError,
+                       "noise of a must be a number >= 0");
   o = {};
   o.from = 0.5;
   o.to = 0.5;
-  TD_EXPECT_THROW_WITH(Synthesize(rec, o), sim::InputError, "'to' must be after 'from'");
+  TD_EXPECT_THROW_WITH(Synthesize(rec, o), touchdown::InputError, "'to' must be after 'from'");
   o = {};
   o.from = 2;
   o.to = 3;
-  TD_EXPECT_THROW_WITH(Synthesize(rec, o), sim::InputError, "no sample of record.csv", "0 to 1 s",
-                       "window 2 to 3 s");
-  TD_EXPECT_THROW_WITH(Synthesize(MeasuredData{}, SynthesizeOptions{}), sim::InputError,
+  TD_EXPECT_THROW_WITH(Synthesize(rec, o), touchdown::InputError, "no sample of record.csv",
+                       "0 to 1 s", "window 2 to 3 s");
+  TD_EXPECT_THROW_WITH(Synthesize(MeasuredData{}, SynthesizeOptions{}), touchdown::InputError,
                        "has no samples");
   o = {};
   o.sample_rate = 1e300;  // would be 1e300 rows (and a long overflow in the sample index)
-  TD_EXPECT_THROW_WITH(Synthesize(rec, o), sim::InputError, "sample rate 1e+300 Hz over 1 s",
+  TD_EXPECT_THROW_WITH(Synthesize(rec, o), touchdown::InputError, "sample rate 1e+300 Hz over 1 s",
                        "more than 2e+07 rows");
   o.sample_rate = 2e7;  // exactly at the bound: allowed (checked, not run: 20 million rows)
   EXPECT_TRUE(o.IsValid(rec, nullptr));

@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "optimize/fixtures.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/optimize/ensemble.h"
-#include "touchdown/sim/yaml_reader.h"
 #include "util/test_util.h"
 
 namespace touchdown::optimize {
@@ -40,7 +40,7 @@ StudySpec QuadraticStudy(int members) {
 
 std::vector<std::vector<Setting>> Designs(std::vector<double> xs) {
   std::vector<std::vector<Setting>> d;
-  for (double x : xs) d.push_back({{"x", sim::FormatNumber(x)}});
+  for (double x : xs) d.push_back({{"x", touchdown::FormatNumber(x)}});
   return d;
 }
 
@@ -97,7 +97,7 @@ TEST(EngineTest, RepeatedPointsAndResumeAreCacheHits) {
     e.Finish();
   }
   // A new engine on the same directory without --resume refuses to overwrite the study.
-  TD_EXPECT_THROW_WITH(Engine(s, Quadratic(), o), sim::InputError, "already holds a study",
+  TD_EXPECT_THROW_WITH(Engine(s, Quadratic(), o), touchdown::InputError, "already holds a study",
                        "--resume");
   o.resume = true;
   Engine e(s, Quadratic(), o);

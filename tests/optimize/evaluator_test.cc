@@ -8,9 +8,9 @@
 
 #include <cmath>
 
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/problem_schema.h"
-#include "touchdown/sim/yaml_reader.h"
 #include "util/test_util.h"
 
 namespace touchdown::optimize {
@@ -30,11 +30,11 @@ TEST(SimulatorEvaluator, TypedSettingsEqualTheReloadedTextForEveryNumericKey) {
     SCOPED_TRACE(path);
     const bool integer = sim::DescribeField(base, path).type == sim::FieldType::kInteger;
     const double v = sim::GetNumber(base, path);
-    const std::string text = sim::FormatNumber(integer ? v + 1 : (v == 0 ? 0.5 : v * 1.03));
+    const std::string text = touchdown::FormatNumber(integer ? v + 1 : (v == 0 ? 0.5 : v * 1.03));
     sim::ProblemSpec expected;
     try {
       expected = sim::LoadProblem(Turbo(), {{"simulation.duration", "0.2"}, {path, text}});
-    } catch (const sim::InputError&) {
+    } catch (const touchdown::InputError&) {
       continue;
     }
     const std::string yaml = ev->ProblemYaml({{path, text}});

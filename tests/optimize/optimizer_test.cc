@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "optimize/fixtures.h"
-#include "touchdown/sim/yaml_reader.h"
+#include "touchdown/core/yaml_reader.h"
 #include "util/test_util.h"
 
 namespace touchdown::optimize {
@@ -190,7 +190,7 @@ TEST(OptimizerTest, SpinDownIsShortestAtTheUpperFrictionBound) {
 TEST(OptimizerTest, AlgorithmWithoutConstraintsIsAnInputError) {
   StudySpec s = TwoVariableStudy("LN_BOBYQA");
   s.constraints.push_back({MetricAggregate{"r", Aggregate::kMean, Aggregate::kMax, {}}, {}, 1.0});
-  TD_EXPECT_THROW_WITH(RunOptimize(s, ShiftedRosenbrock(), {}), sim::InputError,
+  TD_EXPECT_THROW_WITH(RunOptimize(s, ShiftedRosenbrock(), {}), touchdown::InputError,
                        "supports inequality constraints", "LN_COBYLA");
 }
 

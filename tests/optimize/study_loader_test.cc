@@ -2,15 +2,15 @@
 #include <gtest/gtest.h>
 
 #include "optimize/fixtures.h"
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/optimize/evaluator.h"
 #include "touchdown/optimize/study.h"
-#include "touchdown/sim/yaml_reader.h"
 #include "util/test_util.h"
 
 namespace touchdown::optimize {
 namespace {
 
-using sim::InputError;
+using touchdown::InputError;
 
 class StudyLoaderTest : public ::testing::Test {
  protected:
@@ -107,7 +107,7 @@ TEST_F(StudyLoaderTest, GridPointsAreTheShortestDecimals) {
       "log}}\n",
       StudyKind::kSweep);
   EXPECT_EQ(s.sweep[0].values, (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5}));
-  EXPECT_EQ(sim::FormatNumber(s.sweep[0].values[2]), "0.3");
+  EXPECT_EQ(touchdown::FormatNumber(s.sweep[0].values[2]), "0.3");
   EXPECT_EQ(s.sweep[1].values, (std::vector<double>{1e6, 1e7, 1e8, 1e9}));
   // The snap stays within round-off where no short decimal is near (thirds).
   const StudySpec t = Load("problem: rotor.yaml\nsweep: {speed_rpm: {from: 0, to: 1, steps: 4}}\n",

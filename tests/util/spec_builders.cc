@@ -4,11 +4,11 @@
 #include <fstream>
 #include <numbers>
 
+#include "touchdown/core/yaml_reader.h"
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/simulator.h"
 #include "touchdown/sim/timeseries_writer.h"
-#include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::testing {
 
@@ -38,7 +38,7 @@ metrics: {window: 0}
   auto put = [&yaml](const std::string& key, const std::string& value) {
     yaml.replace(yaml.find(key), key.size(), value);
   };
-  put("DURATION", sim::FormatNumber(duration));
+  put("DURATION", touchdown::FormatNumber(duration));
   put("RATE", std::to_string(sample_rate));
   return yaml;
 }
@@ -163,8 +163,8 @@ metrics: {window: 0.01}
 
 std::shared_ptr<const sim::Model> AssembleFromYaml(const std::string& yaml,
                                                    const std::vector<std::string>& sets) {
-  std::vector<sim::Override> overrides;
-  for (const std::string& s : sets) overrides.push_back(sim::ParseOverride(s));
+  std::vector<touchdown::Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(touchdown::ParseOverride(s));
   return sim::AssembleModel(sim::LoadProblemFromString(yaml, "<inline>", overrides));
 }
 

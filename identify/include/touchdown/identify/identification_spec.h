@@ -2,14 +2,14 @@
 /// Identification files (docs/identify.md): which problem, which measured drop tests, which
 /// channels are fitted with what sigma over which time windows, and which problem values are
 /// identified within what bounds. LoadIdentification is strict like the problem loader: unknown
-/// keys ("did you mean ..."), wrong types and bad values throw sim::InputError naming
+/// keys ("did you mean ..."), wrong types and bad values throw touchdown::InputError naming
 /// file:line:col, the key path, what was expected and what was found; parameter paths are
 /// checked against the problem and channel names against the model's channels.
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 #include "touchdown/sim/problem_loader.h"
 
 namespace touchdown::identify {
@@ -18,23 +18,23 @@ namespace touchdown::identify {
 struct FitWindow {
   double from = 0;
   double to = 0;
-  sim::SourceLocation where;
+  touchdown::SourceLocation where;
 };
 
 /// One measured drop test: a CSV file and the problem overrides of that test (speed, axial
 /// force, ...), applied after the problem file and before the identified parameters.
 struct DropTest {
-  std::string file;                      ///< CSV path, resolved against the identification file
-  std::vector<sim::Override> overrides;  ///< `--set`-style, in file order
-  std::vector<FitWindow> windows;        ///< empty: the identification file's windows
-  sim::SourceLocation where;             ///< of the entry (or of `data`)
+  std::string file;  ///< CSV path, resolved against the identification file
+  std::vector<touchdown::Override> overrides;  ///< `--set`-style, in file order
+  std::vector<FitWindow> windows;              ///< empty: the identification file's windows
+  touchdown::SourceLocation where;             ///< of the entry (or of `data`)
 };
 
 /// A fitted channel (names of docs/outputs: "ABB.z", "ABB.force", "rotor.speed", ...).
 struct FitChannel {
   std::string name;
   double sigma = 1;  ///< measurement standard deviation, channel unit (> 0)
-  sim::SourceLocation where;
+  touchdown::SourceLocation where;
 };
 
 /// One identified problem value (a `--set` path) and its bounds.
@@ -43,7 +43,7 @@ struct ParameterSpec {
   double initial = 0;
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
-  sim::SourceLocation where;
+  touchdown::SourceLocation where;
 };
 
 enum class FitMethod {

@@ -1,7 +1,7 @@
 #pragma once
 /// Measured drop-test data: a CSV file with a `time` column (s) and any subset of the simulator's
 /// channels (docs/identify.md), at any sample rate, uniform or not. Strict: every bad cell is a
-/// sim::InputError naming the file, the row (1-based data row, and the line) and the column:
+/// touchdown::InputError naming the file, the row (1-based data row, and the line) and the column:
 /// missing or unknown column, duplicated column, empty cell, NaN or infinite value, text in a
 /// number, a row with too few or too many cells, time not strictly increasing (non-monotonic or
 /// duplicated). Resampling onto the simulation's samples uses Boost.Math's PCHIP interpolator.

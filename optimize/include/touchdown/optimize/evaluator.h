@@ -36,7 +36,7 @@ class Evaluator {
   /// Checks that `path` is a numeric value of the problem that a study may set; throws
   /// InputError at `where` (with "did you mean") otherwise. `role` names it ("variable").
   virtual void CheckNumericPath(const std::string& path, const std::string& role,
-                                const sim::SourceLocation& where) const = 0;
+                                const touchdown::SourceLocation& where) const = 0;
   /// The problem with `settings` applied, as YAML (best.yaml).
   virtual std::string ProblemYaml(const std::vector<Setting>& settings) const = 0;
 };

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 
 namespace touchdown::optimize {
 
@@ -21,12 +21,12 @@ struct Setting {
 
 /// A design variable: a numeric problem value between bounds.
 struct Variable {
-  std::string path;               ///< dotted key path in the problem
-  double lower = 0;               ///< lower bound, in the value's unit
-  double upper = 0;               ///< upper bound (> lower)
-  std::optional<double> initial;  ///< start / OAT point; absent: the middle (log middle for log)
-  bool log = false;               ///< scale: log (requires lower > 0)
-  sim::SourceLocation where;      ///< of the variable's key, for messages
+  std::string path;                 ///< dotted key path in the problem
+  double lower = 0;                 ///< lower bound, in the value's unit
+  double upper = 0;                 ///< upper bound (> lower)
+  std::optional<double> initial;    ///< start / OAT point; absent: the middle (log middle for log)
+  bool log = false;                 ///< scale: log (requires lower > 0)
+  touchdown::SourceLocation where;  ///< of the variable's key, for messages
 
   /// x -> [0, 1] over the bounds (log-uniform for log variables).
   double ToUnit(double x) const;
@@ -46,7 +46,7 @@ struct MetricAggregate {
   std::string metric;
   Aggregate over_ensemble = Aggregate::kMean;
   Aggregate over_scenarios = Aggregate::kMax;  ///< kMax or kMean
-  sim::SourceLocation where;
+  touchdown::SourceLocation where;
 };
 
 /// Inequality constraint on an aggregated metric: min <= value <= max (either or both).
@@ -71,7 +71,7 @@ struct Distribution {
 struct EnsembleVary {
   std::string path;
   Distribution distribution;
-  sim::SourceLocation where;
+  touchdown::SourceLocation where;
 };
 
 /// Nuisance draws shared by every design point (common random numbers).
@@ -84,7 +84,7 @@ struct EnsembleSpec {
 struct Scenario {
   std::string name;
   std::vector<Setting> settings;
-  sim::SourceLocation where;
+  touchdown::SourceLocation where;
 };
 
 /// A problem value that moves with a sweep axis: values[i] is set at the axis' i-th point
@@ -92,14 +92,14 @@ struct Scenario {
 struct LinkedValues {
   std::string path;
   std::vector<double> values;  ///< one per axis point, in the axis' order
-  sim::SourceLocation where;
+  touchdown::SourceLocation where;
 };
 
 /// One axis of a sweep grid.
 struct SweepAxis {
   std::string path;
   std::vector<double> values;  ///< the grid values, in order
-  sim::SourceLocation where;
+  touchdown::SourceLocation where;
   std::vector<LinkedValues> with;  ///< values set together with this axis (`with:`), may be empty
 };
 
@@ -117,7 +117,7 @@ struct SensitivitySpec {
 struct StudySpec {
   std::string file;     ///< the study file as given ("<string>" for text)
   std::string problem;  ///< path of the problem file (resolved against the study's directory)
-  sim::SourceLocation problem_where;
+  touchdown::SourceLocation problem_where;
   std::vector<Scenario> scenarios;  ///< at least one (a default scenario without settings)
   EnsembleSpec ensemble;
   std::vector<Variable> variables;

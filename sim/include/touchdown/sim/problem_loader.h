@@ -5,19 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "touchdown/core/override.h"
 #include "touchdown/sim/problem_spec.h"
 
 namespace touchdown::sim {
-
-/// One `--set PATH=VALUE` override. PATH is the dotted key path in the problem file (components
-/// addressed by name, e.g. `axial_backup_bearings.ABB.stiffness`); VALUE is parsed as YAML.
-struct Override {
-  std::string path;
-  std::string value;
-};
-
-/// Parses "PATH=VALUE". Throws InputError when there is no '=' or PATH is empty.
-Override ParseOverride(const std::string& text);
 
 /// Loads and validates a problem file, applying overrides first (in order).
 ProblemSpec LoadProblem(const std::string& path, const std::vector<Override>& overrides = {});

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 
 namespace touchdown::sim {
 

@@ -1,10 +1,10 @@
 #pragma once
-/// Streaming writer of DIR/timeseries.csv, the CSV sample sink of Simulate(), and a small CSV
-/// reader for tests and parameter identification.
+/// Streaming writer of DIR/timeseries.csv and the CSV sample sink of Simulate() (the reader is
+/// touchdown/core/csv_reader.h). Write failures throw IoError (touchdown/core/error.h).
 ///
 /// Format: a header line `time,<channel>,...`, then one line per sample; values are written with
 /// std::to_chars' shortest round-trip representation, so reading them back with std::from_chars
-/// (TimeseriesReader) gives the bitwise-identical doubles, or, with `significant_digits` d in
+/// (CsvReader) gives the bitwise-identical doubles, or, with `significant_digits` d in
 /// 1..17, the channel values (not `time`) as the nearest decimal of d significant digits
 /// (std::to_chars general format, as printf's %.<d>g: trailing zeros dropped, an exponent when
 /// the decimal exponent is below -4 or at least d). Non-finite values are written as `nan`,
@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "touchdown/core/csv_reader.h"
 #include "touchdown/sim/sample_sink.h"
 
 namespace touchdown::sim {
@@ -25,7 +26,7 @@ namespace touchdown::sim {
 class TimeseriesWriter {
  public:
   /// Creates `dir` (and its parents) if needed and opens (truncates) dir/file_name.
-  /// Throws std::runtime_error naming the path and the system error on failure.
+  /// Throws IoError naming the path and the system error on failure.
   /// significant_digits: of the channel values, 1..kMaxOutputDigits (17); 0 = shortest
   /// round-trip (TD_CHECK: in range). `time` is always written shortest round-trip, so the
   /// samples stay distinct and in order.
@@ -90,33 +91,6 @@ class CsvSampleSink : public SampleSink {
 
  private:
   TimeseriesWriter writer_;
-};
-
-/// Reads a whole CSV file with a header line into column names and numeric rows (for tests and
-/// measured drop-test data; not for streaming). Accepts LF or CRLF line ends, a UTF-8 BOM,
-/// blanks around fields, a leading '+', and `nan`/`inf`; skips blank lines. Throws InputError
-/// naming file, line, column and column name for a malformed or out-of-range number, and file
-/// and line for a ragged row, an empty or duplicate header name, or a missing header.
-class TimeseriesReader {
- public:
-  explicit TimeseriesReader(const std::string& path);
-
-  const std::string& path() const { return path_; }
-  /// All header names, in file order (for timeseries.csv the first is `time`).
-  const std::vector<std::string>& column_names() const { return names_; }
-  /// rows()[r][c]: value of column c in data row r.
-  const std::vector<std::vector<double>>& rows() const { return rows_; }
-
-  /// Index of a column; throws InputError naming the file and suggesting a close name.
-  size_t ColumnIndex(const std::string& name) const;
-  bool HasColumn(const std::string& name) const;
-  /// Copy of one column's values over all rows.
-  std::vector<double> Column(const std::string& name) const;
-
- private:
-  std::string path_;
-  std::vector<std::string> names_;
-  std::vector<std::vector<double>> rows_;
 };
 
 }  // namespace touchdown::sim

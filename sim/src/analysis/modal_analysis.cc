@@ -1,0 +1,203 @@
+#include "touchdown/sim/modal_analysis.h"
+#include "model/model_assembly.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+namespace touchdown::sim {
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+constexpr double kCriticalSpeedResolutionRpm = 0.01;  // bisection stops below this bracket
+
+Whirl ClassifyWhirl(const Eigen::VectorXcd& disp, int n_nodes, double tol) {
+  const std::complex<double> I(0, 1);
+  double max_r = 0;
+  std::vector<std::pair<double, double>> r(n_nodes);
+  for (int k = 0; k < n_nodes; ++k) {
+    const std::complex<double> X = disp(4 * k), Y = disp(4 * k + 1);
+    r[k] = {std::abs(X + I * Y) / 2, std::abs(X - I * Y) / 2};  // forward, backward radii
+    max_r = std::max({max_r, r[k].first, r[k].second});
+  }
+  bool any_forward = false, any_backward = false;
+  for (const auto& [f, b] : r) {
+    if (std::max(f, b) < 1e-3 * max_r) continue;  // a node that hardly moves does not count
+    if (f > b * (1 + tol))
+      any_forward = true;
+    else if (b > f * (1 + tol))
+      any_backward = true;
+    else
+      any_forward = any_backward = true;  // planar at this node
+  }
+  if (any_forward && !any_backward) return Whirl::kForward;
+  if (any_backward && !any_forward) return Whirl::kBackward;
+  return Whirl::kMixed;
+}
+
+Mode FromEigenvalue(std::complex<double> lambda) {
+  Mode m;
+  const double wd = lambda.imag(), wn = std::abs(lambda);
+  m.frequency_hz = wd / kTwoPi;
+  m.natural_frequency_hz = wn / kTwoPi;
+  m.damping_ratio = wn > 0 ? -lambda.real() / wn : 0;
+  m.log_dec = wd > 0 ? -kTwoPi * lambda.real() / wd : 0;
+  return m;
+}
+
+}  // namespace
+
+const char* ToString(Whirl w) {
+  switch (w) {
+    case Whirl::kForward:
+      return "forward";
+    case Whirl::kBackward:
+      return "backward";
+    default:
+      return "mixed";
+  }
+}
+
+const char* ToString(ModeKind k) {
+  switch (k) {
+    case ModeKind::kAxial:
+      return "axial";
+    case ModeKind::kTorsional:
+      return "torsional";
+    default:
+      return "lateral";
+  }
+}
+
+bool ModalOptions::IsValid(std::string* why) const {
+  if (max_modes < 1) return *why = "max_modes must be >= 1", false;
+  if (basis_modes < 0) return *why = "basis_modes must be >= 0", false;
+  if (rigid_hz < 0) return *why = "rigid_hz must be >= 0", false;
+  return true;
+}
+
+ModalAnalyzer::ModalAnalyzer(const Model& model, const ModalOptions& options)
+    : model_(model), options_(options) {
+  std::string why;
+  TD_CHECK(options.IsValid(&why), why);
+  Eigen::MatrixXd K_ext, C_ext;
+  ExternalLinearMatrices(model, options.include_amb, &K_ext, &C_ext);
+  const Eigen::MatrixXd K = model.K + K_ext;
+  // Undamped supported modes of the symmetric part: Phi^T M Phi = I, Phi^T K Phi = diag(w^2).
+  // The first-order problem is then posed in the scaled modal state x = [S q, q'] with
+  // S = diag(max(w_i, w_ref)), so that ||A|| ~ w_max rather than w_max^2: this keeps the low
+  // modes accurate to ~eps * w_max even when the mesh has very stiff high modes.
+  const Eigen::MatrixXd K_sym = 0.5 * (K + K.transpose());
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped(K_sym, model.M);
+  TD_CHECK(undamped.info() == Eigen::Success, "supported eigenproblem failed");
+  const bool reduced = options.basis_modes > 0 && options.basis_modes < model.n_dof;
+  const int n = reduced ? options.basis_modes : model.n_dof;
+  basis_ = undamped.eigenvectors().leftCols(n);
+  const Eigen::VectorXd w = undamped.eigenvalues().head(n).cwiseMax(0.0).cwiseSqrt();
+  const double w_ref = std::max(1.0, 1e-6 * w.maxCoeff());
+  scale_ = w.cwiseMax(w_ref);
+  Kq_ = basis_.transpose() * K * basis_;
+  Cq_ = basis_.transpose() * (model.C + C_ext) * basis_;
+  Gq_ = basis_.transpose() * model.G * basis_;
+}
+
+std::vector<Mode> ModalAnalyzer::At(double speed_rpm, bool classify_whirl) const {
+  const double omega = speed_rpm * kTwoPi / 60;
+  const int n = static_cast<int>(basis_.cols());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n) = scale_.asDiagonal();
+  A.bottomLeftCorner(n, n) = -Kq_ * scale_.cwiseInverse().asDiagonal();
+  A.bottomRightCorner(n, n) = -(Cq_ + omega * Gq_);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/classify_whirl);
+  TD_CHECK(es.info() == Eigen::Success, "modal eigenproblem failed");
+
+  std::vector<Mode> modes;
+  for (int k = 0; k < 2 * n; ++k) {
+    const std::complex<double> lambda = es.eigenvalues()(k);
+    // One of each conjugate pair; real (overdamped) roots and rigid-body modes are left out.
+    if (lambda.imag() <= 1e-9 * std::abs(lambda)) continue;
+    if (std::abs(lambda) < kTwoPi * options_.rigid_hz) continue;
+    Mode m = FromEigenvalue(lambda);
+    if (omega != 0 && classify_whirl) {  // at standstill there is no spin sense: "mixed"
+      const Eigen::VectorXcd q = scale_.cwiseInverse().cast<std::complex<double>>().asDiagonal() *
+                                 es.eigenvectors().col(k).head(n);
+      m.whirl = ClassifyWhirl(basis_.cast<std::complex<double>>() * q, model_.n_nodes,
+                              options_.whirl_tolerance);
+    }
+    m.kind = ModeKind::kLateral;
+    modes.push_back(m);
+  }
+  std::sort(modes.begin(), modes.end(),
+            [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });
+  if (static_cast<int>(modes.size()) > options_.max_modes) modes.resize(options_.max_modes);
+
+  if (options_.include_axial) {
+    double ka = 0, ca = 0;
+    AxialLinearStiffness(model_, &ka, &ca);
+    const double mass = model_.rotor.mass;
+    const double disc = ka / mass - 0.25 * (ca / mass) * (ca / mass);
+    if (ka > 0 && disc > 0) {
+      Mode a = FromEigenvalue({-0.5 * ca / mass, std::sqrt(disc)});
+      a.kind = ModeKind::kAxial;
+      a.whirl = Whirl::kMixed;  // no whirl for an axial mode
+      modes.push_back(a);
+      std::sort(modes.begin(), modes.end(),
+                [](const Mode& x, const Mode& y) { return x.frequency_hz < y.frequency_hz; });
+    }
+  }
+  return modes;
+}
+
+std::vector<Mode> ComputeModes(const Model& model, double speed_rpm, const ModalOptions& options) {
+  return ModalAnalyzer(model, options).At(speed_rpm);
+}
+
+std::vector<CriticalSpeed> CriticalSpeeds(const Model& model, double max_rpm, int grid,
+                                          const ModalOptions& options) {
+  ModalOptions lateral = options;
+  lateral.include_axial = false;
+  const ModalAnalyzer analyzer(model, lateral);
+  auto branch_hz = [&](double rpm, int j, Whirl* whirl) {
+    const std::vector<Mode> modes = analyzer.At(rpm, whirl != nullptr);
+    if (j >= static_cast<int>(modes.size())) return std::nan("");
+    if (whirl) *whirl = modes[j].whirl;
+    return modes[j].frequency_hz;
+  };
+  std::vector<CriticalSpeed> result;
+  if (max_rpm <= 0 || grid < 2) return result;
+  std::vector<double> rpm(grid);
+  std::vector<std::vector<Mode>> table(grid);
+  for (int i = 0; i < grid; ++i) {
+    rpm[i] = max_rpm * i / (grid - 1);
+    table[i] = analyzer.At(rpm[i], /*classify_whirl=*/false);
+  }
+  for (int j = 0; j < lateral.max_modes; ++j) {
+    for (int i = 0; i + 1 < grid; ++i) {
+      if (j >= static_cast<int>(table[i].size()) || j >= static_cast<int>(table[i + 1].size()))
+        continue;
+      double a = rpm[i], b = rpm[i + 1];
+      double ga = table[i][j].frequency_hz - a / 60, gb = table[i + 1][j].frequency_hz - b / 60;
+      if (!(ga > 0 && gb <= 0)) continue;  // 1x line crosses the branch from below
+      for (int it = 0; it < 40 && b - a > kCriticalSpeedResolutionRpm; ++it) {
+        const double c = 0.5 * (a + b);
+        const double gc = branch_hz(c, j, nullptr) - c / 60;
+        (gc > 0 ? a : b) = c;
+        (gc > 0 ? ga : gb) = gc;
+      }
+      CriticalSpeed cs;
+      cs.speed_rpm = 0.5 * (a + b);
+      cs.branch = j;
+      branch_hz(cs.speed_rpm, j, &cs.whirl);
+      result.push_back(cs);
+    }
+  }
+  std::sort(result.begin(), result.end(), [](const CriticalSpeed& x, const CriticalSpeed& y) {
+    return x.speed_rpm < y.speed_rpm;
+  });
+  return result;
+}
+
+}  // namespace touchdown::sim

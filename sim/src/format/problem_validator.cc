@@ -1,0 +1,322 @@
+// ValidateProblem: the loader's checks on a ProblemSpec, without the YAML text.
+#include "format/problem_validator.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "format/problem_schema_registry.h"
+#include "touchdown/core/message_text.h"
+#include "touchdown/sim/problem_schema.h"
+
+namespace touchdown::sim {
+
+namespace {
+
+class Checker {
+ public:
+  explicit Checker(const ProblemSpec& spec) : spec_(spec) {}
+
+  void Fail(const SourceLocation& where, const std::string& path, const std::string& expected,
+            const std::string& found, const std::string& hint = "") {
+    findings_.push_back({where, path, expected, found, hint});
+  }
+  void Warn(const SourceLocation& where, const std::string& path, const std::string& sentence) {
+    ProblemFinding f{where, path, "", "", sentence};
+    f.warning = true;
+    findings_.push_back(f);
+  }
+  SourceLocation File() const { return SourceLocation{spec_.source_file}; }
+
+  void Run() {
+    if (spec_.rotor.shaft.empty())
+      Fail(File(), "rotor.shaft", "at least one shaft section", "an empty sequence");
+    double length = 0;
+    for (const auto& s : spec_.rotor.shaft) length += s.length;
+    for (const auto& g : schema::Groups()) CheckGroup(g, length);
+    CheckRotor();
+    CheckPlausibility();
+    CheckNames();
+    CheckTable();
+    CheckDrop();
+    CheckMetrics();
+  }
+
+  std::vector<ProblemFinding> findings_;
+
+ private:
+  void CheckGroup(const schema::Group& g, double length) {
+    const std::size_t n = g.count(spec_);
+    for (std::size_t i = 0; i < n; ++i) {
+      const void* object = g.item(const_cast<ProblemSpec&>(spec_), i);
+      const SourceLocation where = g.where(spec_, i);
+      for (const auto& f : g.fields) {
+        if (!f.IsActive(object)) continue;
+        const bool numeric =
+            f.info.type == FieldType::kNumber || f.info.type == FieldType::kInteger;
+        if (!numeric) continue;
+        const std::string path = g.KeyPath(spec_, i, f);
+        const double v = f.get_number(object);
+        if (const schema::Refusal r = schema::NumberExpectation(f, v); !r.expected.empty()) {
+          Fail(where, path, r.expected, FormatNumber(v), r.hint);
+          continue;
+        }
+        if (const std::string w = schema::PlausibilityWarning(f, v, path); !w.empty())
+          Warn(where, path, w);
+        if (f.key == "at") CheckAt(v, length, where, path);
+      }
+      if (g.prefix == "rotor.shaft") {
+        const auto& s = spec_.rotor.shaft[i];
+        if (s.id >= s.od && std::isfinite(s.od) && s.od > 0) {
+          Fail(where, g.ItemPath(spec_, i) + ".id",
+               "an inner diameter below od = " + FormatNumber(s.od) + " m", FormatNumber(s.id));
+        }
+      }
+      if (g.prefix == "axial_backup_bearings") {
+        const auto& a = spec_.axial_backup_bearings[i];
+        if (a.pads == 1 || a.pads == 2) {
+          Fail(where, g.ItemPath(spec_, i) + ".pads",
+               "0 (a continuous ring) or a number of pads >= 3", FormatNumber(a.pads));
+        }
+      }
+    }
+  }
+
+  void CheckAt(double at, double length, const SourceLocation& where, const std::string& path) {
+    const double tol = kPositionTolerance * length;
+    if (at < -tol || at > length + tol) {
+      Fail(
+          where, path, "a position in [0, " + FormatNumber(length) + "] m", FormatNumber(at),
+          "the rotor is " + FormatNumber(length) + " m long, z = 0 at the start of rotor.shaft[0]");
+    }
+  }
+
+  /// Cross-key checks of the rotor: element count, isotropic materials, shear factor.
+  void CheckRotor() {
+    const RotorSpec& r = spec_.rotor;
+    long elements = 0;
+    for (const auto& s : r.shaft) elements += s.elements;
+    if (elements > kMaxRotorElements) {
+      Fail(File(), "rotor.shaft",
+           "at most " + std::to_string(kMaxRotorElements) + " beam elements in all",
+           std::to_string(elements) + " elements",
+           "the assembly is dense and O(n^3): 500 elements take about 14 s of CPU, 1200 over "
+           "3 min; use fewer elements per section");
+    }
+    double length = 0;
+    for (const auto& s : r.shaft) length += s.length;
+    if (length > 0 && std::isfinite(length) && (length < 0.01 || length > 30)) {
+      Warn(File(), "rotor.shaft",
+           "the rotor is " + FormatNumber(length) +
+               " m long (the sum of the rotor.shaft lengths), outside the usual range [0.01, 30] "
+               "m: lengths are in m; a rotor this " +
+               (length < 0.01 ? "short has bending modes far above the contact dynamics that "
+                                "force tiny integrator steps"
+                              : "long is no magnetic-bearing rotor"));
+    }
+    // Isotropic material: Poisson's ratio nu = E / (2 G) - 1 <= 0.5, so E <= 3 G.
+    const auto check_material = [&](const MaterialSpec& m, const std::string& path) {
+      if (m.E > 0 && m.G > 0 && std::isfinite(m.E) && std::isfinite(m.G) && m.E > 3 * m.G) {
+        Fail(File(), path + ".G", "a shear modulus with E <= 3 G (Poisson ratio E/(2G) - 1 <= 0.5)",
+             FormatNumber(m.G) + " with E = " + FormatNumber(m.E),
+             "E and G are in Pa (steel: E 211e9, G 81.2e9)");
+      }
+    };
+    check_material(r.material, "rotor.material");
+    for (std::size_t i = 0; i < r.shaft.size(); ++i) {
+      if (!(r.shaft[i].material == r.material))
+        check_material(r.shaft[i].material, "rotor.shaft[" + std::to_string(i) + "].material");
+    }
+    if (r.shear_factor != 0 && std::isfinite(r.shear_factor) &&
+        (r.shear_factor < 0.1 || r.shear_factor > 2)) {
+      Fail(File(), "rotor.shear_factor",
+           "0 (Cowper's formula) or a Timoshenko shear coefficient in [0.1, 2]",
+           FormatNumber(r.shear_factor), "solid and hollow circles have 0.5 .. 0.9");
+    }
+  }
+
+  /// Outer radius of the shaft at z: the larger of the sections meeting there, m.
+  double ShaftRadiusAt(double z, double* inner) const {
+    double start = 0, radius = 0;
+    *inner = 0;
+    const double tol = 1e-9 * std::max(1.0, std::abs(z));
+    for (const auto& s : spec_.rotor.shaft) {
+      const double end = start + s.length;
+      if (z >= start - tol && z <= end + tol) {
+        radius = std::max(radius, s.od / 2);
+        *inner = std::max(*inner, s.id / 2);
+      }
+      start = end;
+    }
+    return radius;
+  }
+
+  /// Reviewer's checks across components (warnings: the model runs, but the input is
+  /// probably not what was meant).
+  void CheckPlausibility() {
+    double min_gap = 0;
+    std::string gap_owner;
+    for (const auto& m : spec_.magnetic_bearings) {
+      if (m.type == MagneticBearingSpec::Type::kRadial && m.gap > 0 &&
+          (min_gap == 0 || m.gap < min_gap)) {
+        min_gap = m.gap;
+        gap_owner = m.name;
+      }
+    }
+    for (const auto& b : spec_.backup_bearings) {
+      const std::string path = "backup_bearings." + b.name;
+      double inner = 0;
+      const double shaft = ShaftRadiusAt(b.at, &inner);
+      if (shaft > 0 && b.journal_radius > 1.5 * shaft) {
+        Warn(b.where, path + ".journal_radius",
+             path + ".journal_radius = " + FormatNumber(b.journal_radius) +
+                 " m is more than 1.5 times the shaft radius there (" + FormatNumber(shaft) +
+                 " m): a sleeve of that size is not in the rotor's mass and stiffness");
+      }
+      if (inner > 0 && b.journal_radius <= inner) {
+        Fail(b.where, path + ".journal_radius",
+             "a journal radius above the bore radius there (" + FormatNumber(inner) + " m)",
+             FormatNumber(b.journal_radius));
+      }
+      if (min_gap > 0 && b.clearance >= min_gap) {
+        Warn(b.where, path + ".clearance",
+             path + ".clearance = " + FormatNumber(b.clearance) +
+                 " m is not smaller than the air gap of magnetic_bearings." + gap_owner + " (" +
+                 FormatNumber(min_gap) +
+                 " m): the rotor would touch the magnetic bearing first, which the model does "
+                 "not represent");
+      }
+    }
+    for (const auto& a : spec_.axial_backup_bearings) {
+      const std::string path = "axial_backup_bearings." + a.name;
+      double inner = 0;
+      const double shaft = ShaftRadiusAt(a.at, &inner);
+      if (shaft > 0 && a.radius < shaft) {
+        Warn(a.where, path + ".radius",
+             path + ".radius = " + FormatNumber(a.radius) +
+                 " m is inside the shaft there (radius " + FormatNumber(shaft) +
+                 " m): the contact ring lies on the runner face, outside the shaft");
+      }
+    }
+  }
+
+  void CheckNames() {
+    struct Used {
+      std::string name, path;
+      SourceLocation where;
+    };
+    std::vector<Used> used;
+    for (const auto& g : schema::Groups()) {
+      if (g.kind != schema::Group::Kind::kNamed) continue;
+      for (std::size_t i = 0; i < g.count(spec_); ++i) {
+        const std::string name = g.name(spec_, i);
+        const std::string path = g.ItemPath(spec_, i);
+        const SourceLocation where = g.where(spec_, i);
+        const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+          return std::isalnum(c) != 0 || c == '_' || c == '-';
+        });
+        if (!ok) {
+          Fail(where, path, "a component name of letters, digits, '_' and '-'", Quote(name),
+               "names appear in --set paths and channel names such as <name>.x");
+        }
+        const auto it =
+            std::find_if(used.begin(), used.end(), [&](const Used& u) { return u.name == name; });
+        if (it != used.end()) {
+          Fail(where, path, "a component name not used by another component", Quote(name),
+               "already used by " + it->path + " at " + it->where.ToString());
+        }
+        used.push_back({name, path, where});
+      }
+    }
+  }
+
+  void CheckTable() {
+    const auto& table = spec_.loads.axial_force_table;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const std::string row = "loads.axial_force.table[" + std::to_string(i) + "]";
+      for (int k = 0; k < 2; ++k) {
+        if (!std::isfinite(table[i][k]))
+          Fail(File(), row + "[" + std::to_string(k) + "]", "a finite number",
+               FormatNumber(table[i][k]));
+      }
+      if (i > 0 && table[i][0] <= table[i - 1][0]) {
+        Fail(File(), row + "[0]",
+             "a time after the previous row's " + FormatNumber(table[i - 1][0]) + " s",
+             FormatNumber(table[i][0]));
+      }
+    }
+  }
+
+  template <class Spec>
+  static std::vector<std::string> Names(const std::vector<Spec>& specs) {
+    std::vector<std::string> names;
+    for (const auto& s : specs) names.push_back(s.name);
+    return names;
+  }
+
+  void CheckNameList(const std::vector<std::string>& names, const std::vector<std::string>& allowed,
+                     const std::string& path, const std::string& what) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string item = path + "[" + std::to_string(i) + "]";
+      if (std::find(allowed.begin(), allowed.end(), names[i]) == allowed.end()) {
+        Fail(File(), item, "the name of " + what + " (" + JoinNames(allowed) + ")", Quote(names[i]),
+             DidYouMeanHint(names[i], allowed));
+      } else if (std::find(names.begin(), names.begin() + static_cast<long>(i), names[i]) !=
+                 names.begin() + static_cast<long>(i)) {
+        Fail(File(), item, "each name once", Quote(names[i]) + " again");
+      }
+    }
+  }
+
+  void CheckDrop() {
+    if (!spec_.drop.fail_all) {
+      CheckNameList(spec_.drop.fail, Names(spec_.magnetic_bearings), "drop.fail",
+                    "a magnetic bearing");
+    }
+    const auto& drop = spec_.drop;
+    const auto& sim = spec_.simulation;
+    if (std::isfinite(drop.time) && std::isfinite(sim.duration) && drop.time >= sim.duration) {
+      Fail(File(), "drop.time",
+           "drop.time (" + FormatNumber(drop.time) +
+               " s) before the end of the run (simulation.duration " + FormatNumber(sim.duration) +
+               " s)",
+           FormatNumber(drop.time));
+    }
+  }
+
+  void CheckMetrics() {
+    CheckNameList(spec_.metrics.bearings, Names(spec_.backup_bearings), "metrics.bearings",
+                  "a radial backup bearing");
+    const double window = spec_.metrics.window;
+    const double fs = spec_.simulation.sample_rate;
+    if (window > 0 && fs > 0 && std::isfinite(fs) && window * fs < 1.0) {
+      Fail(File(), "metrics.window",
+           "0, all, or a window of at least one sample (>= " + FormatNumber(1.0 / fs) + " s)",
+           FormatNumber(window));
+    }
+  }
+
+  const ProblemSpec& spec_;
+};
+
+}  // namespace
+
+std::vector<ProblemFinding> CheckProblem(const ProblemSpec& spec) {
+  Checker checker(spec);
+  checker.Run();
+  return std::move(checker.findings_);
+}
+
+void ValidateProblem(const ProblemSpec& spec) {
+  for (const auto& f : CheckProblem(spec))
+    if (!f.warning) throw f.ToError();
+}
+
+std::vector<std::string> ProblemWarnings(const ProblemSpec& spec) {
+  std::vector<std::string> warnings;
+  for (const auto& f : CheckProblem(spec))
+    if (f.warning) warnings.push_back(f.hint);
+  return warnings;
+}
+
+}  // namespace touchdown::sim

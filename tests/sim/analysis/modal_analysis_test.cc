@@ -1,0 +1,229 @@
+// Known-answer tests of the rotor FE model and the modal analysis (docs/validation.md).
+#include "touchdown/sim/modal_analysis.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "model/timoshenko_element.h"
+#include "util/spec_builders.h"
+#include "util/test_util.h"
+
+namespace touchdown::sim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// Distinct frequencies (Hz) of the lowest modes: isotropic rotors at rest have each mode twice
+/// (x and y planes), so every second one is taken.
+std::vector<double> PlanarFrequencies(const Model& m, int count, double rpm = 0, int basis = 0) {
+  ModalOptions o;
+  o.basis_modes = basis;
+  o.max_modes = 2 * count;
+  o.include_axial = false;
+  const std::vector<Mode> modes = ComputeModes(m, rpm, o);
+  std::vector<double> f;
+  for (size_t k = 0; k < modes.size(); k += 2) f.push_back(modes[k].frequency_hz);
+  return f;
+}
+
+// Slender beam, L/d = 1000: the Timoshenko correction (shear + rotary inertia) to the
+// Euler-Bernoulli frequencies is below 3e-5 for the first four modes, and 40 cubic elements
+// discretise them to better than 1e-6; tolerance 1e-4.
+constexpr double kSlenderL = 2.0, kSlenderD = 0.002;
+double EulerBernoulliHz(double beta_l) {
+  const double I = kPi / 64 * std::pow(kSlenderD, 4), A = kPi / 4 * kSlenderD * kSlenderD;
+  return beta_l * beta_l * std::sqrt(211e9 * I / (7810 * A * std::pow(kSlenderL, 4))) / (2 * kPi);
+}
+
+TEST(ModalAnalysis, FreeFreeBeamMatchesEulerBernoulli) {
+  const auto m = AssembleModel(testing::UniformShaft(kSlenderL, kSlenderD, 40));
+  const std::vector<double> f = PlanarFrequencies(*m, 4);
+  const double beta_l[] = {4.730040745, 7.853204624, 10.995607838, 14.137165491};
+  ASSERT_EQ(f.size(), 4u);
+  for (int n = 0; n < 4; ++n) EXPECT_TRUE(testing::IsNear(f[n], EulerBernoulliHz(beta_l[n]), 1e-4));
+}
+
+TEST(ModalAnalysis, PinnedBeamMatchesEulerBernoulli) {
+  ProblemSpec p = testing::UniformShaft(kSlenderL, kSlenderD, 40);
+  // "Pinned": translational springs 1e7 N/m, >1e8 times the beam's modal stiffness (error < 1e-7).
+  testing::AddSupport(&p, "A", 0.0, 1e7);
+  testing::AddSupport(&p, "B", kSlenderL, 1e7);
+  const auto m = AssembleModel(p);
+  const std::vector<double> f = PlanarFrequencies(*m, 4);
+  for (int n = 1; n <= 4; ++n)
+    EXPECT_TRUE(testing::IsNear(f[n - 1], EulerBernoulliHz(n * kPi), 1e-4)) << "mode " << n;
+}
+
+// Simply supported Timoshenko beam, exact: for k = n pi / L the frequencies solve
+// rho A rho I w^4 - [rho A (E I k^2 + kGA) + rho I kGA k^2] w^2 + kGA E I k^4 = 0.
+double TimoshenkoPinnedHz(int n, double L, double d) {
+  const double E = 211e9, G = 81.2e9, rho = 7810;
+  const double A = kPi / 4 * d * d, I = kPi / 64 * std::pow(d, 4);
+  const double kappa = CowperShearFactor(d, 0, E / (2 * G) - 1);
+  const double k = n * kPi / L, kga = kappa * G * A;
+  const double a = rho * A * rho * I;
+  const double b = rho * A * (E * I * k * k + kga) + rho * I * kga * k * k;
+  const double c = kga * E * I * std::pow(k, 4);
+  return std::sqrt((b - std::sqrt(b * b - 4 * a * c)) / (2 * a)) / (2 * kPi);
+}
+
+TEST(ModalAnalysis, StubbyPinnedBeamMatchesTimoshenkoTheory) {
+  // L/d = 5. With shear the element converges as h^2 (measured: the error falls 4x per mesh
+  // doubling); 160 elements leave < 5e-5 on mode 3, the 1e16 N/m "pins" < 1e-6: tolerance 1e-4.
+  const double L = 1.0, d = 0.2;
+  auto frequencies = [&](int elements) {
+    ProblemSpec p = testing::UniformShaft(L, d, elements);
+    testing::AddSupport(&p, "A", 0.0, 1e16);
+    testing::AddSupport(&p, "B", L, 1e16);
+    return PlanarFrequencies(*AssembleModel(p), 3, 0,
+                             40);  // 40-mode basis, see ReducedBasisMatchesFullModel
+  };
+  const std::vector<double> f40 = frequencies(40), f80 = frequencies(80), f160 = frequencies(160);
+  const double I = kPi / 64 * std::pow(d, 4), A = kPi / 4 * d * d;
+  for (int n = 1; n <= 3; ++n) {
+    const double exact = TimoshenkoPinnedHz(n, L, d);
+    const double euler =
+        n * n * kPi * kPi * std::sqrt(211e9 * I / (7810 * A * std::pow(L, 4))) / (2 * kPi);
+    EXPECT_TRUE(testing::IsNear(f160[n - 1], exact, 1e-4)) << "mode " << n;
+    // Second-order convergence: each doubling cuts the error by 3.5x or more.
+    EXPECT_GT(std::abs(f40[n - 1] - exact), 3.5 * std::abs(f80[n - 1] - exact)) << "mode " << n;
+    EXPECT_GT(std::abs(f80[n - 1] - exact), 3.5 * std::abs(f160[n - 1] - exact)) << "mode " << n;
+    // The test discriminates: Euler-Bernoulli is off by more than 2 %.
+    EXPECT_GT(testing::RelErr(euler, exact), 0.02) << "mode " << n;
+  }
+}
+
+TEST(ModalAnalysis, JeffcottRotorMatchesSqrtKOverM) {
+  // A 10 kg disk at mid-span of a light (rho = 1 kg/m^3) pinned shaft. The Timoshenko element is
+  // exact in statics, so k = 1 / (L^3/(48 E I) + L/(4 kappa G A)); the shaft adds 17/35 of its
+  // 0.002 kg mass (Rayleigh), a 1e-4 effect that the reference includes.
+  const double L = 1.0, d = 0.05, mdisk = 10.0;
+  sim::MaterialSpec light{211e9, 81.2e9, 1.0};
+  ProblemSpec p = testing::UniformShaft(L, d, 8, light);
+  testing::AddDisk(&p, "D", 0.5, mdisk, 0.0, 0.0);
+  testing::AddSupport(&p, "A", 0.0, 1e14);
+  testing::AddSupport(&p, "B", L, 1e14);
+  const auto m = AssembleModel(p);
+  const double A = kPi / 4 * d * d, I = kPi / 64 * std::pow(d, 4);
+  const double kappa = CowperShearFactor(d, 0, 211e9 / (2 * 81.2e9) - 1);
+  const double k = 1 / (L * L * L / (48 * 211e9 * I) + L / (4 * kappa * 81.2e9 * A));
+  const double meff = mdisk + 17.0 / 35.0 * 1.0 * A * L;
+  const std::vector<double> f = PlanarFrequencies(*m, 1);
+  EXPECT_TRUE(testing::IsNear(f[0], std::sqrt(k / meff) / (2 * kPi), 1e-6));
+}
+
+// Rigid rotor (light, stiff shaft) with a central disk on two isotropic springs at +-a: the
+// cylindrical mode sqrt(2k/m) does not depend on speed; the conical pair splits as
+//   Id w^2 -+ Ip Omega w - 2 k a^2 = 0.
+TEST(ModalAnalysis, GyroscopicSplittingOfRigidRotor) {
+  const double L = 0.2, a = 0.1, mdisk = 20, Ip = 0.8, Id = 0.5, k = 1e5;
+  sim::MaterialSpec light{211e9, 81.2e9, 1.0};
+  ProblemSpec p = testing::UniformShaft(L, 0.1, 4, light);
+  testing::AddDisk(&p, "D", 0.1, mdisk, Ip, Id);
+  testing::AddSupport(&p, "A", 0.0, k);
+  testing::AddSupport(&p, "B", L, k);
+  const auto m = AssembleModel(p);
+  ModalOptions o;
+  o.max_modes = 4;
+  o.include_axial = false;
+  for (double rpm : {0.0, 3000.0, 10000.0}) {
+    const double W = rpm * kPi / 30;
+    const double kt = 2 * k * a * a;
+    const double fwd = (Ip * W + std::sqrt(Ip * Ip * W * W + 4 * Id * kt)) / (2 * Id) / (2 * kPi);
+    const double bwd = (-Ip * W + std::sqrt(Ip * Ip * W * W + 4 * Id * kt)) / (2 * Id) / (2 * kPi);
+    const double cyl = std::sqrt(2 * k / mdisk) / (2 * kPi);
+    const std::vector<Mode> modes = ComputeModes(*m, rpm, o);
+    ASSERT_EQ(modes.size(), 4u);
+    // The shaft is ~1e5 times stiffer than the springs and weighs 1e-4 of the disk: 1e-4.
+    std::vector<double> expected = {cyl, cyl, bwd, fwd};
+    std::sort(expected.begin(), expected.end());
+    for (int i = 0; i < 4; ++i)
+      EXPECT_TRUE(testing::IsNear(modes[i].frequency_hz, expected[i], 1e-4)) << rpm << " rpm";
+    if (rpm > 0) {
+      int forward = 0, backward = 0;
+      for (const Mode& md : modes) {
+        if (std::abs(md.frequency_hz - fwd) < 1e-3 * fwd) {
+          EXPECT_EQ(md.whirl, Whirl::kForward);
+          ++forward;
+        }
+        if (std::abs(md.frequency_hz - bwd) < 1e-3 * bwd) {
+          EXPECT_EQ(md.whirl, Whirl::kBackward);
+          ++backward;
+        }
+      }
+      EXPECT_EQ(forward, 1);
+      EXPECT_EQ(backward, 1);
+    }
+  }
+}
+
+// Friswell, Penny, Garvey & Lees, "Dynamics of Rotating Machines" (2010), Example 5.9.1, with 6
+// Timoshenko elements; natural frequencies in rad/s as published and reproduced by the ROSS test
+// suite, given to 4-5 significant digits (rounding <= 6e-5 relative; measured max error 4.7e-5).
+TEST(ModalAnalysis, FriswellExample591) {
+  const auto m = AssembleModel(testing::FriswellTwoDisk(6));
+  ModalOptions o;
+  o.max_modes = 6;
+  o.include_axial = false;
+  const double at0[] = {86.66, 86.66, 274.31, 274.31, 716.78, 716.78};
+  const double at4000[] = {85.39, 87.80, 251.78, 294.71, 600.18, 827.08};
+  const std::vector<Mode> m0 = ComputeModes(*m, 0, o), m4 = ComputeModes(*m, 4000, o);
+  ASSERT_EQ(m0.size(), 6u);
+  ASSERT_EQ(m4.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_TRUE(testing::IsNear(2 * kPi * m0[i].natural_frequency_hz, at0[i], 1e-4)) << i;
+    EXPECT_TRUE(testing::IsNear(2 * kPi * m4[i].natural_frequency_hz, at4000[i], 1e-4)) << i;
+  }
+  // Backward below forward in each pair at speed.
+  EXPECT_EQ(m4[0].whirl, Whirl::kBackward);
+  EXPECT_EQ(m4[1].whirl, Whirl::kForward);
+  EXPECT_EQ(m4[2].whirl, Whirl::kBackward);
+  EXPECT_EQ(m4[3].whirl, Whirl::kForward);
+}
+
+TEST(ModalAnalysis, MeshConvergence) {
+  // Friswell 5.9.1 at 4000 rpm: the change per mesh doubling shrinks, and 48 vs 96 elements
+  // agree to 1e-5 on the first six modes.
+  ModalOptions o;
+  o.max_modes = 6;
+  o.include_axial = false;
+  std::vector<std::vector<Mode>> r;
+  for (int n : {6, 12, 24, 48, 96})
+    r.push_back(ComputeModes(*AssembleModel(testing::FriswellTwoDisk(n)), 4000, o));
+  for (int i = 0; i < 6; ++i) {
+    double prev = 1e9;
+    for (size_t k = 1; k < r.size(); ++k) {
+      const double change = testing::RelErr(r[k - 1][i].frequency_hz, r[k][i].frequency_hz);
+      EXPECT_LE(change, prev * 1.01) << "mode " << i << " mesh step " << k;
+      prev = change;
+    }
+    EXPECT_LT(prev, 1e-5) << "mode " << i;
+  }
+}
+
+TEST(ModalAnalysis, ReducedBasisMatchesFullModel) {
+  const auto m = AssembleModel(testing::FriswellTwoDisk(48));
+  ModalOptions full, red;
+  full.max_modes = red.max_modes = 6;
+  red.basis_modes = 40;
+  const auto a = ComputeModes(*m, 4000, full), b = ComputeModes(*m, 4000, red);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_TRUE(testing::IsNear(b[i].frequency_hz, a[i].frequency_hz, 1e-6));
+}
+
+TEST(ModalAnalysis, CriticalSpeedIsWhereOneTimesLineCrossesMode) {
+  const auto m = AssembleModel(testing::FriswellTwoDisk(6));
+  ModalOptions o;
+  o.max_modes = 4;
+  const auto cs = CriticalSpeeds(*m, 4000, 21, o);
+  ASSERT_GE(cs.size(), 2u);
+  for (const CriticalSpeed& c : cs) {
+    const auto modes = ComputeModes(*m, c.speed_rpm, o);
+    EXPECT_TRUE(testing::IsNear(modes[c.branch].frequency_hz, c.speed_rpm / 60, 1e-5));
+  }
+  // First two: the backward and forward first-mode pair near 13.8 Hz = 828 rpm.
+  EXPECT_NEAR(cs[0].speed_rpm, 828, 20);
+}
+
+}  // namespace
+}  // namespace touchdown::sim
