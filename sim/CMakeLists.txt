@@ -1,10 +1,12 @@
-file(GLOB TOUCHDOWN_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+file(GLOB TOUCHDOWN_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/format/*.cc)
 add_library(touchdown_sim ${TOUCHDOWN_SIM_SOURCES})
 add_library(touchdown::sim ALIAS touchdown_sim)
 set_target_properties(touchdown_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME touchdown_sim)
 target_include_directories(touchdown_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(touchdown_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(touchdown_sim
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json Boost::headers $<BUILD_INTERFACE:touchdown_warnings>)

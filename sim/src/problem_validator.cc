@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "message_text.h"
-#include "problem_schema_registry.h"
+#include "format/catalog.h"
 #include "touchdown/sim/problem_schema.h"
 
 namespace touchdown::sim {
@@ -15,7 +15,8 @@ namespace {
 
 class Checker {
  public:
-  explicit Checker(const ProblemSpec& spec) : spec_(spec) {}
+  explicit Checker(const ProblemSpec& spec)
+      : spec_(spec), catalog_(format::MakeCatalog(const_cast<ProblemSpec&>(spec))) {}
 
   void Fail(const SourceLocation& where, const std::string& path, const std::string& expected,
             const std::string& found, const std::string& hint = "") {
@@ -33,7 +34,7 @@ class Checker {
       Fail(File(), "rotor.shaft", "at least one shaft section", "an empty sequence");
     double length = 0;
     for (const auto& s : spec_.rotor.shaft) length += s.length;
-    for (const auto& g : schema::Groups()) CheckGroup(g, length);
+    CheckKeys(length);
     CheckRotor();
     CheckPlausibility();
     CheckNames();
@@ -45,39 +46,35 @@ class Checker {
   std::vector<ProblemFinding> findings_;
 
  private:
-  void CheckGroup(const schema::Group& g, double length) {
-    const std::size_t n = g.count(spec_);
-    for (std::size_t i = 0; i < n; ++i) {
-      const void* object = g.item(const_cast<ProblemSpec&>(spec_), i);
-      const SourceLocation where = g.where(spec_, i);
-      for (const auto& f : g.fields) {
-        if (!f.IsActive(object)) continue;
-        const bool numeric =
-            f.info.type == FieldType::kNumber || f.info.type == FieldType::kInteger;
-        if (!numeric) continue;
-        const std::string path = g.KeyPath(spec_, i, f);
-        const double v = f.get_number(object);
-        if (const schema::Refusal r = schema::NumberExpectation(f, v); !r.expected.empty()) {
-          Fail(where, path, r.expected, FormatNumber(v), r.hint);
-          continue;
-        }
-        if (const std::string w = schema::PlausibilityWarning(f, v, path); !w.empty())
-          Warn(where, path, w);
-        if (f.key == "at") CheckAt(v, length, where, path);
-      }
-      if (g.prefix == "rotor.shaft") {
-        const auto& s = spec_.rotor.shaft[i];
-        if (s.id >= s.od && std::isfinite(s.od) && s.od > 0) {
-          Fail(where, g.ItemPath(spec_, i) + ".id",
-               "an inner diameter below od = " + FormatNumber(s.od) + " m", FormatNumber(s.id));
+  /// Every key in use against its range, limit and plausible range (format/describe.h), and
+  /// each struct's own checks across its keys after the keys of its item.
+  void CheckKeys(double length) {
+    const auto& slots = catalog_.slots;
+    std::vector<bool> reported(catalog_.failed_checks.size(), false);
+    for (std::size_t k = 0; k < slots.size(); ++k) {
+      const format::Slot& f = slots[k];
+      const SourceLocation& where = catalog_.Where(f);
+      if (f.active && f.numeric()) {
+        const double v = f.GetNumber();
+        if (const format::Refusal r = format::NumberExpectation(f.info, f.attr, v);
+            !r.expected.empty()) {
+          Fail(where, f.path, r.expected, FormatNumber(v), r.hint);
+        } else {
+          if (const std::string w = format::PlausibilityWarning(f.info, f.attr, v, f.path);
+              !w.empty())
+            Warn(where, f.path, w);
+          if (f.key == "at") CheckAt(v, length, where, f.path);
         }
       }
-      if (g.prefix == "axial_backup_bearings") {
-        const auto& a = spec_.axial_backup_bearings[i];
-        if (a.pads == 1 || a.pads == 2) {
-          Fail(where, g.ItemPath(spec_, i) + ".pads",
-               "0 (a continuous ring) or a number of pads >= 3", FormatNumber(a.pads));
-        }
+      const bool last_of_item = k + 1 == slots.size() || slots[k + 1].group != f.group ||
+                                slots[k + 1].item != f.item;
+      if (!last_of_item) continue;
+      for (std::size_t c = 0; c < catalog_.failed_checks.size(); ++c) {
+        const format::FailedCheck& check = catalog_.failed_checks[c];
+        if (reported[c] || check.group != f.group || check.item != f.item) continue;
+        reported[c] = true;
+        Fail(catalog_.groups[check.group].where[check.item], check.path, check.expected,
+             check.found, check.hint);
       }
     }
   }
@@ -206,12 +203,12 @@ class Checker {
       SourceLocation where;
     };
     std::vector<Used> used;
-    for (const auto& g : schema::Groups()) {
-      if (g.kind != schema::Group::Kind::kNamed) continue;
-      for (std::size_t i = 0; i < g.count(spec_); ++i) {
-        const std::string name = g.name(spec_, i);
-        const std::string path = g.ItemPath(spec_, i);
-        const SourceLocation where = g.where(spec_, i);
+    for (const auto& g : catalog_.groups) {
+      if (g.kind != format::Group::Kind::kNamed) continue;
+      for (std::size_t i = 0; i < g.count(); ++i) {
+        const std::string& name = g.names[i];
+        const std::string path = g.ItemPath(i);
+        const SourceLocation& where = g.where[i];
         const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
           return std::isalnum(c) != 0 || c == '_' || c == '-';
         });
@@ -297,6 +294,7 @@ class Checker {
   }
 
   const ProblemSpec& spec_;
+  const format::Catalog catalog_;  ///< read only
 };
 
 }  // namespace

@@ -1,12 +1,15 @@
-// WriteProblemYaml: a ProblemSpec as problem-format YAML that reloads to an equal spec.
-// The scalar keys come from the schema registry (problem_schema_registry.h); the few keys whose
-// YAML form is not one scalar (reduction: full, damping forms, gravity, the axial force table,
-// drop.fail, metrics.bearings) are written here.
+// WriteProblemYaml: a ProblemSpec as problem-format YAML that reloads to an equal spec. The
+// writing archive walks the description (format/describe.h): every key in use, in the
+// description's order; the keys whose YAML form is not one scalar (format `Special` keys:
+// drop.fail, metrics.bearings, the axial force table; `reduction: full`, `duration:
+// until_stop`) are written by the few rules below.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <type_traits>
 
-#include "problem_schema_registry.h"
+#include "format/describe.h"
 #include "touchdown/sim/problem_schema.h"
 
 namespace touchdown::sim {
@@ -31,26 +34,6 @@ std::string DoubleQuoted(const std::string& s) {
   return out + "\"";
 }
 
-/// Splits a relative key "contact.stiffness" / "gravity[1]" into map keys (indices dropped:
-/// sequences are written whole by the caller).
-std::vector<std::string> KeyParts(const std::string& key) {
-  std::vector<std::string> parts;
-  std::size_t pos = 0;
-  while (pos <= key.size()) {
-    const std::size_t dot = key.find('.', pos);
-    parts.push_back(key.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos));
-    if (dot == std::string::npos) break;
-    pos = dot + 1;
-  }
-  return parts;
-}
-
-/// The child map `key` of `map`, created (in insertion order) when absent.
-YAML::Node Child(YAML::Node map, const std::string& key) {
-  if (!map[key]) map[key] = YAML::Node(YAML::NodeType::Map);
-  return map[key];
-}
-
 YAML::Node Scalar(const std::string& text) { return YAML::Node(text); }
 
 YAML::Node FlowSequence(const std::vector<std::string>& items) {
@@ -60,115 +43,177 @@ YAML::Node FlowSequence(const std::vector<std::string>& items) {
   return seq;
 }
 
-/// Writes the active scalar keys of item i of group g into `target` (a map).
-void PutFields(const schema::Group& g, const ProblemSpec& spec, std::size_t i, YAML::Node target) {
-  const void* object = g.item(const_cast<ProblemSpec&>(spec), i);
-  for (const auto& f : g.fields) {
-    if (!f.IsActive(object) || f.info.type == FieldType::kText) continue;
-    if (f.key.find('[') != std::string::npos) continue;  // sequences: written by the caller
-    const std::vector<std::string> parts = KeyParts(f.key);
+/// The map `node` with the keys `first` (those present) moved to the front, in that order.
+YAML::Node Reordered(const YAML::Node& node, const std::vector<std::string>& first) {
+  YAML::Node out(YAML::NodeType::Map);
+  std::vector<std::string> done;
+  for (const auto& key : first) {
+    if (!node[key]) continue;
+    out[key] = node[key];
+    done.push_back(key);
+  }
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (std::find(done.begin(), done.end(), key) == done.end()) out[key] = it->second;
+  }
+  return out;
+}
+
+class WriteArchive {
+ public:
+  WriteArchive(const ProblemSpec& spec, YAML::Node root) : spec_(spec) { node_.reset(root); }
+
+  void Number(const char* key, double& v, const format::Key&) {
+    if (!active_) return;
+    const bool until_stop = Path(key) == "simulation.duration" && spec_.simulation.until_stop;
+    Put(key, until_stop ? "until_stop" : FormatNumber(v));
+  }
+  template <class I>
+  void Integer(const char* key, I& v, const format::Key&) {
+    if (active_) Put(key, std::to_string(v));
+  }
+  void Flag(const char* key, bool& v, const format::Key&) {
+    if (active_) Put(key, v ? "true" : "false");
+  }
+  template <class E>
+  void Choice(const char* key, E& v, const format::Key&) {
+    if (active_) Put(key, std::string(ToName(v)));
+  }
+  void Text(const char*, std::string&, const format::Key&) {}  // the name: written first
+  template <std::size_t N>
+  void Vector(const char* key, std::array<double, N>& v, const format::Key&,
+              const std::vector<std::string>&) {
+    if (!active_) return;
+    std::vector<std::string> items;
+    for (const double x : v) items.push_back(FormatNumber(x));
+    node_[key] = FlowSequence(items);
+  }
+  void Special(const char* key, const format::Key&) {
+    if (!active_) return;
+    const std::string path = Path(key);
+    if (path == "drop.fail") {
+      node_[key] = spec_.drop.fail_all ? Scalar("all") : FlowSequence(spec_.drop.fail);
+    } else if (path == "metrics.bearings") {
+      if (!spec_.metrics.bearings.empty()) node_[key] = FlowSequence(spec_.metrics.bearings);
+    } else if (path == "loads.axial_force") {  // the table form
+      YAML::Node rows(YAML::NodeType::Sequence);
+      for (const auto& row : spec_.loads.axial_force_table)
+        rows.push_back(FlowSequence({FormatNumber(row[0]), FormatNumber(row[1])}));
+      rows.SetStyle(YAML::EmitterStyle::Flow);
+      node_[key]["table"] = rows;
+    } else {
+      TD_CHECK(false, "no writer for the special key " + path);
+    }
+  }
+
+  template <class T>
+  void Section(const char* key, T& obj, const format::Key& k) {
+    Section(key, obj, k, [&] { format::Describe(*this, obj); });
+  }
+  template <class T, class F>
+  void Section(const char* key, T&, const format::Key&, F body) {
+    if (!active_) return;
+    YAML::Node child(YAML::NodeType::Map);
+    Into(child, key, body);
+    const std::string path = Path(key);
+    if (child.size() > 0) {
+      if (path == "rotor.material") child.SetStyle(YAML::EmitterStyle::Flow);
+      node_[key] = child;
+    } else if (path == "rotor.reduction" &&
+               spec_.rotor.reduction.kind == ReductionSpec::Kind::kFull) {
+      node_[key] = Scalar("full");
+    }
+  }
+  template <class T>
+  void OptionalSection(const char* key, T& obj, bool& present, const format::Key& k,
+                       const format::Inactive&) {
+    if (present) Section(key, obj, k);
+  }
+  template <class T>
+  void Components(const char* key, std::vector<T>& items, const format::Key&) {
+    if (!active_ || items.empty()) return;
+    const bool flow = Path(key) == "rotor.disks";
+    YAML::Node map(YAML::NodeType::Map);
+    for (auto& item : items) {
+      YAML::Node m(YAML::NodeType::Map);
+      Into(m, std::string(key) + "." + item.name, [&] { format::Describe(*this, item); });
+      if (flow) m.SetStyle(YAML::EmitterStyle::Flow);
+      map[item.name] = m;
+    }
+    node_[key] = map;
+  }
+  template <class T>
+  void Sequence(const char* key, std::vector<T>& items, const format::Key&, const T&) {
+    if (!active_) return;
+    const bool shaft = Path(key) == "rotor.shaft";
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      YAML::Node m(YAML::NodeType::Map);
+      Into(m, std::string(key) + "[" + std::to_string(i) + "]",
+           [&] { format::Describe(*this, items[i]); });
+      if constexpr (std::is_same_v<T, ShaftSectionSpec>) {
+        // Section materials only where they differ from the rotor's.
+        if (shaft && items[i].material == spec_.rotor.material) m.remove("material");
+      }
+      m.SetStyle(YAML::EmitterStyle::Flow);
+      seq.push_back(m);
+    }
+    node_[key] = seq;
+  }
+  template <class F>
+  void When(bool active, const format::Inactive&, F body) {
+    const bool was = active_;
+    active_ = active_ && active;
+    body();
+    active_ = was;
+  }
+  template <class E>
+  void Forms(E& selector, const format::FormsText&, const std::vector<format::Form<E>>& forms) {
+    for (const auto& form : forms)
+      if (!form.read_only && selector == form.value) form.keys();
+  }
+  void Check(bool, const char*, const std::string&, const std::string&, const std::string&) {}
+  template <class T>
+  void Convert(T&) {}
+
+ private:
+  /// Runs `body` with `node` as the current map and `key` appended to the path.
+  template <class F>
+  void Into(YAML::Node node, const std::string& key, F body) {
     // yaml-cpp: `a = b` on a Node that refers to a tree node overwrites that node; reset()
     // rebinds the handle.
-    YAML::Node node;
-    node.reset(target);
-    for (std::size_t k = 0; k + 1 < parts.size(); ++k) node.reset(Child(node, parts[k]));
-    node[parts.back()] = Scalar(f.get_text(object));
+    YAML::Node saved;
+    saved.reset(node_);
+    const std::string path = path_;
+    node_.reset(node);
+    path_ = Path(key);
+    body();
+    node_.reset(saved);
+    path_ = path;
   }
-}
-
-const schema::Group& GroupOf(const std::string& prefix) {
-  for (const auto& g : schema::Groups())
-    if (g.prefix == prefix) return g;
-  TD_CHECK(false, "no schema group " + prefix);
-  return schema::Groups().front();
-}
-
-void PutComponents(const std::string& prefix, const ProblemSpec& spec, YAML::Node parent,
-                   const std::string& key) {
-  const schema::Group& g = GroupOf(prefix);
-  const std::size_t n = g.count(spec);
-  if (n == 0) return;
-  YAML::Node map = Child(parent, key);
-  for (std::size_t i = 0; i < n; ++i) {
-    YAML::Node item(YAML::NodeType::Map);
-    PutFields(g, spec, i, item);
-    map[g.name(spec, i)] = item;
+  std::string Path(const std::string& key) const {
+    if (path_.empty()) return key;
+    return path_ + (key.front() == '[' ? "" : ".") + key;
   }
-}
+  void Put(const char* key, const std::string& text) { node_[key] = Scalar(text); }
 
-YAML::Node Rotor(const ProblemSpec& spec) {
-  const RotorSpec& rotor = spec.rotor;
-  YAML::Node node(YAML::NodeType::Map);
-  // material, damping, reduction and shear_factor in registry order, then shaft and disks.
-  PutFields(GroupOf("rotor"), spec, 0, node);
-  node["material"].SetStyle(YAML::EmitterStyle::Flow);
-  if (rotor.reduction.kind == ReductionSpec::Kind::kFull) node["reduction"] = Scalar("full");
-
-  const schema::Group& shaft = GroupOf("rotor.shaft");
-  YAML::Node sections(YAML::NodeType::Sequence);
-  for (std::size_t i = 0; i < rotor.shaft.size(); ++i) {
-    YAML::Node s(YAML::NodeType::Map);
-    PutFields(shaft, spec, i, s);
-    if (rotor.shaft[i].material == rotor.material) s.remove("material");
-    s.SetStyle(YAML::EmitterStyle::Flow);
-    sections.push_back(s);
-  }
-  node["shaft"] = sections;
-  PutComponents("rotor.disks", spec, node, "disks");
-  for (auto it = node["disks"].begin(); node["disks"] && it != node["disks"].end(); ++it)
-    it->second.SetStyle(YAML::EmitterStyle::Flow);
-
-  return node;
-}
-
-YAML::Node Loads(const ProblemSpec& spec) {
-  const LoadsSpec& loads = spec.loads;
-  YAML::Node node(YAML::NodeType::Map);
-  node["gravity"] = FlowSequence({FormatNumber(loads.gravity[0]), FormatNumber(loads.gravity[1]),
-                                  FormatNumber(loads.gravity[2])});
-  if (loads.axial_force_table.empty()) {
-    node["axial_force"] = Scalar(FormatNumber(loads.axial_force));
-  } else {
-    YAML::Node rows(YAML::NodeType::Sequence);
-    for (const auto& row : loads.axial_force_table)
-      rows.push_back(FlowSequence({FormatNumber(row[0]), FormatNumber(row[1])}));
-    rows.SetStyle(YAML::EmitterStyle::Flow);
-    node["axial_force"]["table"] = rows;
-  }
-  PutComponents("loads.unbalance", spec, node, "unbalance");
-  return node;
-}
+  const ProblemSpec& spec_;
+  YAML::Node node_;
+  std::string path_;  ///< of node_ (items by name / index)
+  bool active_ = true;
+};
 
 }  // namespace
 
 std::string WriteProblemYaml(const ProblemSpec& spec) {
   YAML::Node root(YAML::NodeType::Map);
-  root["rotor"] = Rotor(spec);
-  PutComponents("supports", spec, root, "supports");
-  PutComponents("magnetic_bearings", spec, root, "magnetic_bearings");
-  PutComponents("backup_bearings", spec, root, "backup_bearings");
-  PutComponents("axial_backup_bearings", spec, root, "axial_backup_bearings");
-  root["loads"] = Loads(spec);
-  root["speed_rpm"] = Scalar(FormatNumber(spec.speed_rpm));
-
-  YAML::Node drop(YAML::NodeType::Map);
-  PutFields(GroupOf("drop"), spec, 0, drop);
-  if (spec.drop.fail_all) {
-    drop["fail"] = Scalar("all");
-  } else {
-    drop["fail"] = FlowSequence(spec.drop.fail);
-  }
-  root["drop"] = drop;
-
-  YAML::Node simulation(YAML::NodeType::Map);
-  PutFields(GroupOf("simulation"), spec, 0, simulation);
-  if (spec.simulation.until_stop) simulation["duration"] = Scalar("until_stop");
-  root["simulation"] = simulation;
-
-  YAML::Node metrics(YAML::NodeType::Map);
-  PutFields(GroupOf("metrics"), spec, 0, metrics);
-  if (!spec.metrics.bearings.empty()) metrics["bearings"] = FlowSequence(spec.metrics.bearings);
-  root["metrics"] = metrics;
+  ProblemSpec copy = spec;  // the archives take mutable references; nothing is changed
+  WriteArchive archive(copy, root);
+  format::Describe(archive, copy);
+  // The order of the writer before the format was described once: the rotor's scalar
+  // sections before its shaft and disks, drop.fail last.
+  root["rotor"] = Reordered(root["rotor"], {"material", "damping", "reduction", "shear_factor"});
+  root["drop"] = Reordered(root["drop"], {"time", "decay", "drive"});
 
   YAML::Emitter out;
   out.SetIndent(2);
