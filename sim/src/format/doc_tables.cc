@@ -74,7 +74,7 @@ class DocArchive {
   }
   void Special(const char* key, const Key& k) {
     if (documented_.count(Current().id + "." + key)) return;  // a second form of a key
-    Row(key, k, "", "");
+    Row(key, k, k.units.empty() ? "" : k.bounds.Describe("number"), "");
   }
   template <class T>
   void Section(const char* key, T& obj, const Key& k) {
@@ -123,7 +123,8 @@ class DocArchive {
            const std::string& default_value, bool map = false) {
     documented_.insert(Current().id + "." + key);
     std::string t = k.type_text.empty() ? type : k.type_text;
-    t += Need(k);
+    // A type text that says itself when the key is needed is taken as written.
+    if (t.find("required") == std::string::npos) t += Need(k);
     std::string d = k.default_text;
     if (d.empty()) d = k.required || default_value.empty() ? "—" : default_value;
     Current().text += "| " + Code(key) + " | " + t + " | " + d + " | " + (map ? "—" : Unit(k)) +
