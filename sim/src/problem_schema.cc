@@ -10,8 +10,8 @@
 #include <tuple>
 #include <type_traits>
 
-#include "message_text.h"
 #include "format/catalog.h"
+#include "message_text.h"
 
 namespace touchdown::sim {
 

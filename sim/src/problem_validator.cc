@@ -5,8 +5,8 @@
 #include <cctype>
 #include <cmath>
 
-#include "message_text.h"
 #include "format/catalog.h"
+#include "message_text.h"
 #include "touchdown/sim/problem_schema.h"
 
 namespace touchdown::sim {
@@ -66,8 +66,8 @@ class Checker {
           if (f.key == "at") CheckAt(v, length, where, f.path);
         }
       }
-      const bool last_of_item = k + 1 == slots.size() || slots[k + 1].group != f.group ||
-                                slots[k + 1].item != f.item;
+      const bool last_of_item =
+          k + 1 == slots.size() || slots[k + 1].group != f.group || slots[k + 1].item != f.item;
       if (!last_of_item) continue;
       for (std::size_t c = 0; c < catalog_.failed_checks.size(); ++c) {
         const format::FailedCheck& check = catalog_.failed_checks[c];

@@ -48,12 +48,26 @@ TEST(FormatDoc, KeyTablesAreTheDescriptions) {
 TEST(FormatDoc, EveryStructHasATable) {
   std::vector<std::string> ids;
   for (const DocTable& t : DocTables()) ids.push_back(t.id);
-  for (const char* id : {"top", "rotor", "rotor.material", "rotor.shaft", "rotor.disks",
-                         "rotor.damping", "rotor.reduction", "supports", "magnetic_bearings",
-                         "magnetic_bearings.pid", "backup_bearings", "backup_bearings.contact",
-                         "backup_bearings.housing", "backup_bearings.inner_race",
-                         "axial_backup_bearings", "loads", "loads.unbalance", "drop",
-                         "simulation", "metrics"}) {
+  for (const char* id : {"top",
+                         "rotor",
+                         "rotor.material",
+                         "rotor.shaft",
+                         "rotor.disks",
+                         "rotor.damping",
+                         "rotor.reduction",
+                         "supports",
+                         "magnetic_bearings",
+                         "magnetic_bearings.pid",
+                         "backup_bearings",
+                         "backup_bearings.contact",
+                         "backup_bearings.housing",
+                         "backup_bearings.inner_race",
+                         "axial_backup_bearings",
+                         "loads",
+                         "loads.unbalance",
+                         "drop",
+                         "simulation",
+                         "metrics"}) {
     EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << id;
   }
 }

@@ -187,15 +187,15 @@ class CatalogArchive {
   }
   template <class E>
   void Forms(E& selector, const FormsText&, const std::vector<Form<E>>& forms) {
-    for (const auto& form : forms) When(selector == form.value, Inactive{form.note, "", "", ""}, form.keys);
+    for (const auto& form : forms)
+      When(selector == form.value, Inactive{form.note, "", "", ""}, form.keys);
   }
   template <class T>
   void Convert(T&) {}
   void Check(bool ok, const char* key, const std::string& expected, const std::string& found,
              const std::string& hint) {
     if (ok || !active_) return;
-    out_->failed_checks.push_back(
-        {group_, item_, KeyPath(Join(rel_, key)), expected, found, hint});
+    out_->failed_checks.push_back({group_, item_, KeyPath(Join(rel_, key)), expected, found, hint});
   }
 
  private:
@@ -485,8 +485,8 @@ Refusal NumberExpectation(const FieldInfo& info, const Key& key, double value) {
   if (!b.Contains(value)) return {b.Describe(), ""};
   if (!key.limit.Contains(value)) {
     const std::string unit = info.units.empty() || info.units == "-" ? "" : " " + info.units;
-    return {"a number in [" + FormatNumber(key.limit.lo) + ", " + FormatNumber(key.limit.hi) +
-                "]" + unit,
+    return {"a number in [" + FormatNumber(key.limit.lo) + ", " + FormatNumber(key.limit.hi) + "]" +
+                unit,
             key.limit.why};
   }
   return {};

@@ -60,8 +60,8 @@ struct Form {
 
 /// The loader's messages of Forms. "{a}" / "{b}": the first keys of two forms given together.
 struct FormsText {
-  std::string both_expected;  ///< "either ... or ..., not both"
-  std::string both_found;     ///< "both {a} and {b}" ('quoted')
+  std::string both_expected;     ///< "either ... or ..., not both"
+  std::string both_found;        ///< "both {a} and {b}" ('quoted')
   std::string neither_expected;  ///< "" = the first form is the default
   std::string neither_found;
 };
@@ -105,12 +105,13 @@ void Describe(A& a, MaterialSpec& s) {
            K("Pa", kPositive, "shear modulus")
                .Limit(1e5, 1e13, in_pa)
                .Plausible(3e8, 5e11, "engineering solids lie in 3e8 .. 5e11 Pa (steel 81.2e9)"));
-  a.Number("rho", s.rho,
-           K("kg/m^3", kPositive, "density")
-               .Limit(1, 1e5,
-                      "rho is in kg/m^3 (steel 7810); nothing solid is lighter than 1 or denser "
-                      "than 1e5")
-               .Plausible(500, 25000, "engineering solids lie in 500 .. 25000 kg/m^3 (steel 7810)"));
+  a.Number(
+      "rho", s.rho,
+      K("kg/m^3", kPositive, "density")
+          .Limit(1, 1e5,
+                 "rho is in kg/m^3 (steel 7810); nothing solid is lighter than 1 or denser "
+                 "than 1e5")
+          .Plausible(500, 25000, "engineering solids lie in 500 .. 25000 kg/m^3 (steel 7810)"));
 }
 
 template <class A>
@@ -144,46 +145,45 @@ template <class A>
 void Describe(A& a, DiskSpec& s) {
   a.Number("at", s.at, At("axial position (on a node)"));
   int form = 0;  // the geometry form is converted to mass properties at load time
-  a.Forms(form,
-          FormsText{"either mass properties {mass, Ip, Id} or geometry {od, id, width}, not both",
-                    "both {a} and {b}", "mass properties {mass, Ip, Id} or geometry {od, id, width}",
-                    "neither"},
-          {Form<int>{0, "mass properties {mass, Ip, Id}", "",
-                     [&] {
-                       a.Number("mass", s.mass,
-                                K("kg", kPositive, "mass")
-                                    .Required()
-                                    .Limit(1e-9, 1e7,
-                                           "masses are in kg; no rotor disk weighs more than 1e7 kg")
-                                    .Plausible(1e-4, 1e5, "masses are in kg"));
-                       a.Number("Ip", s.Ip,
-                                K("kg m^2", kNonNegative, "polar moment of inertia")
-                                    .Required()
-                                    .Limit(0, 1e8,
-                                           "inertias are in kg m^2; no rotor disk comes near 1e8"));
-                       a.Number("Id", s.Id,
-                                K("kg m^2", kNonNegative,
-                                  "diametral moment of inertia about the disk's centre")
-                                    .Required()
-                                    .Limit(0, 1e8,
-                                           "inertias are in kg m^2; no rotor disk comes near 1e8")
-                                    .Meaning("diametral moment of inertia about the disk's own "
-                                             "centre"));
-                     }},
-           Form<int>{1, "geometry {od, id, width}", "",
-                     [&] {
-                       a.Special("od", K("m", kPositive, "outer diameter").Required());
-                       a.Special("id", K("m", kNonNegative, "bore")
-                                           .Type("number, 0 <= id < od")
-                                           .Default("0"));
-                       a.Special("width", K("m", kPositive, "axial width").Required());
-                       a.Special("material",
-                                 K("only `rho` is used; default the rotor material")
-                                     .Type("[material](#material)")
-                                     .Default("rotor material"));
-                       a.Convert(s);  // mass properties from the geometry (format/read.cc)
-                     },
-                     true}});
+  a.Forms(
+      form,
+      FormsText{"either mass properties {mass, Ip, Id} or geometry {od, id, width}, not both",
+                "both {a} and {b}", "mass properties {mass, Ip, Id} or geometry {od, id, width}",
+                "neither"},
+      {Form<int>{
+           0, "mass properties {mass, Ip, Id}", "",
+           [&] {
+             a.Number(
+                 "mass", s.mass,
+                 K("kg", kPositive, "mass")
+                     .Required()
+                     .Limit(1e-9, 1e7, "masses are in kg; no rotor disk weighs more than 1e7 kg")
+                     .Plausible(1e-4, 1e5, "masses are in kg"));
+             a.Number("Ip", s.Ip,
+                      K("kg m^2", kNonNegative, "polar moment of inertia")
+                          .Required()
+                          .Limit(0, 1e8, "inertias are in kg m^2; no rotor disk comes near 1e8"));
+             a.Number(
+                 "Id", s.Id,
+                 K("kg m^2", kNonNegative, "diametral moment of inertia about the disk's centre")
+                     .Required()
+                     .Limit(0, 1e8, "inertias are in kg m^2; no rotor disk comes near 1e8")
+                     .Meaning("diametral moment of inertia about the disk's own "
+                              "centre"));
+           }},
+       Form<int>{1, "geometry {od, id, width}", "",
+                 [&] {
+                   a.Special("od", K("m", kPositive, "outer diameter").Required());
+                   a.Special(
+                       "id",
+                       K("m", kNonNegative, "bore").Type("number, 0 <= id < od").Default("0"));
+                   a.Special("width", K("m", kPositive, "axial width").Required());
+                   a.Special("material", K("only `rho` is used; default the rotor material")
+                                             .Type("[material](#material)")
+                                             .Default("rotor material"));
+                   a.Convert(s);  // mass properties from the geometry (format/read.cc)
+                 },
+                 true}});
 }
 
 template <class A>
@@ -199,35 +199,31 @@ void Describe(A& a, DampingSpec& s) {
                                      .Required()
                                      .Meaning("damping ratio z of every free-free flexible mode"));
                       }},
-           Form<Kind>{Kind::kRayleigh, "{rayleigh: {alpha, beta}}",
-                      "only with damping: {rayleigh}", [&] {
-                        a.Section("rayleigh", s, K("C = alpha M + beta K").Required(),
-                                  [&] {
-                                    a.Number("alpha", s.alpha,
-                                             K("1/s", kNonNegative, "Rayleigh mass coefficient"));
-                                    a.Number("beta", s.beta,
-                                             K("s", kNonNegative,
-                                               "Rayleigh stiffness coefficient"));
-                                  });
-                      }}});
+           Form<Kind>{
+               Kind::kRayleigh, "{rayleigh: {alpha, beta}}", "only with damping: {rayleigh}", [&] {
+                 a.Section("rayleigh", s, K("C = alpha M + beta K").Required(), [&] {
+                   a.Number("alpha", s.alpha, K("1/s", kNonNegative, "Rayleigh mass coefficient"));
+                   a.Number("beta", s.beta, K("s", kNonNegative, "Rayleigh stiffness coefficient"));
+                 });
+               }}});
 }
 
 template <class A>
 void Describe(A& a, ReductionSpec& s) {
   using Kind = ReductionSpec::Kind;
   // `reduction: full` (a scalar) is read and written by format/special.h.
-  a.Forms(s.kind, FormsText{"either modes or max_frequency, not both", "both", "", ""},
-          {Form<Kind>{Kind::kModes, "{modes: n}", "only with reduction: {modes}",
-                      [&] {
-                        a.Integer("modes", s.modes,
-                                  Integer(1, kMaxModes, "free-free flexible modes kept"));
-                      }},
-           Form<Kind>{Kind::kMaxFrequency, "{max_frequency: f}",
-                      "only with reduction: {max_frequency}", [&] {
-                        a.Number("max_frequency", s.max_frequency,
-                                 K("Hz", kPositive, "keep free-free modes up to this frequency")
-                                     .Required());
-                      }}});
+  a.Forms(
+      s.kind, FormsText{"either modes or max_frequency, not both", "both", "", ""},
+      {Form<Kind>{Kind::kModes, "{modes: n}", "only with reduction: {modes}",
+                  [&] {
+                    a.Integer("modes", s.modes,
+                              Integer(1, kMaxModes, "free-free flexible modes kept"));
+                  }},
+       Form<Kind>{
+           Kind::kMaxFrequency, "{max_frequency: f}", "only with reduction: {max_frequency}", [&] {
+             a.Number("max_frequency", s.max_frequency,
+                      K("Hz", kPositive, "keep free-free modes up to this frequency").Required());
+           }}});
   a.When(s.kind != Kind::kFull, Inactive{"not with reduction: full", "", "", ""}, [&] {
     a.Flag("static_correction", s.static_correction,
            K("residual-flexibility shapes at the force ports"));
@@ -299,16 +295,17 @@ void Describe(A& a, MagneticBearingSpec& s) {
       FormsText{"either the equivalent model {stiffness, damping} or the current-stiffness model "
                 "{ki, ks, gap, pid, current_max}, not both",
                 "both {a} and {b}", "", ""},
-      {Form<Model>{Model::kEquivalent, "the equivalent model {stiffness, damping}",
-                   "only with the equivalent model {stiffness, damping}",
-                   [&] {
-                     a.Number("stiffness", s.stiffness,
-                              K("N/m", kPositive, "equivalent stiffness")
-                                  .Required("equivalent stiffness, N/m; or ki, ks, pid"));
-                     a.Number("damping", s.damping,
-                              K("N s/m", kNonNegative, "equivalent damping")
-                                  .Plausible(0, 1e8, kDampingWhy));
-                   }},
+      {Form<Model>{
+           Model::kEquivalent, "the equivalent model {stiffness, damping}",
+           "only with the equivalent model {stiffness, damping}",
+           [&] {
+             a.Number("stiffness", s.stiffness,
+                      K("N/m", kPositive, "equivalent stiffness")
+                          .Required("equivalent stiffness, N/m; or ki, ks, pid"));
+             a.Number(
+                 "damping", s.damping,
+                 K("N s/m", kNonNegative, "equivalent damping").Plausible(0, 1e8, kDampingWhy));
+           }},
        Form<Model>{Model::kCurrentStiffness,
                    "the current-stiffness model {ki, ks, gap, pid, current_max}",
                    "only with the current-stiffness model {ki, ks, gap, pid, current_max}", [&] {
@@ -375,11 +372,12 @@ void Describe(A& a, BackupBearingSpec& s) {
            K("sliding bush or rolling bearing")
                .Meaning("sliding bush, or rolling bearing with its own inner race"));
   a.Number("at", s.at, At());
-  a.Number("clearance", s.clearance,
-           K("m", kPositive, "radial clearance")
-               .Required()
-               .Limit(1e-9, 10, "the clearance is in m (typical 0.1e-3 .. 1e-3)")
-               .Plausible(1e-6, 5e-3, "the clearance is in m (typical 0.1e-3 .. 1e-3; typed in mm?)"));
+  a.Number(
+      "clearance", s.clearance,
+      K("m", kPositive, "radial clearance")
+          .Required()
+          .Limit(1e-9, 10, "the clearance is in m (typical 0.1e-3 .. 1e-3)")
+          .Plausible(1e-6, 5e-3, "the clearance is in m (typical 0.1e-3 .. 1e-3; typed in mm?)"));
   a.Number("journal_radius", s.journal_radius,
            K("m", kPositive, "rotor journal radius")
                .Required()
@@ -485,10 +483,11 @@ void Describe(A& a, UnbalanceSpec& s) {
   a.Number("at", s.at, At());
   a.Number("amount", s.amount,
            K("kg m", kNonNegative, "unbalance").Required().Meaning("unbalance m e"));
-  a.Number("phase_deg", s.phase_deg,
-           K("deg", kAny, "phase")
-               .Limit(-1e6, 1e6, "a phase in degrees; beyond 1e6 the sine of it has lost its digits")
-               .Meaning("angular position"));
+  a.Number(
+      "phase_deg", s.phase_deg,
+      K("deg", kAny, "phase")
+          .Limit(-1e6, 1e6, "a phase in degrees; beyond 1e6 the sine of it has lost its digits")
+          .Meaning("angular position"));
 }
 
 template <class A>
@@ -552,16 +551,16 @@ void Describe(A& a, SimulationSpec& s) {
            K("Hz", kNonNegative, "rate of the sample sink, 0 = sample_rate")
                .Meaning("rate of the output samples (`timeseries.csv`); 0 = `sample_rate`. "
                         "Changes no metric and not the trajectory"));
-  a.Integer("output_digits", s.output_digits,
-            Integer(0, kMaxOutputDigits,
-                    "significant digits of timeseries.csv, 0 = shortest round-trip")
-                .Type("integer 0..17")
-                .Meaning("significant digits of the channel values in `timeseries.csv`; 0 = the "
-                         "shortest text that reads back as the same double (16–17 digits for "
-                         "nearly every simulated value); 1..17 = rounded to that many digits (17 "
-                         "reads back exactly too). `time` keeps every digit. Changes only the "
-                         "file's text: no metric, not the trajectory (docs/outputs.md, "
-                         "\"timeseries.csv\")"));
+  a.Integer(
+      "output_digits", s.output_digits,
+      Integer(0, kMaxOutputDigits, "significant digits of timeseries.csv, 0 = shortest round-trip")
+          .Type("integer 0..17")
+          .Meaning("significant digits of the channel values in `timeseries.csv`; 0 = the "
+                   "shortest text that reads back as the same double (16–17 digits for "
+                   "nearly every simulated value); 1..17 = rounded to that many digits (17 "
+                   "reads back exactly too). `time` keeps every digit. Changes only the "
+                   "file's text: no metric, not the trajectory (docs/outputs.md, "
+                   "\"timeseries.csv\")"));
   a.Number("max_wall_time", s.max_wall_time,
            K("s", kNonNegative, "wall-time budget of a run, 0 = no limit")
                .Meaning("wall-clock budget: a run still going after it fails with a message (0 = "
@@ -640,8 +639,7 @@ void Describe(A& a, MetricsSpec& s) {
 
 template <class A>
 void Describe(A& a, ProblemSpec& s) {
-  a.Text("name", s.name,
-         K("problem name used in reports").Default("file name without extension"));
+  a.Text("name", s.name, K("problem name used in reports").Default("file name without extension"));
   a.Section("rotor", s.rotor, K("[rotor](#rotor)").Required().Type("map").Structural());
   a.Components("supports", s.supports, K("[linear bearings](#supports)"));
   a.Components("magnetic_bearings", s.magnetic_bearings, K("[AMBs](#magnetic_bearings)"));
@@ -656,10 +654,10 @@ void Describe(A& a, ProblemSpec& s) {
                .Limit(0, 1e7, "no rotor spins at 1e7 rpm")
                .Plausible(0, 3e5, "faster than any magnetic-bearing machine")
                .UnitText("rev/min"));
-  a.Section("drop", s.drop,
-            K("the delevitation event").Type("map").Default("see [drop](#drop)"));
-  a.Section("simulation", s.simulation,
-            K("integrator and output settings").Type("map").Default("see [simulation](#simulation)"));
+  a.Section("drop", s.drop, K("the delevitation event").Type("map").Default("see [drop](#drop)"));
+  a.Section(
+      "simulation", s.simulation,
+      K("integrator and output settings").Type("map").Default("see [simulation](#simulation)"));
   a.Section("metrics", s.metrics,
             K("severity metric settings").Type("map").Default("see [metrics](#metrics)"));
 }

@@ -31,7 +31,7 @@ struct Key {
   Range limit;
   /// Plausible engineering range (a warning outside); empty `why` = no plausibility check.
   Range plausible{-1e300, 1e300, ""};
-  bool structural = false;  ///< a change rebuilds the rotor (rotor.*, every `at`)
+  bool structural = false;    ///< a change rebuilds the rotor (rotor.*, every `at`)
   bool all_required = false;  ///< a section whose keys are all required (rotor.material)
   std::string non_empty;      ///< a required sequence: the loader's "expected" when it is empty
   // Docs table only.

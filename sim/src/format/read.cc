@@ -250,8 +250,8 @@ class ReadArchive {
     if (Collecting(key)) return;
     Run([&] {
       if (auto value = Value(key, k))
-        v = static_cast<I>(value->AsInteger(static_cast<long>(k.bounds.lower),
-                                            static_cast<long>(k.bounds.upper)));
+        v = static_cast<I>(
+            value->AsInteger(static_cast<long>(k.bounds.lower), static_cast<long>(k.bounds.upper)));
     });
   }
   void Flag(const char* key, bool& v, const Key& k) {
@@ -429,9 +429,9 @@ class ReadArchive {
       }
       if (present.empty()) continue;
       if (chosen >= 0) {
-        throw InputError(map_->KeyWhere(present), map_->KeyPath(present), text.both_expected,
-                         Replace(Replace(text.both_found, "{a}", Quote(chosen_key)), "{b}",
-                                 Quote(present)));
+        throw InputError(
+            map_->KeyWhere(present), map_->KeyPath(present), text.both_expected,
+            Replace(Replace(text.both_found, "{a}", Quote(chosen_key)), "{b}", Quote(present)));
       }
       chosen = static_cast<int>(i);
       chosen_key = present;
@@ -517,9 +517,9 @@ class ReadArchive {
     const double w = window.AsNumber(k.bounds);
     const double fs = spec_->simulation.sample_rate;
     if (w > 0 && w * fs < 1.0) {
-      window.Fail("0, all, or a window of at least one sample (>= " + FormatNumber(1.0 / fs) +
-                      " s)",
-                  FormatNumber(w));
+      window.Fail(
+          "0, all, or a window of at least one sample (>= " + FormatNumber(1.0 / fs) + " s)",
+          FormatNumber(w));
     }
     return w;
   }
