@@ -134,9 +134,11 @@ std::vector<std::string> PathTokens(const std::string& path) {
   for (const char c : path) {
     if (c == '.' || c == '[') {
       if (!cur.empty()) tokens.push_back(cur);
-      cur = c == '[' ? "[" : "";
+      cur.clear();
+      if (c == '[') cur += '[';
     } else if (c == ']') {
-      tokens.push_back(cur + "]");
+      cur += ']';
+      tokens.push_back(cur);
       cur.clear();
     } else {
       cur += c;

@@ -600,17 +600,19 @@ void Describe(A& a, SimulationSpec& s) {
                .Meaning("validity bound of the small-tilt ABB laws: a collar tilt φ with R_ABB·φ "
                         "beyond this multiple of the ABB's airgap (at any sample after the drop) "
                         "fails the run with a message (0 = no check)"));
-  a.Choice("rate_tolerance", s.rate_tolerance,
-           K("absolute tolerance of the reduced rates")
-               .Meaning("absolute tolerance of the reduced coordinates' rates: `modal` gives "
-                        "coordinate i the rate tolerance atol·max(ω_i, ω_1) in m/s at the ports "
-                        "(ω_i its basis frequency, ω_1 the first flexible one, for the rigid-body "
-                        "coordinates), so that a rate error moves the port by about atol within "
-                        "one period; `uniform` gives every rate atol in m/s (2.8× the steps on "
-                        "the turbo drop; its ensemble means agree with `modal` within their "
-                        "~2.5 % standard errors over 8 unbalance phases, and it resolves the "
-                        "deterministic first impact ~100× more tightly, 5e-8 against 5e-6, "
-                        "docs/performance.md)"));
+  a.Choice(
+      "rate_tolerance", s.rate_tolerance,
+      K("absolute tolerance of the reduced rates")
+          .Meaning(
+              "absolute tolerance of the reduced coordinates' rates: `modal` gives "
+              "coordinate i the rate tolerance atol·max(ω_i, ω_1) in m/s at the ports "
+              "(ω_i its basis frequency, ω_1 the first flexible one, for the rigid-body "
+              "coordinates), so that a rate error moves the port by about atol within "
+              "one period; `uniform` gives every rate atol in m/s (2.8× the steps of `modal` on "
+              "the turbo drop; its ensemble means agree with `modal` within their "
+              "~2.5 % standard errors over 8 unbalance phases, and it resolves the "
+              "deterministic first impact ~100× more tightly, 5e-8 against 5e-6, "
+              "docs/performance.md)"));
   a.Flag("contact_events", s.contact_events,
          K("contact starts located as integration events")
              .Meaning("contact starts as integration events: during a step every contact "
