@@ -150,7 +150,7 @@ std::vector<std::string> PathTokens(const std::string& path) {
 
 format::Catalog CatalogOf(const ProblemSpec& spec) {
   // The catalog only reads through its accessors unless a setter is called on a non-const spec.
-  return format::MakeCatalog(const_cast<ProblemSpec&>(spec));
+  return format::MakeCatalog(const_cast<ProblemSpec&>(spec), false);
 }
 
 void RequireNumeric(const format::Catalog& catalog, const format::Slot& slot) {
@@ -183,7 +183,7 @@ const std::vector<FieldInfo>& ProblemFields() {
 }
 
 const FieldInfo& DescribeField(const ProblemSpec& spec, std::string_view path) {
-  const format::Catalog catalog = CatalogOf(spec);
+  const format::Catalog catalog = format::MakeCatalog(const_cast<ProblemSpec&>(spec));
   const std::string pattern = format::Resolve(catalog, spec, path, false).info.pattern;
   for (const FieldInfo& f : ProblemFields())
     if (f.pattern == pattern) return f;
@@ -202,7 +202,7 @@ double GetNumber(const ProblemSpec& spec, std::string_view path) {
 }
 
 void SetNumber(ProblemSpec* spec, std::string_view path, double value) {
-  const format::Catalog catalog = format::MakeCatalog(*spec);
+  const format::Catalog catalog = format::MakeCatalog(*spec, false);
   const format::Slot& slot = format::Resolve(catalog, *spec, path);
   RequireNumeric(catalog, slot);
   CheckNumber(catalog, slot, value);
@@ -242,7 +242,7 @@ std::string GetText(const ProblemSpec& spec, std::string_view path) {
 }
 
 void SetText(ProblemSpec* spec, std::string_view path, std::string_view value) {
-  const format::Catalog catalog = format::MakeCatalog(*spec);
+  const format::Catalog catalog = format::MakeCatalog(*spec, false);
   const format::Slot& slot = format::Resolve(catalog, *spec, path);
   const FieldInfo& info = slot.info;
   const SourceLocation& where = catalog.Where(slot);

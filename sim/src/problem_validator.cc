@@ -16,7 +16,7 @@ namespace {
 class Checker {
  public:
   explicit Checker(const ProblemSpec& spec)
-      : spec_(spec), catalog_(format::MakeCatalog(const_cast<ProblemSpec&>(spec))) {}
+      : spec_(spec), catalog_(format::MakeCatalog(const_cast<ProblemSpec&>(spec), false)) {}
 
   void Fail(const SourceLocation& where, const std::string& path, const std::string& expected,
             const std::string& found, const std::string& hint = "") {

@@ -82,7 +82,7 @@ class WriteArchive {
   void Text(const char*, std::string&, const format::Key&) {}  // the name: written first
   template <std::size_t N>
   void Vector(const char* key, std::array<double, N>& v, const format::Key&,
-              const std::vector<std::string>&) {
+              const std::array<const char*, N>&) {
     if (!active_) return;
     std::vector<std::string> items;
     for (const double x : v) items.push_back(FormatNumber(x));
@@ -172,7 +172,8 @@ class WriteArchive {
     for (const auto& form : forms)
       if (!form.read_only && selector == form.value) form.keys();
   }
-  void Check(bool, const char*, const std::string&, const std::string&, const std::string&) {}
+  template <class F>
+  void Check(bool, const char*, F) {}
   template <class T>
   void Convert(T&) {}
 

@@ -12,8 +12,6 @@
 
 namespace touchdown::sim::format {
 
-bool Range::IsDefaultLimit() const { return why == Range{}.why; }
-
 void SetRange(FieldInfo* info, const Bounds& b) {
   info->has_lower = std::isfinite(b.lower);
   info->has_upper = std::isfinite(b.upper);
@@ -59,7 +57,7 @@ std::string Slot::GetText() const {
     case FieldType::kBool:
       return *flag ? "true" : "false";
     case FieldType::kChoice:
-      return get_choice();
+      return get_choice(choice);
     case FieldType::kText:
       return *text;
   }
@@ -73,7 +71,7 @@ bool Slot::SetText(std::string_view v) const {
       *flag = v == "true";
       return true;
     case FieldType::kChoice:
-      return set_choice(v);
+      return set_choice(choice, v);
     case FieldType::kText:
       *text = std::string(v);
       return true;
@@ -88,7 +86,9 @@ namespace {
 /// (the keys of a form not in use are listed as inactive).
 class CatalogArchive {
  public:
-  CatalogArchive(Catalog* out, const std::string& source_file) : out_(out), file_(source_file) {
+  CatalogArchive(Catalog* out, const std::string& source_file, bool docs)
+      : out_(out), file_(source_file), docs_(docs) {
+    out_->slots.reserve(256);
     Group root;
     root.where.push_back(SourceLocation{file_});
     out_->groups.push_back(root);
@@ -117,13 +117,15 @@ class CatalogArchive {
   void Choice(const char* key, E& v, const Key& k) {
     Slot& s = Add(key, FieldType::kChoice, k);
     s.info.choices = NameList<E>();
-    E* p = &v;
-    s.get_choice = [p] { return std::string(ToName(*p)); };
-    s.set_choice = [p](std::string_view text) { return FromName(text, p); };
+    s.choice = &v;
+    s.get_choice = [](const void* p) { return std::string(ToName(*static_cast<const E*>(p))); };
+    s.set_choice = [](void* p, std::string_view text) {
+      return FromName(text, static_cast<E*>(p));
+    };
   }
   template <std::size_t N>
   void Vector(const char* key, std::array<double, N>& v, const Key& k,
-              const std::vector<std::string>& docs) {
+              const std::array<const char*, N>& docs) {
     for (std::size_t i = 0; i < N; ++i) {
       Key element = k;
       element.doc = docs[i];
@@ -192,10 +194,12 @@ class CatalogArchive {
   }
   template <class T>
   void Convert(T&) {}
-  void Check(bool ok, const char* key, const std::string& expected, const std::string& found,
-             const std::string& hint) {
+  template <class F>
+  void Check(bool ok, const char* key, F texts) {
     if (ok || !active_) return;
-    out_->failed_checks.push_back({group_, item_, KeyPath(Join(rel_, key)), expected, found, hint});
+    CheckText t = texts();
+    out_->failed_checks.push_back({group_, item_, KeyPath(Join(rel_, key)), std::move(t.expected),
+                                   std::move(t.found), std::move(t.hint)});
   }
 
  private:
@@ -249,10 +253,10 @@ class CatalogArchive {
     s.item = item_;
     s.key = Join(rel_, key);
     s.path = KeyPath(s.key);
-    s.info.pattern = Join(PatternPrefix(), Join(pattern_rel_, key));
+    if (docs_) s.info.pattern = Join(PatternPrefix(), Join(pattern_rel_, key));
     s.info.type = type;
     s.info.units = k.units;
-    s.info.doc = k.doc;
+    if (docs_) s.info.doc = k.doc;
     s.info.structural = structural_ || k.structural;
     s.attr = k;
     s.active = active_;
@@ -285,6 +289,7 @@ class CatalogArchive {
 
   Catalog* out_;
   std::string file_;
+  bool docs_;
   std::size_t group_ = 0, item_ = 0;
   std::string rel_, pattern_rel_;  ///< key prefix inside the item (nested sections)
   bool structural_ = false;
@@ -396,9 +401,9 @@ ProblemSpec PrototypeSpec() {
 
 }  // namespace
 
-Catalog MakeCatalog(ProblemSpec& spec) {
+Catalog MakeCatalog(ProblemSpec& spec, bool docs) {
   Catalog catalog;
-  CatalogArchive archive(&catalog, spec.source_file);
+  CatalogArchive archive(&catalog, spec.source_file, docs);
   Describe(archive, spec);
   return catalog;
 }
@@ -478,7 +483,8 @@ Refusal NumberExpectation(const FieldInfo& info, const Key& key, double value) {
     const std::string at_least = "an integer >= " + std::to_string(static_cast<long long>(b.lower));
     if (!std::isfinite(value) || value != std::floor(value) || value < b.lower)
       return {at_least, ""};
-    if (value > b.upper) return {info.Expected(), key.limit.IsDefaultLimit() ? "" : key.limit.why};
+    if (value > b.upper)
+      return {info.Expected(), key.limit.IsDefaultLimit() ? "" : std::string(key.limit.why)};
     return {};
   }
   if (!std::isfinite(value)) return {"a finite number", ""};
@@ -487,7 +493,7 @@ Refusal NumberExpectation(const FieldInfo& info, const Key& key, double value) {
     const std::string unit = info.units.empty() || info.units == "-" ? "" : " " + info.units;
     return {"a number in [" + FormatNumber(key.limit.lo) + ", " + FormatNumber(key.limit.hi) + "]" +
                 unit,
-            key.limit.why};
+            std::string(key.limit.why)};
   }
   return {};
 }
@@ -499,7 +505,7 @@ std::string PlausibilityWarning(const FieldInfo& info, const Key& key, double va
   if (info.type == FieldType::kNumber && value == 0 && p.lo > 0) return "";
   const std::string unit = info.units.empty() || info.units == "-" ? "" : " " + info.units;
   return path + " = " + FormatNumber(value) + unit + " is outside the usual range [" +
-         FormatNumber(p.lo) + ", " + FormatNumber(p.hi) + "]" + unit + ": " + p.why;
+         FormatNumber(p.lo) + ", " + FormatNumber(p.hi) + "]" + unit + ": " + std::string(p.why);
 }
 
 }  // namespace touchdown::sim::format

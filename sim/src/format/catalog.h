@@ -43,8 +43,9 @@ struct Slot {
   long* long_value = nullptr;
   bool* flag = nullptr;
   std::string* text = nullptr;
-  std::function<std::string()> get_choice;
-  std::function<bool(std::string_view)> set_choice;
+  void* choice = nullptr;  ///< an enum member, with:
+  std::string (*get_choice)(const void*) = nullptr;
+  bool (*set_choice)(void*, std::string_view) = nullptr;
 
   bool numeric() const {
     return info.type == FieldType::kNumber || info.type == FieldType::kInteger;
@@ -68,8 +69,9 @@ struct Catalog {
   const SourceLocation& Where(const Slot& s) const { return groups[s.group].where[s.item]; }
 };
 
-/// The catalog of `spec`; its accessors refer to `spec`.
-Catalog MakeCatalog(ProblemSpec& spec);
+/// The catalog of `spec`; its accessors refer to `spec`. `docs` false: FieldInfo::pattern and
+/// ::doc are left empty (get/set by path and the validator do not need them).
+Catalog MakeCatalog(ProblemSpec& spec, bool docs = true);
 
 /// The catalog of a spec with one item in every sequence and component map: every key the
 /// format has (patterns; the accessors are not for use).

@@ -13,7 +13,7 @@
 // The archive interface (every archive implements all of it; see catalog.cc for the simplest):
 //   a.Number(key, double&, Key)       a.Integer(key, int& | long&, Key)
 //   a.Flag(key, bool&, Key)           a.Choice(key, enum&, Key)       a.Text(key, string&, Key)
-//   a.Vector(key, std::array<double, N>&, Key, {element docs})
+//   a.Vector(key, std::array<double, N>&, Key, {element docs (literals)})
 //   a.Section(key, T&, Key)           nested map, described by Describe(a, T&)
 //   a.OptionalSection(key, T&, bool& present, Key, Inactive)   presence is a setting
 //   a.Components(key, vector<T>&, Key)  map keyed by component name
@@ -22,7 +22,8 @@
 //   a.Forms(selector&, FormsText, {Form...})  alternative key sets; the keys present choose one
 //   a.Special(key, Key)                 a key whose YAML form is not a plain scalar (lists of
 //                                       names, `all`, tables): read/written by format/special.h
-//   a.Check(ok, key, expected, found, hint)   a check across keys of this struct (an error)
+//   a.Check(ok, key, texts)            a check across keys of this struct (an error); texts()
+//                                       gives its CheckText, called only when it fails
 //   a.Convert(s)                        the reader derives `s` from a read-only form's keys
 //
 // To describe a new struct: write `template <class A> void Describe(A& a, NewSpec& s)` below,
@@ -52,8 +53,8 @@ constexpr double kLooseRtol = 1e-5;
 template <class E>
 struct Form {
   E value;
-  std::string label;  ///< "mass properties {mass, Ip, Id}": the loader's message names it
-  std::string note;   ///< get/set by path for a key of another form: "only with ..."
+  std::string_view label;  ///< "mass properties {mass, Ip, Id}": the loader's message names it
+  std::string_view note;   ///< get/set by path for a key of another form: "only with ..."
   std::function<void()> keys;
   bool read_only = false;  ///< a form converted at load time (disk geometry): never written
 };
@@ -87,8 +88,8 @@ inline Key At(const char* doc = "axial position") {
       .Type("number in [0, L]");
 }
 
-inline Key Integer(long lo, long hi, std::string doc) {
-  return K("-", Bounds::Closed(static_cast<double>(lo), static_cast<double>(hi)), std::move(doc));
+inline Key Integer(long lo, long hi, std::string_view doc) {
+  return K("-", Bounds::Closed(static_cast<double>(lo), static_cast<double>(hi)), doc);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -131,8 +132,10 @@ void Describe(A& a, ShaftSectionSpec& s) {
                .Limit(0, 10, "diameters are in m (typed in mm?); no rotor is 10 m across")
                .Type("number, 0 <= id < od")
                .Meaning("inner diameter (bore)"));
-  a.Check(!(s.id >= s.od && std::isfinite(s.od) && s.od > 0), "id",
-          "an inner diameter below od = " + FormatNumber(s.od) + " m", FormatNumber(s.id), "");
+  a.Check(!(s.id >= s.od && std::isfinite(s.od) && s.od > 0), "id", [&] {
+    return CheckText{"an inner diameter below od = " + FormatNumber(s.od) + " m",
+                     FormatNumber(s.id), ""};
+  });
   a.Integer("elements", s.elements,
             Integer(1, kMaxRotorElements, "number of Timoshenko elements")
                 .Meaning("number of beam elements; at most 500 in the whole rotor (see "
@@ -444,8 +447,9 @@ void Describe(A& a, AxialBackupBearingSpec& s) {
             Integer(0, kMaxPads, "0 = continuous ring, n >= 3 pads")
                 .Type("integer 0 or >= 3")
                 .Meaning("0 = continuous ring; n >= 3 pads at equal angles, each K/n, C/n"));
-  a.Check(s.pads != 1 && s.pads != 2, "pads", "0 (a continuous ring) or a number of pads >= 3",
-          FormatNumber(s.pads), "");
+  a.Check(s.pads != 1 && s.pads != 2, "pads", [&] {
+    return CheckText{"0 (a continuous ring) or a number of pads >= 3", FormatNumber(s.pads), ""};
+  });
   // The ring law (pads: 0 only): the seed's edge-point model or its distributed continuous limit.
   const std::string pads_text = "pads: " + FormatNumber(s.pads);
   const char* ring_only = "pads: 0 for '{key}' (it applies to the continuous ring only)";

@@ -21,12 +21,12 @@ std::string Code(const std::string& s) { return "`" + s + "`"; }
 std::string Need(const Key& k) { return k.required ? ", **required**" : ", optional"; }
 
 std::string Unit(const Key& k) {
-  if (!k.units_text.empty()) return k.units_text;
+  if (!k.units_text.empty()) return std::string(k.units_text);
   if (k.units.empty() || k.units == "-") return "—";
-  return k.units;
+  return std::string(k.units);
 }
 
-std::string Meaning(const Key& k) { return k.meaning.empty() ? k.doc : k.meaning; }
+std::string Meaning(const Key& k) { return std::string(k.meaning.empty() ? k.doc : k.meaning); }
 
 template <class E>
 std::string ChoiceList() {
@@ -69,7 +69,7 @@ class DocArchive {
   void Text(const char* key, std::string& v, const Key& k) { Row(key, k, "string", v); }
   template <std::size_t N>
   void Vector(const char* key, std::array<double, N>&, const Key& k,
-              const std::vector<std::string>&) {
+              const std::array<const char*, N>&) {
     Row(key, k, "", "");
   }
   void Special(const char* key, const Key& k) {
@@ -108,11 +108,12 @@ class DocArchive {
   template <class E>
   void Forms(E&, const FormsText&, const std::vector<Form<E>>& forms) {
     for (const auto& form : forms) {
-      Current().text += "| *" + form.label + ":* | | | | |\n";
+      Current().text += "| *" + std::string(form.label) + ":* | | | | |\n";
       form.keys();
     }
   }
-  void Check(bool, const char*, const std::string&, const std::string&, const std::string&) {}
+  template <class F>
+  void Check(bool, const char*, F) {}
   template <class T>
   void Convert(T&) {}
 
@@ -122,10 +123,10 @@ class DocArchive {
   void Row(const std::string& key, const Key& k, const std::string& type,
            const std::string& default_value, bool map = false) {
     documented_.insert(Current().id + "." + key);
-    std::string t = k.type_text.empty() ? type : k.type_text;
+    std::string t = k.type_text.empty() ? type : std::string(k.type_text);
     // A type text that says itself when the key is needed is taken as written.
     if (t.find("required") == std::string::npos) t += Need(k);
-    std::string d = k.default_text;
+    std::string d(k.default_text);
     if (d.empty()) d = k.required || default_value.empty() ? "—" : default_value;
     Current().text += "| " + Code(key) + " | " + t + " | " + d + " | " + (map ? "—" : Unit(k)) +
                       " | " + Meaning(k) + " |\n";

@@ -282,7 +282,7 @@ class ReadArchive {
   }
   template <std::size_t N>
   void Vector(const char* key, std::array<double, N>& v, const Key& k,
-              const std::vector<std::string>&) {
+              const std::array<const char*, N>&) {
     if (Collecting(key)) return;
     Run([&] {
       if (auto value = Value(key, k)) {
@@ -377,7 +377,8 @@ class ReadArchive {
       auto value = Value(key, k);
       if (!value) return;
       const std::vector<YamlValue> values = value->AsSequence();
-      if (values.empty() && !k.non_empty.empty()) value->Fail(k.non_empty, "an empty sequence");
+      if (values.empty() && !k.non_empty.empty())
+        value->Fail(std::string(k.non_empty), "an empty sequence");
       bool ok = true;
       for (const auto& v : values) {
         ok &= errors_->Try([&] {
@@ -402,12 +403,12 @@ class ReadArchive {
     for (const std::string& key : Keys(body)) {
       auto value = map_->Find(key);
       if (!value) continue;
-      const std::string expected = Replace(inactive.expected, "{key}", key);
+      const std::string expected = Replace(std::string(inactive.expected), "{key}", key);
+      const std::string hint(inactive.hint);
       if (inactive.at_key) {
-        throw InputError(map_->KeyWhere(key), map_->KeyPath(key), expected, inactive.found,
-                         inactive.hint);
+        throw InputError(map_->KeyWhere(key), map_->KeyPath(key), expected, inactive.found, hint);
       }
-      value->Fail(expected, inactive.found, inactive.hint);
+      value->Fail(expected, inactive.found, hint);
     }
   }
   template <class E>
@@ -429,26 +430,29 @@ class ReadArchive {
       }
       if (present.empty()) continue;
       if (chosen >= 0) {
-        throw InputError(
-            map_->KeyWhere(present), map_->KeyPath(present), text.both_expected,
-            Replace(Replace(text.both_found, "{a}", Quote(chosen_key)), "{b}", Quote(present)));
+        throw InputError(map_->KeyWhere(present), map_->KeyPath(present),
+                         std::string(text.both_expected),
+                         Replace(Replace(std::string(text.both_found), "{a}", Quote(chosen_key)),
+                                 "{b}", Quote(present)));
       }
       chosen = static_cast<int>(i);
       chosen_key = present;
     }
     if (chosen < 0) {
       if (!text.neither_expected.empty())
-        throw InputError(map_->where(), map_->path(), text.neither_expected, text.neither_found);
+        throw InputError(map_->where(), map_->path(), std::string(text.neither_expected),
+                         std::string(text.neither_found));
       chosen = 0;
     }
     selector = forms[chosen].value;
     forms[chosen].keys();
   }
-  void Check(bool ok, const char* key, const std::string& expected, const std::string& found,
-             const std::string& hint) {
+  template <class F>
+  void Check(bool ok, const char* key, F texts) {
     if (collect_ || ok) return;
-    if (auto value = map_->Find(key)) value->Fail(expected, found, hint);
-    throw InputError(map_->where(), map_->KeyPath(key), expected, found, hint);
+    const CheckText t = texts();
+    if (auto value = map_->Find(key)) value->Fail(t.expected, t.found, t.hint);
+    throw InputError(map_->where(), map_->KeyPath(key), t.expected, t.found, t.hint);
   }
 
   /// The keys of the top level.
@@ -494,13 +498,13 @@ class ReadArchive {
   /// The value of `key`: nullopt when absent and optional; the missing-key error when required.
   std::optional<YamlValue> Value(const char* key, const Key& k) {
     if (auto value = map_->Find(key)) return value;
-    if (k.required || all_required_) map_->Get(key, k.what);  // throws
+    if (k.required || all_required_) map_->Get(key, std::string(k.what));  // throws
     return std::nullopt;
   }
 
   /// `at`: axial position in [0, length] m (node placement is checked at assembly).
   double ReadAt(const Key& k) {
-    const YamlValue value = map_->Get("at", k.what);
+    const YamlValue value = map_->Get("at", std::string(k.what));
     const double at = value.AsNumber();
     const double tol = kPositionTolerance * length_;
     if (at < -tol || at > length_ + tol) {
