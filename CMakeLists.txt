@@ -51,6 +51,7 @@ target_compile_options(touchdown_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>)
 
 add_subdirectory(sim)
+add_subdirectory(eval)
 add_subdirectory(optimize)
 add_subdirectory(identify)
 add_subdirectory(cli)

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "simulation_adapter.h"
+#include "touchdown/sim/model.h"
+#include "touchdown/sim/problem_loader.h"
+#include "touchdown/sim/simulator.h"
 #include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::identify {
@@ -177,18 +179,20 @@ void CheckAgainstProblem(const IdentificationSpec& s) {
     const DropTest& d = s.data[i];
     sim::ProblemSpec spec;
     try {
-      spec = internal::LoadDropProblem(s.problem, d.overrides);
+      spec = sim::LoadProblem(s.problem, d.overrides);
     } catch (const InputError& e) {
       Rethrow(d.where, "data[" + std::to_string(i) + "].overrides", e);
     }
     for (const ParameterSpec& p : s.parameters) {
       try {
-        internal::WithValues(s.problem, d.overrides, {p.path}, {p.initial});
+        std::vector<sim::Override> o = d.overrides;
+        o.push_back({p.path, sim::FormatNumber(p.initial)});
+        sim::LoadProblem(s.problem, o);
       } catch (const InputError& e) {
         Rethrow(p.where, "parameters." + p.path, e);
       }
     }
-    channels = internal::ChannelNames(spec);
+    channels = sim::ChannelNames(*sim::AssembleModel(spec));
   }
   for (const FitChannel& c : s.fit) {
     if (std::find(channels.begin(), channels.end(), c.name) != channels.end()) continue;

@@ -1,9 +1,6 @@
 #include "touchdown/identify/identify.h"
 
 #include <ceres/ceres.h>
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -13,12 +10,11 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "fit_analysis.h"
-#include "simulation_adapter.h"
+#include "touchdown/eval/evaluation.h"
 #include "touchdown/identify/equation_error.h"
 #include "touchdown/identify/measured_data.h"
 #include "touchdown/sim/error.h"
@@ -33,8 +29,8 @@ using sim::InputError;
 // the windows and the measured channels resampled onto them.
 struct PreparedDrop {
   std::string file;
-  std::vector<sim::Override> overrides;  // the drop's, plus a shortened duration
-  sim::ProblemSpec problem;              // the problem file with `overrides` applied
+  std::vector<sim::Override> overrides;      // the drop's, plus a shortened duration
+  std::shared_ptr<const eval::BaseProblem> problem;  // the problem file with `overrides`
   std::vector<double> time;
   std::vector<std::vector<double>> measured;  // [channel][sample]
 };
@@ -44,6 +40,19 @@ double Scale(const ParameterSpec& p) {
   if (p.initial != 0) return std::abs(p.initial);
   if (std::isfinite(p.upper - p.lower)) return p.upper - p.lower;
   return 1;
+}
+
+// The problem file with the drop's overrides, then the parameters at `values`.
+sim::ProblemSpec WithValues(const std::string& problem_file, std::vector<sim::Override> overrides,
+                            const std::vector<std::string>& paths,
+                            const std::vector<double>& values) {
+  for (size_t i = 0; i < paths.size(); ++i)
+    overrides.push_back({paths[i], sim::FormatNumber(values[i])});
+  return sim::LoadProblem(problem_file, overrides);
+}
+
+std::vector<std::string> ChannelNames(const sim::ProblemSpec& spec) {
+  return sim::ChannelNames(*sim::AssembleModel(spec));
 }
 
 std::vector<PreparedDrop> Prepare(const IdentificationSpec& spec) {
@@ -56,9 +65,8 @@ std::vector<PreparedDrop> Prepare(const IdentificationSpec& spec) {
   }
   for (size_t d = 0; d < spec.data.size(); ++d) {
     const DropTest& test = spec.data[d];
-    const sim::ProblemSpec problem =
-        internal::WithValues(spec.problem, test.overrides, paths, initial);
-    const MeasuredData data = LoadMeasuredData(test.file, internal::ChannelNames(problem));
+    const sim::ProblemSpec problem = WithValues(spec.problem, test.overrides, paths, initial);
+    const MeasuredData data = LoadMeasuredData(test.file, ChannelNames(problem));
     std::vector<FitWindow> windows = test.windows.empty() ? spec.windows : test.windows;
     if (windows.empty()) windows.push_back({data.time.front(), data.time.back(), test.where});
     const double fs = problem.simulation.sample_rate;
@@ -98,7 +106,7 @@ std::vector<PreparedDrop> Prepare(const IdentificationSpec& spec) {
     // The fit needs the drop only up to the last window: end the simulation there.
     const double end = std::min(problem.simulation.duration, t_end + 2 / fs);
     p.overrides.push_back({"simulation.duration", sim::FormatNumber(end)});
-    p.problem = internal::LoadDropProblem(spec.problem, p.overrides);  // once per drop
+    p.problem = eval::BaseProblem::FromFile(spec.problem, p.overrides);  // once per drop
     drops.push_back(std::move(p));
   }
   return drops;
@@ -110,7 +118,7 @@ class OutputErrorModel {
   using Columns = std::vector<std::vector<double>>;  // [channel][sample]
 
   OutputErrorModel(const IdentificationSpec& spec, std::vector<PreparedDrop> drops, int threads)
-      : spec_(spec), drops_(std::move(drops)), threads_(threads) {
+      : spec_(spec), drops_(std::move(drops)), executor_(eval::MakeThreadExecutor(threads)) {
     for (const ParameterSpec& p : spec.parameters) {
       paths_.push_back(p.path);
       scale_.push_back(Scale(p));
@@ -120,6 +128,13 @@ class OutputErrorModel {
       sigma_.push_back(c.sigma);
     }
     for (const PreparedDrop& d : drops_) residuals_ += d.time.size() * channels_.size();
+    // One evaluation per drop (its problem, the parameters' paths); the rotors and the results
+    // are shared by all. The fit compares every requested sample: runs go on past a stop.
+    eval::EvaluationOptions o;
+    o.stop_when_rotor_stopped = false;
+    const auto rotors = std::make_shared<eval::RotorCache>();
+    for (const PreparedDrop& d : drops_)
+      evaluations_.push_back(std::make_unique<eval::Evaluation>(d.problem, paths_, o, rotors));
   }
 
   int residuals() const { return static_cast<int>(residuals_); }
@@ -141,9 +156,9 @@ class OutputErrorModel {
                  std::vector<std::vector<std::vector<double>>>* sim) const {
     sim->assign(drops_.size(), {});
     for (size_t d = 0; d < drops_.size(); ++d) {
-      const std::shared_ptr<const Columns> r = Run(values, d);
-      if (!r) return false;
-      (*sim)[d] = *r;
+      const std::vector<std::shared_ptr<const Columns>> r = Run({{values, d}});
+      if (!r[0]) return false;
+      (*sim)[d] = *r[0];
     }
     return true;
   }
@@ -179,15 +194,10 @@ class OutputErrorModel {
         }
       }
     }
-    std::vector<std::pair<size_t, size_t>> tasks;  // (point, drop)
+    std::vector<std::pair<std::vector<double>, size_t>> tasks;  // (point, drop)
     for (size_t p = 0; p < points.size(); ++p)
-      for (size_t d = 0; d < drops_.size(); ++d) tasks.emplace_back(p, d);
-    std::vector<std::shared_ptr<const Columns>> runs(tasks.size());
-    tbb::task_arena arena(threads_);
-    arena.execute([&] {
-      tbb::parallel_for(size_t{0}, tasks.size(),
-                        [&](size_t k) { runs[k] = Run(points[tasks[k].first], tasks[k].second); });
-    });
+      for (size_t d = 0; d < drops_.size(); ++d) tasks.emplace_back(points[p], d);
+    const std::vector<std::shared_ptr<const Columns>> runs = Run(tasks);
     for (const auto& r : runs)
       if (!r) return false;
     const auto residual = [&](size_t p, std::vector<double>* out) {
@@ -232,49 +242,42 @@ class OutputErrorModel {
   void SetFree(std::vector<bool> free) { free_ = std::move(free); }
 
  private:
-  // The simulated fitted channels of drop d at parameter values v, null if the run failed
-  // (cached; thread-safe).
-  std::shared_ptr<const Columns> Run(const std::vector<double>& v, size_t d) const {
-    std::vector<double> key = v;
-    key.push_back(static_cast<double>(d));
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      const auto it = cache_.find(key);
-      if (it != cache_.end()) return it->second.ok ? it->second.columns : nullptr;
+  // The simulated fitted channels of each (parameter values v, drop d), null where the run
+  // failed or the problem rejected v: one batch of the evaluation layer, in parallel, cached by
+  // content (bounded: old points are not asked again).
+  std::vector<std::shared_ptr<const Columns>> Run(
+      const std::vector<std::pair<std::vector<double>, size_t>>& tasks) const {
+    std::vector<eval::Job> jobs;
+    for (const auto& [v, d] : tasks) {
+      eval::Job job;
+      job.evaluation = evaluations_[d].get();
+      job.item.values = v;
+      job.item.sampling = {true, drops_[d].time, channels_};
+      jobs.push_back(std::move(job));
     }
-    CacheEntry e;
-    const PreparedDrop& drop = drops_[d];
-    sim::ProblemSpec problem;
-    try {
-      problem = internal::WithValues(drop.problem, spec_.problem, drop.overrides, paths_, v);
-    } catch (const InputError&) {
-      e.ok = false;  // a value the problem rejects (outside its physical range)
+    eval::BatchOptions o;
+    o.on_done = [&](size_t, const eval::Result& r, eval::Origin origin) {
+      if (origin == eval::Origin::kRun && !r.rejected) ++simulations_;
+    };
+    const std::vector<eval::Result> results = eval::Run(jobs, *executor_, &cache_, o);
+    std::vector<std::shared_ptr<const Columns>> out;
+    for (size_t k = 0; k < results.size(); ++k) {
+      const eval::Result& r = results[k];
+      const bool ok = !r.rejected && r.IsSuccess() && r.time.size() == drops_[tasks[k].second].time.size();
+      out.push_back(ok ? std::make_shared<const Columns>(r.columns) : nullptr);
     }
-    if (e.ok) {
-      const internal::SampledRun run = internal::SimulateAt(problem, drop.time, channels_);
-      ++simulations_;
-      e.ok = run.summary.IsSuccess() && run.time.size() == drop.time.size();
-      e.columns = std::make_shared<const Columns>(run.columns);
-    }
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (cache_.size() > 256) cache_.clear();  // bounded: old points are not asked again
-    cache_.emplace(key, e);
-    return e.ok ? e.columns : nullptr;
+    return out;
   }
 
-  struct CacheEntry {
-    bool ok = true;
-    std::shared_ptr<const Columns> columns;
-  };
   const IdentificationSpec& spec_;
   std::vector<PreparedDrop> drops_;
-  int threads_;
+  std::unique_ptr<eval::Executor> executor_;
+  std::vector<std::unique_ptr<eval::Evaluation>> evaluations_;  // per drop
   std::vector<std::string> paths_, channels_;
   std::vector<double> scale_, sigma_;
   std::vector<bool> free_;
   size_t residuals_ = 0;
-  mutable std::mutex mutex_;
-  mutable std::map<std::vector<double>, CacheEntry> cache_;
+  mutable eval::ResultCache cache_{256};
   mutable std::atomic<long> simulations_{0};
 };
 
@@ -383,7 +386,7 @@ FitResult EquationError(const IdentificationSpec& spec) {
   std::vector<AbbDropData> drops;
   data.reserve(spec.data.size());
   for (const DropTest& test : spec.data) {
-    const sim::ProblemSpec problem = internal::LoadDropProblem(spec.problem, test.overrides);
+    const sim::ProblemSpec problem = sim::LoadProblem(spec.problem, test.overrides);
     const auto it =
         std::find_if(problem.axial_backup_bearings.begin(), problem.axial_backup_bearings.end(),
                      [&](const sim::AxialBackupBearingSpec& b) { return b.name == abb; });
@@ -397,7 +400,7 @@ FitResult EquationError(const IdentificationSpec& spec) {
         p->lower = std::min(p->lower, p->initial);
         p->upper = std::max(p->upper, p->initial);
       }
-    data.push_back(LoadMeasuredData(test.file, internal::ChannelNames(problem)));
+    data.push_back(LoadMeasuredData(test.file, ChannelNames(problem)));
     AbbDropData d;
     d.data = &data.back();
     d.windows = test.windows.empty() ? spec.windows : test.windows;

@@ -5,7 +5,9 @@
 #include <random>
 #include <sstream>
 
-#include "simulation_adapter.h"
+#include "touchdown/sim/model.h"
+#include "touchdown/sim/sample_sink.h"
+#include "touchdown/sim/simulator.h"
 #include "touchdown/sim/error.h"
 #include "touchdown/sim/yaml_reader.h"
 
@@ -97,11 +99,15 @@ MeasuredData Synthesize(const MeasuredData& record, const SynthesizeOptions& o) 
 
 MeasuredData SimulateRecord(const sim::ProblemSpec& spec, sim::SimulationSummary* summary) {
   MeasuredData d;
-  internal::SampledRun run = internal::SimulateAll(spec, &d.channels);
-  if (summary) *summary = run.summary;
+  sim::SampleRecorder recorder;
+  sim::SimulateOptions options;
+  options.stop_when_rotor_stopped = false;  // the record covers the whole duration
+  const sim::SimulationSummary s = sim::Simulate(*sim::AssembleModel(spec), options, &recorder);
+  if (summary) *summary = s;
   d.file = spec.source_file.empty() ? "simulation" : spec.source_file;
-  d.time = std::move(run.time);
-  d.columns = std::move(run.columns);
+  d.channels = recorder.channels();
+  d.time = recorder.time();
+  for (const std::string& c : d.channels) d.columns.push_back(recorder.Column(c));
   return d;
 }
 

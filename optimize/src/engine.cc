@@ -1,20 +1,16 @@
-// The evaluation engine (engine.h): parallel simulations on TBB, placed by index; the content-
-// keyed cache in DIR/evaluations.csv, written in a fixed order and flushed per row.
+// The evaluation engine (engine.h): design points x scenarios x members as one keyed batch of
+// the evaluation layer (eval::RunKeyed: parallel, placed by index, each key once); the content-
+// keyed cache persisted in DIR/evaluations.csv, written in a fixed order and flushed per row.
 #include "touchdown/optimize/engine.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
-#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <filesystem>
 #include <mutex>
-#include <thread>
 
 #include "csv.h"
 #include "study_output.h"
+#include "touchdown/eval/batch.h"
+#include "touchdown/eval/executor.h"
 #include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::optimize {
@@ -27,7 +23,7 @@ const std::vector<std::string> kFixedColumns = {"point", "scenario", "member",
                                                 "key",   "status",   "reason"};
 
 void LoadCache(const std::string& path, const std::vector<std::string>& metric_names,
-               std::map<std::string, SimulationResult>* cache) {
+               eval::ResultCache* cache) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return;  // an unreadable path is no cache; writing it reports why
   const CsvTable t = ReadCsvFile(path);
@@ -39,7 +35,7 @@ void LoadCache(const std::string& path, const std::vector<std::string>& metric_n
   std::vector<std::pair<std::string, int>> columns;
   for (const std::string& m : metric_names) columns.push_back({m, t.Column(m)});
   for (const auto& row : t.rows) {
-    if (cache->count(row[key])) continue;
+    if (cache->Contains(row[key])) continue;
     SimulationResult r;
     r.status = row[status];
     r.reason = row[reason];
@@ -50,7 +46,7 @@ void LoadCache(const std::string& path, const std::vector<std::string>& metric_n
     } catch (const std::exception&) {
       continue;  // a damaged row is simply run again
     }
-    (*cache)[row[key]] = std::move(r);
+    cache->Store(row[key], std::move(r));
   }
 }
 
@@ -69,13 +65,12 @@ bool EngineOptions::IsValid(std::string* why) const {
 }
 
 struct Engine::Impl {
-  std::map<std::string, SimulationResult> cache;
+  eval::ResultCache cache;
   CsvWriter evaluations;
   std::string scratch_path;
-  std::mutex mutex;
+  std::mutex mutex;  // progress_ (also read by Plan/SetBest from the caller's thread)
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  std::unique_ptr<tbb::global_control> parallelism;  // lets --threads exceed the core count
-  std::unique_ptr<tbb::task_arena> arena;
+  std::unique_ptr<eval::Executor> executor;
   bool interrupted = false;
 };
 
@@ -111,12 +106,7 @@ Engine::Engine(const StudySpec& study, std::shared_ptr<const Evaluator> evaluato
   std::string why;
   if (!options_.IsValid(&why)) throw sim::InputError("engine options: " + why);
   metric_names_ = evaluator_->MetricNames();
-  const int threads = options_.threads > 0
-                          ? options_.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  impl_->parallelism = std::make_unique<tbb::global_control>(
-      tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-  impl_->arena = std::make_unique<tbb::task_arena>(threads);
+  impl_->executor = eval::MakeThreadExecutor(options_.threads);
   if (options_.output_dir.empty()) return;
 
   fs::create_directories(options_.output_dir);
@@ -132,7 +122,7 @@ Engine::Engine(const StudySpec& study, std::shared_ptr<const Evaluator> evaluato
     std::vector<std::string> header = {"key", "status", "reason"};
     header.insert(header.end(), metric_names_.begin(), metric_names_.end());
     scratch.Open(tmp, header);
-    for (const auto& [key, r] : impl_->cache) {
+    for (const auto& [key, r] : impl_->cache.Entries()) {
       std::vector<std::string> row = {key, r.status, r.reason};
       for (const std::string& m : metric_names_) {
         const auto it = r.metrics.find(m);
@@ -211,17 +201,9 @@ std::vector<PointResult> Engine::Evaluate(const std::vector<std::vector<Setting>
     points[p].members = M;
     points[p].sims.resize(per_point);
   }
-  auto result_of = [&](int i) -> SimulationResult& {
-    return points[i / per_point].sims[i % per_point];
-  };
-
-  // Settings and keys; which simulations must run (first occurrence of each uncached key).
+  // Settings and keys, in index order.
   std::vector<std::vector<Setting>> settings(n);
   std::vector<std::string> keys(n);
-  std::vector<int> source(n, -1);  // index whose result this one copies (-1: from the cache)
-  std::vector<char> known(n, 0);
-  std::vector<int> tasks;
-  std::map<std::string, int> first;
   for (int i = 0; i < n; ++i) {
     const int p = i / per_point, s = (i % per_point) / M, m = i % M;
     std::vector<Setting>& set = settings[i];
@@ -229,23 +211,10 @@ std::vector<PointResult> Engine::Evaluate(const std::vector<std::vector<Setting>
     set.insert(set.end(), members[m].begin(), members[m].end());
     set.insert(set.end(), designs[p].begin(), designs[p].end());
     keys[i] = evaluator_->Key(set);
-    const auto c = impl_->cache.find(keys[i]);
-    if (c != impl_->cache.end()) {
-      result_of(i) = c->second;
-      known[i] = 1;
-    } else if (const auto f = first.find(keys[i]); f != first.end()) {
-      source[i] = f->second;
-    } else {
-      first[keys[i]] = i;
-      source[i] = i;
-      tasks.push_back(i);
-    }
   }
 
-  int next_row = 0;
-  auto row_of = [&](int i) {
+  auto row_of = [&](int i, const SimulationResult& r) {
     const int s = (i % per_point) / M, m = i % M;
-    const SimulationResult& r = result_of(i);
     std::vector<std::string> row = {std::to_string(points[i / per_point].id),
                                     study_.scenarios[s].name,
                                     std::to_string(m),
@@ -258,82 +227,32 @@ std::vector<PointResult> Engine::Evaluate(const std::vector<std::vector<Setting>
     }
     return row;
   };
-  auto report = [&](bool from_cache, bool failed) {
+  eval::BatchOptions batch;
+  batch.interrupt = options_.interrupt;
+  // Progress as results come; rows in index order (interrupted simulations are not recorded:
+  // --resume runs them again).
+  batch.on_done = [&](std::size_t, const SimulationResult& r, eval::Origin origin) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (r.status == "interrupted") {
+      if (origin == eval::Origin::kRun) impl_->interrupted = true;
+      return;
+    }
     ++progress_.done;
-    if (!from_cache) ++progress_.run;
-    if (failed) ++progress_.failed;
+    if (origin == eval::Origin::kRun) ++progress_.run;
+    if (!r.IsSuccess()) ++progress_.failed;
     progress_.elapsed = elapsed();
     if (options_.progress) options_.progress(progress_);
   };
-
-  std::vector<char> written(n, 0);
-  // Under the lock: resolve copies, write the ready prefix of rows in index order.
-  auto flush_ready = [&] {
-    while (next_row < n) {
-      const int i = next_row;
-      if (!known[i] && source[i] >= 0 && source[i] != i && known[source[i]]) {
-        result_of(i) = result_of(source[i]);
-        known[i] = 1;
-        if (result_of(i).status != "interrupted") report(true, !result_of(i).IsSuccess());
-      }
-      if (!known[i]) break;
-      if (impl_->evaluations.is_open() && result_of(i).status != "interrupted")
-        impl_->evaluations.Write(row_of(i));
-      written[i] = 1;
-      ++next_row;
-    }
+  batch.on_ready = [&](std::size_t i, const SimulationResult& r, eval::Origin) {
+    if (impl_->evaluations.is_open() && r.status != "interrupted")
+      impl_->evaluations.Write(row_of(static_cast<int>(i), r));
   };
-  {
-    std::lock_guard<std::mutex> lock(impl_->mutex);
-    for (int i = 0; i < n; ++i)
-      if (known[i]) report(true, !result_of(i).IsSuccess());
-    flush_ready();
-  }
+  const std::vector<SimulationResult> results = eval::RunKeyed(
+      *impl_->executor, keys,
+      [&](std::size_t i) { return evaluator_->Run(settings[i], options_.interrupt); },
+      &impl_->cache, batch);
+  for (int i = 0; i < n; ++i) points[i / per_point].sims[i % per_point] = results[i];
 
-  const std::atomic<bool>* interrupt = options_.interrupt;
-  impl_->arena->execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, static_cast<int>(tasks.size()), 1),
-        [&](const tbb::blocked_range<int>& range) {
-          for (int t = range.begin(); t != range.end(); ++t) {
-            const int i = tasks[t];
-            SimulationResult r;
-            if (interrupt && interrupt->load()) {
-              r.status = "interrupted";
-              r.reason = "the study was interrupted before this simulation started";
-            } else {
-              r = evaluator_->Run(settings[i], interrupt);
-              if (r.status != "interrupted" && interrupt && interrupt->load() && !r.IsSuccess())
-                r.status = "interrupted";
-            }
-            std::lock_guard<std::mutex> lock(impl_->mutex);
-            const bool done = r.status != "interrupted";
-            if (done)
-              impl_->cache[keys[i]] = r;
-            else
-              impl_->interrupted = true;
-            result_of(i) = std::move(r);
-            known[i] = 1;
-            if (done) report(false, !result_of(i).IsSuccess());
-            flush_ready();
-          }
-        },
-        tbb::simple_partitioner());
-  });
-
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  // Copies of interrupted simulations are interrupted too; rows not yet written (after an
-  // interrupted one) are written now, out of order: they are in the cache for --resume, and a
-  // resumed study rewrites evaluations.csv in order.
-  for (int i = 0; i < n; ++i) {
-    if (!known[i] && source[i] >= 0) {
-      result_of(i) = result_of(source[i]);
-      known[i] = 1;
-    }
-    if (!written[i] && impl_->evaluations.is_open() && result_of(i).status != "interrupted")
-      impl_->evaluations.Write(row_of(i));
-    written[i] = 1;
-  }
   for (PointResult& p : points)
     for (const SimulationResult& r : p.sims) {
       if (r.status == "interrupted")

@@ -1,49 +1,25 @@
-// The simulator behind the Evaluator interface: the one adapter between the studies and the
-// sim library's problem/assembly/simulation API. Also the analytic evaluator of the tests, the
-// study checks against an evaluator, the content hash and the code version.
+// The simulator behind the Evaluator interface: an eval::Evaluation of the study's problem (the
+// evaluation layer under optimize and identify), a simulation's settings as its overrides. Also
+// the analytic evaluator of the tests and the study checks against an evaluator.
 #include "touchdown/optimize/evaluator.h"
 
 #include <yaml-cpp/yaml.h>
 
-#include <boost/uuid/detail/sha1.hpp>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
-#include "touchdown/sim/model.h"
+#include "touchdown/eval/evaluation.h"
 #include "touchdown/sim/problem_loader.h"
 #include "touchdown/sim/problem_schema.h"
 #include "touchdown/sim/simulator.h"
 #include "touchdown/sim/yaml_reader.h"
 
-#ifndef TOUCHDOWN_CODE_VERSION
-#define TOUCHDOWN_CODE_VERSION "touchdown (unknown version)"
-#endif
-
 namespace touchdown::optimize {
 namespace {
 
 using sim::InputError;
-
-// Every scalar number of summary.json by dotted name (arrays skipped, null = NaN). wall_time is
-// left out: it is not a property of the design and differs from run to run.
-void Flatten(const nlohmann::json& j, const std::string& prefix,
-             std::map<std::string, double>* out) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (name == "wall_time") continue;
-    if (it->is_object()) {
-      Flatten(*it, name, out);
-    } else if (it->is_number()) {
-      (*out)[name] = it->get<double>();
-    } else if (it->is_null()) {
-      (*out)[name] = std::nan("");
-    }
-  }
-}
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -102,93 +78,45 @@ YAML::Node FindNode(const YAML::Node& root, const std::string& path) {
 class SimulatorEvaluator final : public Evaluator {
  public:
   SimulatorEvaluator(std::string path, std::vector<Setting> base)
-      : path_(std::move(path)), base_(std::move(base)), text_(ReadFile(path_)) {
-    spec_ = sim::LoadProblemFromString(text_, path_, ToOverrides(base_, {}));
+      : path_(std::move(path)),
+        base_(std::move(base)),
+        text_(ReadFile(path_)),
+        evaluation_(eval::BaseProblem::FromText(text_, path_, ToOverrides(base_, {})), {}) {
     doc_tree_ = sim::ParseYaml(text_, path_);
-    // One rotor (FE matrices, modes, reduction) for the whole study; AssembleModel reuses it for
-    // every simulation whose overrides leave the rotor structure alone and rebuilds otherwise.
-    try {
-      rotor_ = sim::AssembleRotor(spec_);
-    } catch (const InputError&) {
-      rotor_ = nullptr;  // the base problem does not assemble: every Run reports why
-    }
   }
 
   std::vector<std::string> MetricNames() const override {
     // The summary of this problem with every component's entry present.
+    const sim::ProblemSpec& spec = evaluation_.base().spec();
     sim::SimulationSummary s;
-    std::set<std::string> scored(spec_.metrics.bearings.begin(), spec_.metrics.bearings.end());
-    for (const auto& bb : spec_.backup_bearings) {
+    std::set<std::string> scored(spec.metrics.bearings.begin(), spec.metrics.bearings.end());
+    for (const auto& bb : spec.backup_bearings) {
       s.first_contact_time[bb.name] = 0.0;
       s.peak_force[bb.name] = 0.0;
       s.whirl[bb.name] = {};
       if (scored.empty() || scored.count(bb.name)) s.vval[bb.name] = 0.0;
     }
-    for (const auto& abb : spec_.axial_backup_bearings) {
+    for (const auto& abb : spec.axial_backup_bearings) {
       s.first_contact_time[abb.name] = 0.0;
       s.peak_force[abb.name] = 0.0;
     }
     s.stop_time = 0.0;
-    std::map<std::string, double> flat;
-    Flatten(nlohmann::json::parse(s.ToJson()), "", &flat);
     std::vector<std::string> names;
-    for (const auto& [name, v] : flat) names.push_back(name);
+    for (const auto& [name, v] : eval::SummaryMetrics(s)) names.push_back(name);
     return names;
   }
 
-  // The effective problem's YAML (WriteProblemYaml: every key, numbers in shortest round-trip
-  // form) and the code version: settings that reach the same problem by different texts
-  // (0.1 and 1e-1, a scenario and a --set) share a key; the problem file's comments and layout
-  // do not enter it. Settings the problem rejects keep a text key (their failure is cached too).
+  // The effective problem's content key (eval::Evaluation::Key): settings that reach the same
+  // problem by different texts (0.1 and 1e-1, a scenario and a --set) share a key; the problem
+  // file's comments and layout do not enter it. Settings the problem rejects keep a text key
+  // (their failure is cached too).
   std::string Key(const std::vector<Setting>& settings) const override {
-    try {
-      return ContentHash(CodeVersion() + "\nsimulate\n" + sim::WriteProblemYaml(Resolve(settings)));
-    } catch (const InputError&) {
-      return ContentHash(CodeVersion() + "\nsimulate-rejected\n" + path_ + "\n" + text_ +
-                         "\n--set\n" + SettingsText(base_) + SettingsText(settings));
-    }
-  }
-
-  // The problem with `settings` applied: a copy of the base spec (loaded once, `base` settings
-  // applied) changed by typed SetText at each path, then validated as the loader validates. A
-  // setting the schema cannot apply in place (a key absent from the problem, a disk's geometry,
-  // a whole section) or a structural key (rotor.*, `at`: see sim::FieldInfo::structural) falls
-  // back to reloading the text with the settings as overrides, which also gives the loader's
-  // error for a bad value. Both give equal specs (tested for every numeric key).
-  sim::ProblemSpec Resolve(const std::vector<Setting>& settings) const {
-    sim::ProblemSpec spec = spec_;
-    try {
-      for (const Setting& s : settings) {
-        // A structural key rebuilds the rotor anyway (seconds): the reload costs nothing
-        // there, and the loader derives values from some of them (rotor.material.*).
-        if (sim::DescribeField(spec, s.path).structural) throw InputError("structural");
-        sim::SetText(&spec, s.path, s.value);
-      }
-      sim::ValidateProblem(spec);
-      return spec;
-    } catch (const InputError&) {
-      return sim::LoadProblemFromString(text_, path_, ToOverrides(base_, settings));
-    }
+    return evaluation_.Key(Item(settings));
   }
 
   SimulationResult Run(const std::vector<Setting>& settings,
                        const std::atomic<bool>* interrupt) const override {
-    SimulationResult r;
-    try {
-      const sim::ProblemSpec spec = Resolve(settings);
-      const auto model = rotor_ ? sim::AssembleModel(spec, rotor_) : sim::AssembleModel(spec);
-      sim::SimulateOptions options;
-      options.interrupt = interrupt;
-      const sim::SimulationSummary s = sim::Simulate(*model, options);
-      r.status = sim::ToString(s.status);
-      r.reason = s.message;
-      if (!s.IsSuccess() && interrupt && interrupt->load()) r.status = "interrupted";
-      Flatten(nlohmann::json::parse(s.ToJson()), "", &r.metrics);
-    } catch (const std::exception& e) {
-      r.status = "failed";
-      r.reason = e.what();
-    }
-    return r;
+    return evaluation_.Simulate(Item(settings), interrupt);
   }
 
   void CheckNumericPath(const std::string& path, const std::string& role,
@@ -233,7 +161,7 @@ class SimulatorEvaluator final : public Evaluator {
     std::string head = "# " + path_ + " with\n";
     for (const Setting& s : base_) head += "#   " + s.path + " = " + s.value + "\n";
     for (const Setting& s : settings) head += "#   " + s.path + " = " + s.value + "\n";
-    return head + sim::WriteProblemYaml(Resolve(settings));
+    return head + sim::WriteProblemYaml(evaluation_.Apply(Item(settings)));
   }
 
   // Scenario settings must load (checked by CheckStudy through this).
@@ -248,12 +176,17 @@ class SimulatorEvaluator final : public Evaluator {
   }
 
  private:
+  static eval::Item Item(const std::vector<Setting>& settings) {
+    eval::Item item;
+    item.overrides = ToOverrides(settings, {});
+    return item;
+  }
+
   std::string path_;
   std::vector<Setting> base_;
   std::string text_;
-  sim::ProblemSpec spec_;
+  eval::Evaluation evaluation_;  ///< the base problem (with `base_`), its shared rotors
   YAML::Node doc_tree_;
-  std::shared_ptr<const sim::Rotor> rotor_;  ///< shared by every simulation that fits it
 };
 
 class FunctionEvaluator final : public Evaluator {
@@ -316,21 +249,6 @@ void CheckMetric(const std::string& metric, const std::string& key_path,
 }
 
 }  // namespace
-
-const std::string& CodeVersion() {
-  static const std::string v = TOUCHDOWN_CODE_VERSION;
-  return v;
-}
-
-std::string ContentHash(const std::string& text) {
-  boost::uuids::detail::sha1 sha;
-  sha.process_bytes(text.data(), text.size());
-  boost::uuids::detail::sha1::digest_type digest;
-  sha.get_digest(digest);
-  char hex[41];
-  for (int i = 0; i < 5; ++i) std::snprintf(hex + 8 * i, 9, "%08x", digest[i]);
-  return std::string(hex, 40);
-}
 
 std::shared_ptr<const Evaluator> MakeSimulatorEvaluator(const std::string& problem_path,
                                                         const std::vector<Setting>& base) {

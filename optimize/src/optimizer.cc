@@ -263,8 +263,8 @@ std::string OptimizeSummary::BriefReport() const {
   return o.str();
 }
 
-OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
-                            const EngineOptions& options) {
+OptimizeSummary Optimize(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                         const EngineOptions& options) {
   CheckStudy(study, *evaluator);
   TD_CHECK(study.objective.has_value(), "LoadStudy(kOptimize) requires an objective");
   const int n = static_cast<int>(study.variables.size());
@@ -386,6 +386,7 @@ OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evalua
     summary.feasible = b.feasible;
     summary.objective = b.objective;
     summary.constraints = b.constraints;
+    summary.best_unit = b.u;
     for (double t : b.u) summary.active_bounds.push_back(t < 1e-3 || t > 1 - 1e-3);
     if (!b.feasible && !interrupted) summary.termination = "no_feasible_point";
   } else {
@@ -420,7 +421,13 @@ OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evalua
   summary.failed_simulations = engine.simulations_failed();
   summary.wall_time = engine.elapsed();
 
-  // result.json
+  engine.Finish();
+  return summary;
+}
+
+namespace {
+nlohmann::json ResultJson(const StudySpec& study, const OptimizeSummary& summary) {
+  const int n = static_cast<int>(study.variables.size());
   nlohmann::json j;
   nlohmann::json best = nlohmann::json::object(), initial = nlohmann::json::object();
   for (int i = 0; i < n; ++i) {
@@ -450,9 +457,8 @@ OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evalua
   nlohmann::json active = nlohmann::json::array();
   for (std::size_t i = 0; i < summary.active_bounds.size(); ++i)
     if (summary.active_bounds[i]) {
-      const PointRecord& b = run.points()[run.best()];
-      active.push_back(
-          {{"path", study.variables[i].path}, {"bound", b.u[i] < 0.5 ? "lower" : "upper"}});
+      active.push_back({{"path", study.variables[i].path},
+                        {"bound", summary.best_unit[i] < 0.5 ? "lower" : "upper"}});
     }
   j["active_bounds"] = active;
   j["algorithm"] = study.algorithm;
@@ -471,8 +477,23 @@ OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evalua
                        {"best", est(v.best)},
                        {"paired_difference", est(v.paired_difference)}};
   }
-  WriteJsonAtomically(options.output_dir, "result.json", j);
-  engine.Finish();
+  return j;
+}
+}  // namespace
+
+std::string OptimizeResultJson(const StudySpec& study, const OptimizeSummary& summary) {
+  return ResultJson(study, summary).dump(2) + "\n";
+}
+
+void WriteOptimizeResult(const StudySpec& study, const OptimizeSummary& summary,
+                         const std::string& dir) {
+  WriteJsonAtomically(dir, "result.json", ResultJson(study, summary));
+}
+
+OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                            const EngineOptions& options) {
+  OptimizeSummary summary = Optimize(study, std::move(evaluator), options);
+  WriteOptimizeResult(study, summary, options.output_dir);
   return summary;
 }
 

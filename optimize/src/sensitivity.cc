@@ -265,9 +265,8 @@ std::string SensitivitySummary::BriefReport() const {
   return o.str();
 }
 
-SensitivitySummary RunSensitivity(const StudySpec& study,
-                                  std::shared_ptr<const Evaluator> evaluator,
-                                  const EngineOptions& options) {
+SensitivitySummary Sensitivity(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                               const EngineOptions& options) {
   TD_CHECK(study.sensitivity.has_value(), "LoadStudy(kSensitivity) fills sensitivity");
   CheckStudy(study, *evaluator);
   Runner runner(study, evaluator, options);
@@ -286,6 +285,12 @@ SensitivitySummary RunSensitivity(const StudySpec& study,
   summary.failed = engine.simulations_failed();
   summary.wall_time = engine.elapsed();
 
+  engine.Finish();
+  return summary;
+}
+
+std::string SensitivityResultJson(const StudySpec& study, const SensitivitySummary& summary) {
+  const bool oat = summary.method == "oat";
   nlohmann::json j;
   j["method"] = summary.method;
   j["termination"] = summary.termination;
@@ -317,8 +322,19 @@ SensitivitySummary RunSensitivity(const StudySpec& study,
   j["evaluations"] = summary.points;
   j["simulations"] = summary.simulations;
   j["failed_evaluations"] = summary.failed;
-  WriteJsonAtomically(options.output_dir, "sensitivity.json", j);
-  engine.Finish();
+  return j.dump(2) + "\n";
+}
+
+void WriteSensitivityResult(const StudySpec& study, const SensitivitySummary& summary,
+                            const std::string& dir) {
+  WriteTextAtomically(dir, "sensitivity.json", SensitivityResultJson(study, summary));
+}
+
+SensitivitySummary RunSensitivity(const StudySpec& study,
+                                  std::shared_ptr<const Evaluator> evaluator,
+                                  const EngineOptions& options) {
+  SensitivitySummary summary = Sensitivity(study, std::move(evaluator), options);
+  WriteSensitivityResult(study, summary, options.output_dir);
   return summary;
 }
 

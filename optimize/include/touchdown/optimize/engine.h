@@ -1,6 +1,7 @@
 #pragma once
 /// The evaluation engine shared by sweep, sensitivity and optimize: design point x scenario x
-/// ensemble member = one simulation. Simulations run in parallel on TBB; each is independent and
+/// ensemble member = one simulation. The simulations of a call run as one keyed batch of the
+/// evaluation layer (eval::RunKeyed, touchdown/eval/batch.h) on TBB; each is independent and
 /// its result is stored by index, so results (and files) are identical for any thread count.
 /// Every simulation is keyed by Evaluator::Key (a content hash of the effective problem and the
 /// code version); DIR/evaluations.csv is the cache: a resumed study, a repeated point or a later

@@ -9,17 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "touchdown/eval/content_key.h"
+#include "touchdown/eval/result.h"
 #include "touchdown/optimize/study.h"
 
 namespace touchdown::optimize {
 
-/// Outcome of one simulation. Never an exception: a failure is a status with a reason.
-struct SimulationResult {
-  std::string status = "failed";  ///< "completed" | "rotor_stopped" | "failed" | "interrupted"
-  std::string reason;             ///< the simulator's message (why it ended or failed)
-  std::map<std::string, double> metrics;  ///< every scalar summary number by dotted name
-  bool IsSuccess() const { return status == "completed" || status == "rotor_stopped"; }
-};
+/// Outcome of one simulation (the evaluation layer's result: status, reason, metrics). Never an
+/// exception: a failure is a status with a reason.
+using SimulationResult = eval::Result;
 
 class Evaluator {
  public:
@@ -42,9 +40,10 @@ class Evaluator {
 };
 
 /// The rotor-drop simulator on the study's problem file, `base` settings (e.g. `--set`) applied
-/// before every simulation's own. Loads the problem and assembles its rotor (FE matrices, modes,
-/// reduction) once; per simulation it applies the settings, builds the model on the shared rotor
-/// (rebuilding the rotor only when the settings change its structure) and simulates.
+/// before every simulation's own: an eval::Evaluation (touchdown/eval/evaluation.h) of the
+/// problem, the settings of a simulation as its overrides. The problem is loaded once; per
+/// simulation the settings are applied through the typed schema, the model is built on a shared
+/// rotor (rebuilt only when the settings change its structure) and simulated.
 std::shared_ptr<const Evaluator> MakeSimulatorEvaluator(const std::string& problem_path,
                                                         const std::vector<Setting>& base = {});
 
@@ -59,10 +58,8 @@ std::shared_ptr<const Evaluator> MakeFunctionEvaluator(
 /// objective, constraint and report metrics exist (did-you-mean). Throws InputError.
 void CheckStudy(const StudySpec& study, const Evaluator& evaluator);
 
-/// The code version that enters every cache key ("touchdown <version> <git commit>").
-const std::string& CodeVersion();
-
-/// Hex SHA-1 of `text` (Boost.Uuid's SHA-1).
-std::string ContentHash(const std::string& text);
+/// The code version in every cache key, and the content hash (touchdown/eval/content_key.h).
+using eval::CodeVersion;
+using eval::ContentHash;
 
 }  // namespace touchdown::optimize

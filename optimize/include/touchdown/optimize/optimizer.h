@@ -2,7 +2,9 @@
 /// `touchdown optimize`: minimises an ensemble/scenario aggregate of a summary metric over the
 /// design variables with any NLopt algorithm (by name), subject to aggregated constraints, with
 /// multi-start for local algorithms, then validates the best design against the initial one on
-/// a fresh, larger ensemble. Writes DIR/history.csv, evaluations.csv, best.yaml, result.json.
+/// a fresh, larger ensemble. Optimize computes (and keeps the study's running records:
+/// DIR/evaluations.csv, history.csv, best.yaml); WriteOptimizeResult writes DIR/result.json;
+/// RunOptimize does both.
 #include <map>
 #include <memory>
 #include <string>
@@ -27,12 +29,28 @@ struct OptimizeSummary {
   std::vector<Estimate> constraints;      ///< at `best`, study order
   int evaluations = 0, failed_evaluations = 0;  ///< design points
   long simulations = 0, run = 0, failed_simulations = 0;
+  std::vector<double> best_unit;    ///< `best` on the unit cube of the variables (NLopt's point)
   std::vector<bool> active_bounds;  ///< best within 1e-3 of the range at a bound
   std::optional<ValidationResult> validation;
   double wall_time = 0;
   std::string BriefReport() const;
 };
 
+/// Runs the optimization and the validation. With options.output_dir it writes the running
+/// records (evaluations.csv, history.csv, best.yaml), not result.json.
+OptimizeSummary Optimize(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                         const EngineOptions& options);
+
+/// result.json of a finished optimization (docs/optimize.md): best and initial designs, the
+/// objective and constraints at the best with their standard errors, active bounds, the NLopt
+/// result, counts and the validation.
+std::string OptimizeResultJson(const StudySpec& study, const OptimizeSummary& summary);
+
+/// Writes OptimizeResultJson to DIR/result.json (atomically; nothing when dir is "").
+void WriteOptimizeResult(const StudySpec& study, const OptimizeSummary& summary,
+                         const std::string& dir);
+
+/// Optimize, then WriteOptimizeResult to options.output_dir (the `touchdown optimize` command).
 OptimizeSummary RunOptimize(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
                             const EngineOptions& options);
 

@@ -1,8 +1,9 @@
 #pragma once
 /// `touchdown sensitivity`: one-at-a-time central differences at a point (derivative and
 /// elasticity, step optionally grown above the ensemble noise) or Morris elementary effects
-/// (mu*, sigma) over the variables' bounds. Writes DIR/sensitivity.json, history.csv and
-/// evaluations.csv.
+/// (mu*, sigma) over the variables' bounds. Sensitivity computes (and keeps the running records
+/// DIR/history.csv and evaluations.csv); WriteSensitivityResult writes DIR/sensitivity.json;
+/// RunSensitivity does both.
 #include <map>
 #include <memory>
 #include <string>
@@ -34,6 +35,14 @@ struct SensitivitySummary {
   std::string BriefReport() const;
 };
 
+SensitivitySummary Sensitivity(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                               const EngineOptions& options);
+/// sensitivity.json of a finished study (docs/optimize.md).
+std::string SensitivityResultJson(const StudySpec& study, const SensitivitySummary& summary);
+/// Writes SensitivityResultJson to DIR/sensitivity.json (atomically; nothing when dir is "").
+void WriteSensitivityResult(const StudySpec& study, const SensitivitySummary& summary,
+                            const std::string& dir);
+/// Sensitivity, then WriteSensitivityResult to options.output_dir (the CLI's command).
 SensitivitySummary RunSensitivity(const StudySpec& study,
                                   std::shared_ptr<const Evaluator> evaluator,
                                   const EngineOptions& options);
