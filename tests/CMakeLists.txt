@@ -26,6 +26,12 @@ target_compile_definitions(sim_tests PRIVATE TOUCHDOWN_SOURCE_DIR="${PROJECT_SOU
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${unit_timeout})
 
+file(GLOB EVAL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval/*_test.cc)
+add_executable(eval_tests ${EVAL_TESTS})
+target_link_libraries(eval_tests PRIVATE touchdown::eval touchdown_test_util GTest::gtest_main
+                                         touchdown_warnings)
+gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${unit_timeout})
+
 file(GLOB IDENTIFY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/identify/*_test.cc)
 add_executable(identify_tests ${IDENTIFY_TESTS})
 find_package(Ceres REQUIRED)  # fit_analysis_test.cc builds a ceres::Problem
