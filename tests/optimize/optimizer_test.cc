@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "optimize/fixtures.h"
 #include "touchdown/sim/yaml_reader.h"
@@ -192,6 +193,35 @@ TEST(OptimizerTest, AlgorithmWithoutConstraintsIsAnInputError) {
   s.constraints.push_back({MetricAggregate{"r", Aggregate::kMean, Aggregate::kMax, {}}, {}, 1.0});
   TD_EXPECT_THROW_WITH(RunOptimize(s, ShiftedRosenbrock(), {}), sim::InputError,
                        "supports inequality constraints", "LN_COBYLA");
+}
+
+}  // namespace
+}  // namespace touchdown::optimize
+
+namespace touchdown::optimize {
+namespace {
+
+// Computing and writing apart: Optimize writes the running records but no result.json;
+// WriteOptimizeResult writes exactly OptimizeResultJson; RunOptimize is the two.
+TEST(OptimizerTest, ComputeAndWriteAreSeparate) {
+  StudySpec s = TwoVariableStudy("LN_BOBYQA");
+  s.max_evaluations = 20;
+  EngineOptions o;
+  o.output_dir = testing::FreshTempDir("opt_split");
+  const OptimizeSummary r = Optimize(s, ShiftedRosenbrock(), o);
+  EXPECT_TRUE(std::filesystem::exists(o.output_dir + "/history.csv"));
+  EXPECT_FALSE(std::filesystem::exists(o.output_dir + "/result.json"));
+  ASSERT_EQ(r.best_unit.size(), 2u);
+  EXPECT_EQ(s.variables[0].FromUnit(r.best_unit[0]), r.best[0]);
+  WriteOptimizeResult(s, r, o.output_dir);
+  const std::string json = testing::ReadTextFile(o.output_dir + "/result.json");
+  EXPECT_EQ(json, OptimizeResultJson(s, r));
+  EXPECT_NE(json.find("\"nlopt_result\""), std::string::npos);
+  // RunOptimize in a fresh directory writes the same result.json.
+  EngineOptions o2;
+  o2.output_dir = testing::FreshTempDir("opt_split_run");
+  RunOptimize(s, ShiftedRosenbrock(), o2);
+  EXPECT_EQ(testing::ReadTextFile(o2.output_dir + "/result.json"), json);
 }
 
 }  // namespace
