@@ -117,8 +117,8 @@ Evaluation::Evaluation(std::shared_ptr<const BaseProblem> base, std::vector<std:
       continue;
     }
     if (info->type != sim::FieldType::kNumber && info->type != sim::FieldType::kInteger)
-      throw InputError(sim::SourceLocation{base_->file(), 0, 0}, path,
-                       "a key that holds a number", "'" + path + "' (" + info->Expected() + ")",
+      throw InputError(sim::SourceLocation{base_->file(), 0, 0}, path, "a key that holds a number",
+                       "'" + path + "' (" + info->Expected() + ")",
                        "only numbers are set by value; give other keys as overrides");
     in_place_.push_back(!info->structural);
   }
@@ -136,9 +136,8 @@ sim::ProblemSpec Evaluation::Apply(const Item& item) const {
     }
     for (std::size_t j = 0; j < paths_.size(); ++j) {
       // Overrides may change which keys a problem has (a bearing model): describe again.
-      const bool in_place = item.overrides.empty()
-                                ? in_place_[j]
-                                : !sim::DescribeField(spec, paths_[j]).structural;
+      const bool in_place =
+          item.overrides.empty() ? in_place_[j] : !sim::DescribeField(spec, paths_[j]).structural;
       if (!in_place) throw InputError("set by the loader");
       sim::SetNumber(&spec, paths_[j], item.values[j]);
     }
@@ -154,8 +153,8 @@ std::string Evaluation::Key(const Item& item) const {
   try {
     return ContentHash(CodeVersion() + "\nsimulate\n" + sim::WriteProblemYaml(Apply(item)) + run);
   } catch (const InputError&) {
-    return ContentHash(CodeVersion() + "\nsimulate-rejected\n" + base_->Identity() +
-                       "\n--set\n" + OverridesText(base_->overrides()) +
+    return ContentHash(CodeVersion() + "\nsimulate-rejected\n" + base_->Identity() + "\n--set\n" +
+                       OverridesText(base_->overrides()) +
                        OverridesText(AsOverrides(item, paths_)) + run);
   }
 }

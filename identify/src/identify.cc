@@ -29,7 +29,7 @@ using sim::InputError;
 // the windows and the measured channels resampled onto them.
 struct PreparedDrop {
   std::string file;
-  std::vector<sim::Override> overrides;      // the drop's, plus a shortened duration
+  std::vector<sim::Override> overrides;              // the drop's, plus a shortened duration
   std::shared_ptr<const eval::BaseProblem> problem;  // the problem file with `overrides`
   std::vector<double> time;
   std::vector<std::vector<double>> measured;  // [channel][sample]
@@ -263,7 +263,8 @@ class OutputErrorModel {
     std::vector<std::shared_ptr<const Columns>> out;
     for (size_t k = 0; k < results.size(); ++k) {
       const eval::Result& r = results[k];
-      const bool ok = !r.rejected && r.IsSuccess() && r.time.size() == drops_[tasks[k].second].time.size();
+      const bool ok =
+          !r.rejected && r.IsSuccess() && r.time.size() == drops_[tasks[k].second].time.size();
       out.push_back(ok ? std::make_shared<const Columns>(r.columns) : nullptr);
     }
     return out;

@@ -5,10 +5,10 @@
 #include <random>
 #include <sstream>
 
+#include "touchdown/sim/error.h"
 #include "touchdown/sim/model.h"
 #include "touchdown/sim/sample_sink.h"
 #include "touchdown/sim/simulator.h"
-#include "touchdown/sim/error.h"
 #include "touchdown/sim/yaml_reader.h"
 
 namespace touchdown::identify {

@@ -148,8 +148,8 @@ TEST(Evaluation, SamplesTheChosenTimesPastTheRotorStop) {
   // Settled on the pads, the spin falls linearly: Omega(t) = Omega0 - braking (t - t_d);
   // 1e-4 of Omega0: the integration (rtol 1e-6) and the decayed bounce.
   for (int i : {0, 1})
-    EXPECT_TRUE(IsNear(r.columns[0][i], kOmega0 - Braking() * (times[i] - 0.001), 0,
-                       1e-4 * kOmega0))
+    EXPECT_TRUE(
+        IsNear(r.columns[0][i], kOmega0 - Braking() * (times[i] - 0.001), 0, 1e-4 * kOmega0))
         << times[i];
   // Stopped (below 1e-3 of the drop speed), at rest on the pads with m g (1e-4: integration).
   for (int i : {2, 3}) {
@@ -230,8 +230,8 @@ TEST(Evaluation, RunsOnASharedRotorAreBitwiseTheDirectSimulation) {
 }
 
 TEST(Evaluation, BatchResultsAreTheSameForAnyThreadCountAndInInputOrder) {
-  const Evaluation e(SpinDown(0.03, 2000), {"axial_backup_bearings.ABB.friction",
-                                            "axial_backup_bearings.ABB.stiffness"});
+  const Evaluation e(SpinDown(0.03, 2000),
+                     {"axial_backup_bearings.ABB.friction", "axial_backup_bearings.ABB.stiffness"});
   std::vector<Item> items;
   for (int i = 0; i < 6; ++i) {
     Item item = Values({0.1 + 0.05 * i, 1e6 * (1 + (i % 3))});
