@@ -21,14 +21,13 @@ std::string SweepSummary::BriefReport() const {
   return o.str();
 }
 
-SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
-                      const EngineOptions& options) {
+SweepSummary Sweep(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                   const EngineOptions& options) {
   CheckStudy(study, *evaluator);
   Engine engine(study, evaluator, options);
   const std::vector<std::vector<Setting>> members = DrawEnsemble(study.ensemble);
   const int S = static_cast<int>(study.scenarios.size());
 
-  // The grid, first axis slowest.
   // The grid, first axis slowest, as indices into each axis' values.
   std::vector<std::vector<std::size_t>> index;
   if (study.sweep.size() == 1) {
@@ -70,6 +69,51 @@ SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> e
       for (const Scenario& sc : study.scenarios) summary.columns.push_back(m + "[" + sc.name + "]");
     }
   }
+  const std::vector<std::string> names = ScenarioNames(study);
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const PointResult& pr = points[p];
+    if (pr.interrupted) {
+      summary.termination = "interrupted";
+      continue;
+    }
+    SweepRow row;
+    row.point = pr.id;
+    row.x = grid[p];
+    row.linked = linked[p];
+    row.failed = pr.failed;
+    row.first_failure = pr.FirstFailure(names);
+    for (const std::string& m : metrics) {
+      const auto values = pr.Values(m);
+      for (int s = 0; s < S; ++s) {
+        // A failed member leaves a NaN: the statistics use the members that succeeded.
+        std::vector<double> ok;
+        for (double v : values[s])
+          if (!std::isnan(v)) ok.push_back(v);
+        row.mean.push_back(ok.empty() ? std::nan("") : Mean(ok));
+        row.std_error.push_back(StdError(ok));
+      }
+    }
+    row.objective = row.objective_std_error = std::nan("");
+    if (study.objective) {
+      const Estimate e =
+          AggregateEstimate(pr.Values(study.objective->metric), study.objective->over_ensemble,
+                            study.objective->over_scenarios);
+      row.objective = e.value;
+      row.objective_std_error = e.std_error;
+    }
+    summary.rows.push_back(std::move(row));
+  }
+  if (engine.interrupted()) summary.termination = "interrupted";
+  summary.simulations = engine.simulations_done();
+  summary.run = engine.simulations_run();
+  summary.failed = engine.simulations_failed();
+  summary.wall_time = engine.elapsed();
+  engine.Finish();
+  return summary;
+}
+
+void WriteSweepResult(const StudySpec& study, const SweepSummary& summary, const std::string& dir) {
+  if (dir.empty()) return;
   std::vector<std::string> axis_columns;  // the axes, then the linked paths
   for (const SweepAxis& a : study.sweep) axis_columns.push_back(a.path);
   for (const SweepAxis& a : study.sweep)
@@ -85,8 +129,7 @@ SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> e
   }
   header.push_back("failed");
   CsvWriter sweep_csv;
-  if (!options.output_dir.empty())
-    sweep_csv.Open((std::filesystem::path(options.output_dir) / "sweep.csv").string(), header);
+  sweep_csv.Open((std::filesystem::path(dir) / "sweep.csv").string(), header);
 
   std::vector<std::string> hist_header = {"point"};
   hist_header.insert(hist_header.end(), axis_columns.begin(), axis_columns.end());
@@ -96,63 +139,35 @@ SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> e
   }
   hist_header.insert(hist_header.end(), {"failed", "status", "reason"});
   CsvWriter history;
-  if (!options.output_dir.empty())
-    history.Open((std::filesystem::path(options.output_dir) / "history.csv").string(), hist_header);
+  history.Open((std::filesystem::path(dir) / "history.csv").string(), hist_header);
 
-  const std::vector<std::string> names = ScenarioNames(study);
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    const PointResult& pr = points[p];
-    if (pr.interrupted) {
-      summary.termination = "interrupted";
-      continue;
-    }
-    SweepRow row;
-    row.x = grid[p];
-    row.failed = pr.failed;
-    for (const std::string& m : metrics) {
-      const auto values = pr.Values(m);
-      for (int s = 0; s < S; ++s) {
-        // A failed member leaves a NaN: the statistics use the members that succeeded.
-        std::vector<double> ok;
-        for (double v : values[s])
-          if (!std::isnan(v)) ok.push_back(v);
-        row.mean.push_back(ok.empty() ? std::nan("") : Mean(ok));
-        row.std_error.push_back(StdError(ok));
-      }
-    }
+  for (const SweepRow& row : summary.rows) {
     std::vector<std::string> cells;
     for (double x : row.x) cells.push_back(CsvNumber(x));
-    for (double w : linked[p]) cells.push_back(CsvNumber(w));
-    row.objective = row.objective_std_error = std::nan("");
+    for (double w : row.linked) cells.push_back(CsvNumber(w));
     if (study.objective) {
-      const Estimate e =
-          AggregateEstimate(pr.Values(study.objective->metric), study.objective->over_ensemble,
-                            study.objective->over_scenarios);
-      row.objective = e.value;
-      row.objective_std_error = e.std_error;
-      cells.push_back(CsvNumber(e.value));
-      cells.push_back(CsvNumber(e.std_error));
+      cells.push_back(CsvNumber(row.objective));
+      cells.push_back(CsvNumber(row.objective_std_error));
     }
-    std::vector<std::string> hist = {std::to_string(pr.id)};
+    std::vector<std::string> hist = {std::to_string(row.point)};
     hist.insert(hist.end(), cells.begin(), cells.end());
     for (std::size_t c = 0; c < row.mean.size(); ++c) {
       cells.push_back(CsvNumber(row.mean[c]));
       cells.push_back(CsvNumber(row.std_error[c]));
     }
     cells.push_back(std::to_string(row.failed));
-    if (sweep_csv.is_open()) sweep_csv.Write(cells);
+    sweep_csv.Write(cells);
     hist.push_back(std::to_string(row.failed));
     hist.push_back(row.failed ? "failed" : "ok");
-    hist.push_back(pr.FirstFailure(names));
-    if (history.is_open()) history.Write(hist);
-    summary.rows.push_back(std::move(row));
+    hist.push_back(row.first_failure);
+    history.Write(hist);
   }
-  if (engine.interrupted()) summary.termination = "interrupted";
-  summary.simulations = engine.simulations_done();
-  summary.run = engine.simulations_run();
-  summary.failed = engine.simulations_failed();
-  summary.wall_time = engine.elapsed();
-  engine.Finish();
+}
+
+SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                      const EngineOptions& options) {
+  SweepSummary summary = Sweep(study, std::move(evaluator), options);
+  WriteSweepResult(study, summary, options.output_dir);
   return summary;
 }
 

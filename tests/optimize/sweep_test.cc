@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "optimize/fixtures.h"
 #include "touchdown/optimize/ensemble.h"
@@ -42,6 +43,33 @@ TEST(SweepTest, TwoAxisGridWithEnsembleStatistics) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "a,b,objective,objective.std_error,f.mean,f.std_error,failed");
   EXPECT_NE(csv.find("\n2,5,27,"), std::string::npos);
+}
+
+// Computing and writing apart: Sweep keeps only evaluations.csv; WriteSweepResult writes
+// sweep.csv and history.csv from the summary, as RunSweep does.
+TEST(SweepTest, ComputeAndWriteAreSeparate) {
+  const auto ev = MakeFunctionEvaluator({{"a", 0}}, {"f"}, [](const auto& v) {
+    return std::map<std::string, double>{{"f", 3 * v.at("a")}};
+  });
+  StudySpec s;
+  s.scenarios = {{"default", {}, {}}};
+  s.sweep = {{"a", {1, 2}, {}, {}}};
+  EngineOptions o;
+  o.output_dir = testing::FreshTempDir("sweep_split");
+  const SweepSummary r = Sweep(s, ev, o);
+  EXPECT_TRUE(std::filesystem::exists(o.output_dir + "/evaluations.csv"));
+  EXPECT_FALSE(std::filesystem::exists(o.output_dir + "/sweep.csv"));
+  ASSERT_EQ(r.rows.size(), 2u);
+  EXPECT_EQ(r.rows[1].point, 1);
+  WriteSweepResult(s, r, o.output_dir);
+  EngineOptions o2;
+  o2.output_dir = testing::FreshTempDir("sweep_split_run");
+  RunSweep(s, ev, o2);
+  for (const char* f : {"/sweep.csv", "/history.csv"})
+    EXPECT_EQ(testing::ReadTextFile(o.output_dir + f), testing::ReadTextFile(o2.output_dir + f))
+        << f;
+  EXPECT_EQ(testing::ReadTextFile(o.output_dir + "/sweep.csv"),
+            "a,f.mean,f.std_error,failed\n1,3,,0\n2,6,,0\n");
 }
 
 TEST(SweepTest, PointEqualsTheSameSimulateRun) {

@@ -1,7 +1,8 @@
 #pragma once
 /// `touchdown sweep`: a full 1-D or 2-D grid over problem values, every grid point on every
-/// scenario and ensemble member. Writes DIR/sweep.csv (one row per grid point: the axis values,
-/// then per metric the ensemble mean and standard error), history.csv and evaluations.csv.
+/// scenario and ensemble member. Sweep computes (and keeps DIR/evaluations.csv, the cache);
+/// WriteSweepResult writes DIR/sweep.csv (one row per grid point: the axis values, then per
+/// metric the ensemble mean and standard error) and history.csv; RunSweep does both.
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,10 +12,13 @@
 namespace touchdown::optimize {
 
 struct SweepRow {
+  int point = 0;                        ///< the design point's id (history.csv)
   std::vector<double> x;                ///< axis values, in study.sweep order
+  std::vector<double> linked;           ///< the `with:` values, axis by axis in file order
   std::vector<double> mean, std_error;  ///< per sweep column metric (SweepSummary::columns)
   double objective = 0, objective_std_error = 0;  ///< when the study has an objective
   int failed = 0;                                 ///< failed simulations of this point
+  std::string first_failure;  ///< "scenario/member: status (reason)" of the first, "" if none
 };
 
 struct SweepSummary {
@@ -27,6 +31,11 @@ struct SweepSummary {
   std::string BriefReport() const;
 };
 
+SweepSummary Sweep(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
+                   const EngineOptions& options);
+/// Writes DIR/sweep.csv and DIR/history.csv of a finished sweep (nothing when dir is "").
+void WriteSweepResult(const StudySpec& study, const SweepSummary& summary, const std::string& dir);
+/// Sweep, then WriteSweepResult to options.output_dir (the `touchdown sweep` command).
 SweepSummary RunSweep(const StudySpec& study, std::shared_ptr<const Evaluator> evaluator,
                       const EngineOptions& options);
 
