@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "optimize/fixtures.h"
 #include "util/test_util.h"
@@ -138,6 +139,30 @@ TEST(SensitivityTest, SpinDownDerivativeMatchesTheClosedForm) {
   // t = t_d + k / mu: elasticity -(k / mu) / t = -0.995 at mu = 0.3.
   const double k = -expected * 0.09;
   EXPECT_NEAR(e.elasticity, -(k / 0.3) / (0.001 + k / 0.3), 0.01);
+}
+
+}  // namespace
+}  // namespace touchdown::optimize
+
+namespace touchdown::optimize {
+namespace {
+
+// Computing and writing apart: Sensitivity keeps the running records but writes no
+// sensitivity.json; WriteSensitivityResult writes SensitivityResultJson, as RunSensitivity does.
+TEST(SensitivityTest, ComputeAndWriteAreSeparate) {
+  const StudySpec s = Cube();
+  EngineOptions o;
+  o.output_dir = testing::FreshTempDir("sensitivity_split");
+  const SensitivitySummary r = Sensitivity(s, Known(), o);
+  EXPECT_TRUE(std::filesystem::exists(o.output_dir + "/history.csv"));
+  EXPECT_FALSE(std::filesystem::exists(o.output_dir + "/sensitivity.json"));
+  WriteSensitivityResult(s, r, o.output_dir);
+  const std::string json = testing::ReadTextFile(o.output_dir + "/sensitivity.json");
+  EXPECT_EQ(json, SensitivityResultJson(s, r));
+  EngineOptions o2;
+  o2.output_dir = testing::FreshTempDir("sensitivity_split_run");
+  RunSensitivity(s, Known(), o2);
+  EXPECT_EQ(testing::ReadTextFile(o2.output_dir + "/sensitivity.json"), json);
 }
 
 }  // namespace
