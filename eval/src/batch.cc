@@ -90,7 +90,8 @@ std::vector<Result> RunKeyed(Executor& executor, const std::vector<std::string>&
   }
 
   const std::atomic<bool>* interrupt = options.interrupt;
-  executor.Run(tasks.size(), [&](std::size_t t) {
+  // A task computes (anywhere); delivering stores and hands out (here, under the lock).
+  const auto task = [&](std::size_t t) {
     const std::size_t i = tasks[t];
     Result r;
     if (interrupt && interrupt->load()) {
@@ -107,13 +108,18 @@ std::vector<Result> RunKeyed(Executor& executor, const std::vector<std::string>&
       if (r.status != "interrupted" && interrupt && interrupt->load() && !r.IsSuccess())
         r.status = "interrupted";
     }
+    return r;
+  };
+  const auto deliver = [&](std::size_t t, Result r) {
+    const std::size_t i = tasks[t];
     if (cache) cache->Store(keys[i], r);  // not when interrupted
     std::lock_guard<std::mutex> lock(mutex);
     results[i] = std::move(r);
     known[i] = 1;
     done(i);
     flush();
-  });
+  };
+  executor.Run(tasks.size(), task, deliver);
 
   std::lock_guard<std::mutex> lock(mutex);
   flush();  // every source is known now: nothing is left

@@ -22,12 +22,13 @@ class ThreadExecutor final : public Executor {
                      static_cast<std::size_t>(threads_)),
         arena_(threads_) {}
 
-  void Run(std::size_t n, const std::function<void(std::size_t)>& task) override {
+  void Run(std::size_t n, const std::function<Result(std::size_t)>& task,
+           const std::function<void(std::size_t, Result)>& deliver) override {
     arena_.execute([&] {
       tbb::parallel_for(
           tbb::blocked_range<std::size_t>(0, n, 1),
           [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) task(i);
+            for (std::size_t i = range.begin(); i != range.end(); ++i) deliver(i, task(i));
           },
           tbb::simple_partitioner());
     });
@@ -42,8 +43,9 @@ class ThreadExecutor final : public Executor {
 
 class SerialExecutor final : public Executor {
  public:
-  void Run(std::size_t n, const std::function<void(std::size_t)>& task) override {
-    for (std::size_t i = 0; i < n; ++i) task(i);
+  void Run(std::size_t n, const std::function<Result(std::size_t)>& task,
+           const std::function<void(std::size_t, Result)>& deliver) override {
+    for (std::size_t i = 0; i < n; ++i) deliver(i, task(i));
   }
   int concurrency() const override { return 1; }
 };

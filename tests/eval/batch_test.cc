@@ -25,13 +25,27 @@ TEST(Executor, RunsEveryTaskOnce) {
   for (int threads : {1, 2, 4}) {
     const auto executor = MakeThreadExecutor(threads);
     EXPECT_EQ(executor->concurrency(), threads);
-    std::vector<std::atomic<int>> count(100);
-    executor->Run(count.size(), [&](std::size_t i) { ++count[i]; });
-    for (const auto& c : count) EXPECT_EQ(c.load(), 1);
+    std::vector<std::atomic<int>> count(100), delivered(100);
+    executor->Run(
+        count.size(),
+        [&](std::size_t i) {
+          ++count[i];
+          return Completed(static_cast<double>(i));
+        },
+        [&](std::size_t i, Result r) {
+          EXPECT_EQ(r.metrics.at("value"), i);
+          ++delivered[i];
+        });
+    for (std::size_t i = 0; i < count.size(); ++i) {
+      EXPECT_EQ(count[i].load(), 1);
+      EXPECT_EQ(delivered[i].load(), 1);
+    }
   }
   EXPECT_GE(MakeThreadExecutor(0)->concurrency(), 1);  // all hardware threads
   std::vector<std::size_t> order;
-  MakeSerialExecutor()->Run(3, [&](std::size_t i) { order.push_back(i); });
+  MakeSerialExecutor()->Run(
+      3, [&](std::size_t i) { return Completed(static_cast<double>(i)); },
+      [&](std::size_t i, Result) { order.push_back(i); });
   EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2}));
 }
 
