@@ -52,6 +52,7 @@ target_compile_options(touchdown_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(eval)
 add_subdirectory(optimize)
 add_subdirectory(identify)
 add_subdirectory(cli)
