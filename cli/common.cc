@@ -141,7 +141,7 @@ int ReportException(std::exception_ptr e) {
   } catch (const touchdown::InputError& x) {
     print(x.what());
     return 2;
-  } catch (const OutputError& x) {
+  } catch (const IoError& x) {
     print(x.what());
     return 1;
   } catch (const std::bad_alloc&) {

@@ -51,7 +51,7 @@ class Stage {
 };
 
 /// The exit status and message (printed on stderr, prefixed "error: ") for an exception thrown
-/// by a command: InputError 2; OutputError 1; out of memory, a JSON library's error, a number
+/// by a command: InputError 2; IoError 1; out of memory, a JSON library's error, a number
 /// that does not convert (std::invalid_argument / std::out_of_range) 2, said with the stage and
 /// never as the library's raw text; any other exception 1.
 int ReportException(std::exception_ptr e);

@@ -99,10 +99,9 @@ int RunSynthesize(const SynthesizeCliOptions& o) {
   f << identify::ToCsv(out);
   f.close();
   if (!f)
-    throw OutputError(
-        "cannot write " + o.output +
-        (dir_error ? " (its directory: " + dir_error.message() + ")" : std::string()) +
-        ": expected a writable file path (check -o)");
+    throw IoError("write", o.output,
+                  (dir_error ? "its directory: " + dir_error.message() + "; " : std::string()) +
+                      "expected a writable file path (check -o)");
   std::printf("wrote %s: %d rows, %zu channels\n", o.output.c_str(), out.rows(),
               out.channels.size());
   return 0;

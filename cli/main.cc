@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   }
   try {
     cli::CheckStdout();
-  } catch (const cli::OutputError& e) {
+  } catch (const IoError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     if (status == 0) status = 1;
   }

@@ -49,7 +49,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   tmp_name += std::to_string(::getpid());
   const fs::path tmp = target.parent_path() / tmp_name;
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw OutputError("cannot write " + path + ": " + Reason(errno));
+  if (fd < 0) throw IoError("write", path, Reason(errno));
   int err = WriteAll(fd, content);
   if (::close(fd) != 0 && err == 0) err = errno;
   if (err == 0) {
@@ -61,7 +61,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   }
   if (err != 0) {
     ::unlink(tmp.c_str());
-    throw OutputError("cannot write " + path + ": " + Reason(err));
+    throw IoError("write", path, Reason(err));
   }
 }
 
@@ -74,10 +74,10 @@ OutputDir::OutputDir(std::string dir) : dir_(std::move(dir)) {
     throw touchdown::InputError("-o/--output: expected a directory, found a file: " + dir_);
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_, ec))
-    throw OutputError("cannot create output directory " + dir_ + ": " +
-                      (ec ? ec.message() : std::string("not a directory")));
+    throw IoError("create output directory", dir_,
+                  ec ? ec.message() : std::string("not a directory"));
   if (::access(dir_.c_str(), W_OK | X_OK) != 0)
-    throw OutputError("cannot write to output directory " + dir_ + ": " + Reason(errno));
+    throw IoError("write to output directory", dir_, Reason(errno));
 }
 
 std::string OutputDir::Path(const std::string& name) const {
@@ -90,14 +90,12 @@ void OutputDir::RemoveStale(const std::vector<std::string>& names) const {
     struct stat st;
     if (::lstat(p.c_str(), &st) != 0) {
       if (errno == ENOENT) continue;
-      throw OutputError("cannot remove the previous run's " + p + ": " + Reason(errno));
+      throw IoError("remove the previous run's", p, Reason(errno));
     }
     if (S_ISDIR(st.st_mode))
-      throw OutputError("cannot write " + p +
-                        ": a directory is in the way (remove it or choose "
-                        "another -o directory)");
-    if (::unlink(p.c_str()) != 0)
-      throw OutputError("cannot remove the previous run's " + p + ": " + Reason(errno));
+      throw IoError("write", p,
+                    "a directory is in the way (remove it or choose another -o directory)");
+    if (::unlink(p.c_str()) != 0) throw IoError("remove the previous run's", p, Reason(errno));
   }
 }
 
@@ -121,8 +119,7 @@ void CheckStdout() {
   std::fflush(stderr);
   if (bad) {
     std::clearerr(stdout);
-    throw OutputError(std::string("cannot write to standard output: ") +
-                      (err ? std::strerror(err) : "write error"));
+    throw IoError("write to standard output", "", err ? std::strerror(err) : "write error");
   }
 }
 

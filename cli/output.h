@@ -14,19 +14,15 @@
 #include <string>
 #include <vector>
 
-namespace touchdown::cli {
+#include "touchdown/core/error.h"  // IoError: an output that could not be written, exit 1
 
-/// An output could not be written (disk full, permissions, a directory in the way). Exit 1.
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace touchdown::cli {
 
 /// An output directory of one command.
 class OutputDir {
  public:
   /// Checks `dir` (InputError for "" or a path that exists and is not a directory) and creates
-  /// it with its parents (OutputError if that fails).
+  /// it with its parents (IoError if that fails).
   explicit OutputDir(std::string dir);
 
   const std::string& dir() const { return dir_; }
@@ -34,11 +30,11 @@ class OutputDir {
   std::string Path(const std::string& name) const;
 
   /// Removes dir/name for each name (files or symbolic links; absent ones are fine). Throws
-  /// OutputError when one cannot be removed or is a directory (naming it).
+  /// IoError when one cannot be removed or is a directory (naming it).
   void RemoveStale(const std::vector<std::string>& names) const;
 
   /// Writes `content` to dir/name through a temporary file and a rename (checked: write, flush,
-  /// close and rename). Throws OutputError naming dir/name and the system error.
+  /// close and rename). Throws IoError naming dir/name and the system error.
   void WriteFile(const std::string& name, const std::string& content) const;
   /// WriteFile of j.dump(2) + "\n" (invalid UTF-8 in strings replaced, never a throw).
   void WriteJson(const std::string& name, const nlohmann::json& j) const;
@@ -51,7 +47,7 @@ class OutputDir {
 /// Writes `content` to the file at `path` (any directory) through a temporary file and rename.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
-/// Flushes standard output and standard error's buffered text; throws OutputError when stdout
+/// Flushes standard output and standard error's buffered text; throws IoError when stdout
 /// could not be written (e.g. `> /dev/full`, a closed pipe). Called once at the end of main.
 void CheckStdout();
 

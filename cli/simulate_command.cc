@@ -110,7 +110,7 @@ int RunSimulate(const SimulateCliOptions& o) {
               out.dir().c_str());
   try {
     CheckStdout();
-  } catch (const OutputError& e) {
+  } catch (const IoError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     if (status == 0) status = 1;
   }

@@ -34,7 +34,7 @@ InputError::InputError(const SourceLocation& where, const std::string& key_path,
     : std::runtime_error(Compose(where, key_path, expected, found, hint)) {}
 
 IoError::IoError(const std::string& operation, const std::string& path, const std::string& reason)
-    : std::runtime_error("cannot " + operation + " '" + path + "'" +
+    : std::runtime_error("cannot " + operation + (path.empty() ? "" : " '" + path + "'") +
                          (reason.empty() ? "" : ": " + reason)),
       path_(path),
       reason_(reason) {}

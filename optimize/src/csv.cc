@@ -1,11 +1,14 @@
 // Private CSV helpers of the studies.
 #include "csv.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "touchdown/core/error.h"
 #include "touchdown/core/yaml_reader.h"
 
 namespace touchdown::optimize {
@@ -67,7 +70,7 @@ void CsvWriter::Open(const std::string& path, const std::vector<std::string>& he
   Close();
   path_ = path;
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write " + path);
+  if (!file_) throw IoError("write", path, std::strerror(errno));
   Write(header);
 }
 
@@ -79,7 +82,7 @@ void CsvWriter::Write(const std::vector<std::string>& cells) {
   }
   line += '\n';
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
-    throw std::runtime_error("cannot write " + path_);
+    throw IoError("write", path_, std::strerror(errno));
 }
 
 void CsvWriter::Close() {
@@ -95,7 +98,7 @@ int CsvTable::Column(const std::string& name) const {
 
 CsvTable ReadCsvFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
+  if (!in) throw IoError("read", path, std::strerror(errno));
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();

@@ -17,7 +17,7 @@ class CsvWriter {
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
-  /// Creates (truncates) `path` and writes the header. Throws std::runtime_error.
+  /// Creates (truncates) `path` and writes the header. Throws IoError (touchdown/core/error.h).
   void Open(const std::string& path, const std::vector<std::string>& header);
   bool is_open() const { return file_ != nullptr; }
   /// Writes one row and flushes it to the OS.
@@ -35,7 +35,7 @@ struct CsvTable {
   int Column(const std::string& name) const;   ///< -1 if absent
 };
 
-/// Reads a CSV file written by CsvWriter. Throws std::runtime_error if it cannot be read.
+/// Reads a CSV file written by CsvWriter. Throws IoError if it cannot be read.
 CsvTable ReadCsvFile(const std::string& path);
 
 }  // namespace touchdown::optimize

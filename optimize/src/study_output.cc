@@ -1,7 +1,11 @@
 // Private: atomic JSON/text output of the studies.
 #include "study_output.h"
 
+#include "touchdown/core/error.h"
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -17,7 +21,7 @@ void WriteTextAtomically(const std::string& dir, const std::string& name, const 
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    if (!out) throw IoError("write", tmp.string(), std::strerror(errno));
   }
   fs::rename(tmp, path);
 }

@@ -37,3 +37,14 @@ TEST(TdCheckDeathTest, AbortsWithFileLineConditionAndMessage) {
 
 }  // namespace
 }  // namespace touchdown::sim
+
+TEST(IoErrorTest, NamesTheOperationThePathAndTheReason) {
+  const touchdown::IoError e("write", "/out/summary.json", "No space left on device");
+  EXPECT_STREQ(e.what(), "cannot write '/out/summary.json': No space left on device");
+  EXPECT_EQ(e.path(), "/out/summary.json");
+  EXPECT_EQ(e.reason(), "No space left on device");
+  // Standard output has no path; an unknown reason is left out.
+  EXPECT_STREQ(touchdown::IoError("write to standard output", "", "Broken pipe").what(),
+               "cannot write to standard output: Broken pipe");
+  EXPECT_STREQ(touchdown::IoError("read", "a.csv", "").what(), "cannot read 'a.csv'");
+}

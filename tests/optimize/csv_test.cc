@@ -67,9 +67,9 @@ TEST(CsvTest, NonNumbersThrowRuntimeError) {
 }
 
 TEST(CsvTest, UnreadableOrUnwritablePathThrows) {
-  EXPECT_THROW(ReadCsvFile("/nonexistent/dir/t.csv"), std::runtime_error);
+  EXPECT_THROW(ReadCsvFile("/nonexistent/dir/t.csv"), touchdown::IoError);
   CsvWriter w;
-  EXPECT_THROW(w.Open("/nonexistent/dir/t.csv", {"a"}), std::runtime_error);
+  EXPECT_THROW(w.Open("/nonexistent/dir/t.csv", {"a"}), touchdown::IoError);
   EXPECT_FALSE(w.is_open());
 }
 

@@ -63,7 +63,7 @@ TEST(StudyOutput, UnwritableTemporaryFileThrowsAndKeepsTheOldFile) {
   fs::create_directory(dir + "/s.json.tmp");
   // The stream's own check names the temporary file (not the rename that would fail next).
   TD_EXPECT_THROW_WITH(WriteJsonAtomically(dir, "s.json", nlohmann::json{{"a", 1}}),
-                       std::runtime_error, "cannot write ", "s.json.tmp");
+                       touchdown::IoError, "cannot write ", "s.json.tmp");
   EXPECT_EQ(ReadAll(dir + "/s.json"), "old\n");
 }
 

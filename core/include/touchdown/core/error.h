@@ -27,7 +27,8 @@ class InputError : public std::runtime_error {
 
 /// A file or directory that cannot be read or written (a full or read-only disk, a missing or
 /// unwritable directory, a path that names a file). Exit status 1 for output, 2 for input files
-/// the user named. what(): "cannot <operation> '<path>': <reason>".
+/// the user named. what(): "cannot <operation> '<path>': <reason>" (without the quoted path when
+/// `path` is empty, e.g. for standard output).
 class IoError : public std::runtime_error {
  public:
   IoError(const std::string& operation, const std::string& path, const std::string& reason);
