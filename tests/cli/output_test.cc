@@ -74,7 +74,7 @@ TEST(Output, DirectoryWhereTheSummaryGoesIsAnErrorBeforeTheRun) {
   fs::create_directories(dir + "/summary.json/inside");
   const auto r = RunCli("simulate " + Problem("turbo_2400kg.yaml") + " --quiet -o " + dir);
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("summary.json: a directory is in the way"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("summary.json': a directory is in the way"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/timeseries.csv"));  // nothing was run
 }
 
