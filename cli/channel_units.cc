@@ -1,44 +1,25 @@
 #include "channel_units.h"
 
 #include <fstream>
+#include <map>
 
 namespace touchdown::cli {
-namespace {
 
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-}  // namespace
-
-std::string ChannelUnit(const std::string& n) {
-  if (n == "time") return "s";
-  if (EndsWith(n, "speed")) return "rad/s";
-  if (EndsWith(n, ".force")) return "N";
-  if (EndsWith(n, ".tilt")) return "rad";
-  if (EndsWith(n, ".x") || EndsWith(n, ".y") || EndsWith(n, ".z")) return "m";
-  return "";
-}
-
-std::string ChannelDescription(const std::string& n) {
-  if (n == "time") return "simulated time";
-  if (n == "rotor.speed") return "rotor spin speed";
-  if (EndsWith(n, ".inner_race_speed")) return "spin speed of the backup bearing's inner race";
-  if (n.find(".pad") != std::string::npos && EndsWith(n, ".force"))
-    return "axial contact force on one pad of the axial backup bearing";
-  if (EndsWith(n, ".force")) return "contact force magnitude on the rotor at this bearing";
-  if (EndsWith(n, ".tilt")) return "tilt of the rotor's runner at the axial backup bearing";
-  if (EndsWith(n, ".z")) return "axial displacement of the rotor at this component";
-  if (EndsWith(n, ".x") || EndsWith(n, ".y"))
-    return "lateral displacement of the rotor relative to the housing at this component";
-  return "";
-}
-
-nlohmann::json TimeseriesUnitsJson(const std::vector<std::string>& header) {
+nlohmann::json TimeseriesUnitsJson(const std::vector<std::string>& header,
+                                   const std::vector<sim::ChannelInfo>& channels) {
+  std::map<std::string, const sim::ChannelInfo*> by_name;
+  for (const sim::ChannelInfo& c : channels) by_name.emplace(c.name, &c);
   nlohmann::json cols = nlohmann::json::array();
-  for (const std::string& n : header)
-    cols.push_back({{"name", n}, {"unit", ChannelUnit(n)}, {"description", ChannelDescription(n)}});
+  for (const std::string& n : header) {
+    if (n == "time") {
+      cols.push_back({{"name", n}, {"unit", "s"}, {"description", "simulated time"}});
+      continue;
+    }
+    const auto it = by_name.find(n);
+    cols.push_back({{"name", n},
+                    {"unit", it == by_name.end() ? "" : it->second->unit},
+                    {"description", it == by_name.end() ? "" : it->second->description}});
+  }
   return {{"file", "timeseries.csv"}, {"columns", cols}};
 }
 

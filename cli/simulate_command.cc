@@ -16,6 +16,7 @@
 #include "progress.h"
 #include "provenance.h"
 #include "signals.h"
+#include "touchdown/sim/run.h"
 #include "touchdown/sim/simulator.h"
 #include "touchdown/sim/timeseries_writer.h"
 
@@ -118,7 +119,7 @@ int RunSimulate(const SimulateCliOptions& o) {
   Stage stage("writing " + out.dir());
   std::error_code ec;
   if (std::filesystem::exists(out.Path("timeseries.csv"), ec)) {
-    nlohmann::json units = TimeseriesUnitsJson(ReadCsvHeader(out.Path("timeseries.csv")));
+    nlohmann::json units = TimeseriesUnitsJson(ReadCsvHeader(out.Path("timeseries.csv")), sim::Channels(*model));
     units["provenance"] = record.Provenance();
     out.WriteJson("timeseries.units.json", units);
     written.insert(written.begin(), {"timeseries.csv", "timeseries.units.json"});

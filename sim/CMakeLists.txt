@@ -1,4 +1,5 @@
-file(GLOB TOUCHDOWN_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+file(GLOB TOUCHDOWN_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/elements/*.cc)
 add_library(touchdown_sim ${TOUCHDOWN_SIM_SOURCES})
 add_library(touchdown::sim ALIAS touchdown_sim)
 set_target_properties(touchdown_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME touchdown_sim)

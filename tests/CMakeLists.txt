@@ -17,7 +17,8 @@ target_compile_definitions(touchdown_test_util PRIVATE TOUCHDOWN_SOURCE_DIR="${P
 
 # One test binary per library; ctest sees every test case (gtest_discover_tests) and runs them
 # in parallel.
-file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cc)
+file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/sim/*/*_test.cc)
 add_executable(sim_tests ${SIM_TESTS})
 target_link_libraries(sim_tests PRIVATE touchdown_test_util GTest::gtest_main touchdown_warnings
                                         yaml-cpp nlohmann_json::nlohmann_json)

@@ -16,7 +16,6 @@ namespace touchdown::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kRaceDragSpeed = 1.0;  // rad/s: regularisation of the race drag torque
 
 enum Account { kFriction = 0, kContactDamping = 1, kOtherDamping = 2, kInputWork = 3 };
 
@@ -32,66 +31,29 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   i_z_ = i_omega_ + 1;
   i_zd_ = i_z_ + 1;
   int next = i_zd_ + 1;
-  auto rows2 = [&](int node) {
-    return Eigen::Matrix<double, 2, Eigen::Dynamic>(red_.NodeRows(node).topRows(2));
-  };
-
-  for (const SupportSpec& s : spec.supports)
-    supports_.push_back({&s, rows2(model.Find(s.name)->node), model.Find(s.name)->node});
-  for (const MagneticBearingSpec& a : spec.magnetic_bearings) {
-    Amb amb;
-    amb.spec = &a;
-    amb.fails = AmbFails(spec.drop, a.name);
-    amb.bias.setZero();
-    const bool radial = a.type == MagneticBearingSpec::Type::kRadial;
-    if (radial) {
-      amb.node = model.Find(a.name)->node;
-      amb.rows = rows2(amb.node);
-    }
-    if (a.model == MagneticBearingSpec::Model::kCurrentStiffness) {
-      amb.pid_state = next;
-      next += radial ? 4 : 2;
-    }
-    (radial ? radial_ambs_ : axial_ambs_).push_back(amb);
-  }
-  for (const BackupBearingSpec& b : spec.backup_bearings) {
-    Bb bb;
-    bb.spec = &b;
-    bb.node = model.Find(b.name)->node;
-    bb.rows = rows2(bb.node);
-    if (b.housing.present) {
-      bb.housing_state = next;
-      next += 4;
-    }
-    if (b.type == BackupBearingSpec::Type::kRolling) bb.race_state = next++;
-    bbs_.push_back(bb);
-  }
-  contacts_ = static_cast<int>(bbs_.size());  // contact elements: each BB, then the ABBs
-  for (const AxialBackupBearingSpec& b : spec.axial_backup_bearings) {
-    Abb abb{&b, red_.NodeRows(model.Find(b.name)->node), model.Find(b.name)->node};
-    for (const Bb& bb : bbs_) {
-      if (bb.node != abb.node || bb.housing_state < 0) continue;
-      if (abb.housing_state >= 0)
-        throw InputError(SourceLocation{spec.source_file}, "axial_backup_bearings." + b.name,
-                         "at most one radial backup bearing with a housing at the ABB's node "
-                         "(the combined bearing's housing)",
-                         "two or more at node " + std::to_string(abb.node),
-                         "give the housing to one of them only");
-      abb.housing_state = bb.housing_state;
-      abb.housing_mass = bb.spec->housing.mass;
-    }
-    abb.contact = contacts_;
-    contacts_ += AbbContactCount(b);
-    abbs_.push_back(abb);
-  }
-  for (const UnbalanceSpec& u : spec.loads.unbalance) {
-    const int node = model.Find(u.name)->node;
-    unbalances_.push_back({u.amount, u.phase_deg * kPi / 180, node});
-  }
+  // The force elements, kind by kind in registry order; their states are laid out in problem
+  // order after z'.
+  ElementBuilder builder(model);
+  ForEachKind(elements_, [&](auto& v) {
+    using Kind = typename std::decay_t<decltype(v)>::value_type;
+    Kind::Build(model, builder, v);
+  });
+  next = builder.LayOut(next);
+  contacts_ = builder.contacts();
+  scratch_ = builder.scratch();
+  friction_names_ = builder.friction_names();
+  contact_owner_.assign(contacts_, nullptr);
+  ForEachElement(elements_, [&](const auto& e) {
+    if constexpr (requires { e.contact_count(); })
+      for (int j = 0; j < e.contact_count(); ++j) contact_owner_[e.contact + j] = &e.name();
+  });
+  ForEachChannelElement(elements_, [&](const auto& e) { e.ChannelInfos(channels_); });
+  channels_.push_back({"rotor.speed", "rad/s", "rotor spin speed"});
   BuildPorts();
   i_energy_ = next;
   // The four energy accounts, then the friction energy of each BB and ABB (J).
-  size_ = next + 4 + static_cast<int>(bbs_.size() + abbs_.size());
+  size_ = next + 4 + static_cast<int>(friction_names_.size());
+  builder.LayOutFriction(i_energy_ + 4);
   // Block structure of the reduced damping: modal/Rayleigh damping is diagonal on the kept
   // free-free modes and couples them to nothing (the static shapes are made of the other modes);
   // checked here, dense otherwise.
@@ -121,7 +83,6 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   } else {
     G_ab_ = red_.G;
   }
-  for (const Abb& b : abbs_) max_pads_ = std::max(max_pads_, static_cast<size_t>(b.spec->pads));
 
   // Gravity as modal force: basis^T M (r_x g_x + r_y g_y), precomputed per model.
   gravity_modal_ = red_.translation_force.col(0) * spec.loads.gravity[0] +
@@ -134,19 +95,18 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
   // mixes modal stiffness (up to omega_max^2 ~ 1e10 1/s^2) with the dimensionless AMB rows, and
   // once a support stiffens the rigid-body coordinates its constraint pivots (~ R^2 / k) fall
   // ~1e-17 below the largest: a relative threshold then took a supported rotor for unsupported.
+  std::vector<Support>& supports = std::get<std::vector<Support>>(elements_);
+  std::vector<RadialAmb>& radial_ambs = std::get<std::vector<RadialAmb>>(elements_);
+  std::vector<AxialAmb>& axial_ambs = std::get<std::vector<AxialAmb>>(elements_);
   Eigen::MatrixXd Kr = red_.omega2.asDiagonal();
-  for (const Support& s : supports_) {
-    Eigen::Matrix2d ks;
-    ks << s.spec->kxx, s.spec->kxy, s.spec->kyx, s.spec->kyy;
-    Kr += s.rows.transpose() * ks * s.rows;
-  }
-  const int nc = 2 * static_cast<int>(radial_ambs_.size());
+  for (const Support& s : supports) s.AddStaticStiffness(Kr);
+  const int nc = 2 * static_cast<int>(radial_ambs.size());
   Eigen::MatrixXd R(nc, n_);
-  for (size_t a = 0; a < radial_ambs_.size(); ++a) R.middleRows(2 * a, 2) = radial_ambs_[a].rows;
+  for (size_t a = 0; a < radial_ambs.size(); ++a) R.middleRows(2 * a, 2) = radial_ambs[a].rows;
   q0_ = Eigen::VectorXd::Zero(n_);
   if (gravity_modal_.norm() > 0) {
-    const std::string found = std::to_string(radial_ambs_.size()) + " radial AMBs and " +
-                              std::to_string(supports_.size()) + " supports";
+    const std::string found = std::to_string(radial_ambs.size()) + " radial AMBs and " +
+                              std::to_string(supports.size()) + " supports";
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(n_, nc);
     Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n_, n_);
     if (nc > 0) {
@@ -175,13 +135,13 @@ DropDynamics::DropDynamics(const Model& model) : model_(model), red_(model.reduc
     if (nc > 0) {
       // Exact (the residual lies in the range of R^T); QR gives the least-squares solution.
       const Eigen::VectorXd lambda = qr.solve(Eigen::VectorXd(gravity_modal_ - Kr * q0_));
-      for (size_t a = 0; a < radial_ambs_.size(); ++a)
-        radial_ambs_[a].bias = -lambda.segment(2 * a, 2);
+      for (size_t a = 0; a < radial_ambs.size(); ++a)
+        radial_ambs[a].bias = -lambda.segment(2 * a, 2);
     }
   }
   // Axial: the axial AMBs share the axial force and axial gravity.
-  const double axial_load = AxialForce(0.0) + model.rotor.mass * spec.loads.gravity[2];
-  for (Amb& a : axial_ambs_) a.bias(0) = -axial_load / static_cast<double>(axial_ambs_.size());
+  const double axial_load = std::get<std::vector<AxialLoad>>(elements_).front().Load(0.0);
+  for (AxialAmb& a : axial_ambs) a.bias = -axial_load / static_cast<double>(axial_ambs.size());
   omega0_ = spec.speed_rpm * 2 * kPi / 60;
 }
 
@@ -190,11 +150,9 @@ void DropDynamics::BuildPorts() {
   // Rows needed per node: x, y for radial components, also thx, thy where an ABB acts.
   std::map<int, int> need;
   auto want = [&](int node, int r) { need[node] = std::max(need[node], r); };
-  for (const Support& s : supports_) want(s.node, 2);
-  for (const Amb& a : radial_ambs_) want(a.node, 2);
-  for (const Bb& b : bbs_) want(b.node, 2);
-  for (const Abb& b : abbs_) want(b.node, 4);
-  for (const Unbalance& u : unbalances_) want(u.node, 2);
+  ForEachElement(elements_, [&](const auto& e) {
+    if constexpr (requires { e.port; }) want(e.port.node, e.port.dofs);
+  });
   // Each basis row goes to plane A or B (by where it is non-zero), or to A if not split.
   const int nb = n_ - n_a_;
   std::vector<std::pair<int, int>> rows_a, rows_b;  // (node, dof)
@@ -220,16 +178,10 @@ void DropDynamics::BuildPorts() {
     P_b_.row(i) = red_.basis.row(Model::Dof(rows_b[i].first, rows_b[i].second)).tail(nb);
     index[rows_b[i]] = np_a_ + i;
   }
-  auto ports = [&](int node, int r) {
-    std::array<int, 4> p{};
-    for (int d = 0; d < r; ++d) p[d] = index.at({node, d});
-    return p;
-  };
-  for (Support& s : supports_) s.port = ports(s.node, 2);
-  for (Amb& a : radial_ambs_) a.port = ports(a.node, 2);
-  for (Bb& b : bbs_) b.port = ports(b.node, 2);
-  for (Abb& b : abbs_) b.port = ports(b.node, 4);
-  for (Unbalance& u : unbalances_) u.port = ports(u.node, 2);
+  ForEachElement(elements_, [&](auto& e) {
+    if constexpr (requires { e.port; })
+      for (int d = 0; d < e.port.dofs; ++d) e.port.row[d] = index.at({e.port.node, d});
+  });
   np_ = np;
 }
 
@@ -240,7 +192,7 @@ DropWorkspace DropDynamics::NewWorkspace() const {
   ws.u.setZero(np_);
   ws.ud.setZero(np_);
   ws.fp.setZero(np_);
-  ws.pad_force.assign(max_pads_, 0.0);
+  ws.pad_force.assign(scratch_, 0.0);
   ws.scratch.assign(size_, 0.0);
   return ws;
 }
@@ -250,18 +202,6 @@ std::vector<double> DropDynamics::InitialState() const {
   for (int i = 0; i < n_; ++i) x[i_q_ + i] = q0_(i);
   x[i_omega_] = omega0_;
   return x;
-}
-
-double DropDynamics::AxialForce(double t) const {
-  const auto& table = model_.spec.loads.axial_force_table;
-  if (table.empty()) return model_.spec.loads.axial_force;
-  if (t <= table.front()[0]) return table.front()[1];
-  if (t >= table.back()[0]) return table.back()[1];
-  auto it = std::upper_bound(table.begin(), table.end(), t,
-                             [](double v, const std::array<double, 2>& e) { return v < e[0]; });
-  const auto& b = *it;
-  const auto& a = *(it - 1);
-  return a[1] + (b[1] - a[1]) * (t - a[0]) / (b[0] - a[0]);
 }
 
 void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, DropWorkspace& ws,
@@ -285,152 +225,38 @@ void DropDynamics::Rhs(const double* x, double* dxdt, double t, bool failed, Dro
     pud.tail(npb).noalias() = P_b_ * qd.tail(nb);
   }
   pf.setZero();
-  auto u2 = [&](const std::array<int, 4>& p) { return Eigen::Vector2d(pu[p[0]], pu[p[1]]); };
-  auto ud2 = [&](const std::array<int, 4>& p) { return Eigen::Vector2d(pud[p[0]], pud[p[1]]); };
-  auto add2 = [&](const std::array<int, 4>& p, const Eigen::Vector2d& v) {
-    pf[p[0]] += v(0);
-    pf[p[1]] += v(1);
-  };
-  double p_in = qd.dot(gravity_modal_), p_friction = 0, p_contact = 0, p_other = 0;
-  double torque = 0;                                                      // on the spin, N m
-  double fz = AxialForce(t) + model_.rotor.mass * spec.loads.gravity[2];  // axial, N
-  p_in += fz * zd;
-
-  // Linear supports.
-  for (const Support& s : supports_) {
-    const Eigen::Vector2d u = u2(s.port), ud = ud2(s.port);
-    Eigen::Matrix2d k, c;
-    k << s.spec->kxx, s.spec->kxy, s.spec->kyx, s.spec->kyy;
-    c << s.spec->cxx, s.spec->cxy, s.spec->cyx, s.spec->cyy;
-    const Eigen::Vector2d fs = -k * u, fd = -c * ud;
-    add2(s.port, fs + fd);
-    p_in += fs.dot(ud);
-    p_other -= fd.dot(ud);
-  }
-
-  // Magnetic bearings.
-  auto amb_axis = [&](const Amb& a, int axis, double u, double ud, double bias, double s) {
-    AmbAxisState state;
-    const int iI = a.pid_state + 2 * axis, iD = iI + 1;
-    if (a.pid_state >= 0) state = {x[iI], x[iD]};
-    const AmbAxisLoads l = EvaluateAmbAxis(*a.spec, u, ud, bias, state, s);
-    if (a.pid_state >= 0) {
-      dxdt[iI] = l.integral_rate;
-      dxdt[iD] = l.filtered_rate;
-    }
-    return l.force;
-  };
-  for (const Amb& a : radial_ambs_) {
-    const double s = AmbFailureFactor(spec.drop, t, failed, a.fails);
-    const Eigen::Vector2d u = u2(a.port), ud = ud2(a.port);
-    const Eigen::Vector2d fa(amb_axis(a, 0, u(0), ud(0), a.bias(0), s),
-                             amb_axis(a, 1, u(1), ud(1), a.bias(1), s));
-    add2(a.port, fa);
-    p_in += fa.dot(ud);
-  }
-  for (const Amb& a : axial_ambs_) {
-    const double fa =
-        amb_axis(a, 0, z, zd, a.bias(0), AmbFailureFactor(spec.drop, t, failed, a.fails));
-    fz += fa;
-    p_in += fa * zd;
-  }
-
-  // Radial backup bearings.
-  if (out) out->bb.assign(bbs_.size(), {});
-  for (size_t b = 0; b < bbs_.size(); ++b) {
-    const Bb& bb = bbs_[b];
-    const BackupBearingSpec& s = *bb.spec;
-    const Eigen::Vector2d u = u2(bb.port), ud = ud2(bb.port);
-    Eigen::Vector2d h = Eigen::Vector2d::Zero(), hd = Eigen::Vector2d::Zero();
-    if (bb.housing_state >= 0) {
-      h << x[bb.housing_state], x[bb.housing_state + 1];
-      hd << x[bb.housing_state + 2], x[bb.housing_state + 3];
-    }
-    BbKinematics k;
-    k.rel = u - h;
-    k.rel_rate = ud - hd;
-    k.spin = omega;
-    const double race = bb.race_state >= 0 ? x[bb.race_state] : 0.0;
-    k.race_speed = race;
-    // A contact held open (simulation.contact_events) carries no load.
-    const BbLoads l = !ws.open.empty() && ws.open[b] ? BbLoads{} : EvaluateBb(s, k);
-    const Eigen::Vector2d f_rotor = l.force;
-    const double fn = l.normal_force, race_torque = l.race_torque;
-    if (l.in_contact) {
-      torque += l.spin_torque;
-      p_friction += l.friction_power;
-      dxdt[i_energy_ + 4 + b] = l.friction_power;
-      p_contact += l.damping_power;
-    }
-    add2(bb.port, f_rotor);
-    if (bb.housing_state >= 0) {
-      const int ih = bb.housing_state;
-      const HousingSpec& hs = s.housing;
-      const Eigen::Vector2d fd = -hs.damping * hd;
-      const Eigen::Vector2d acc = (-hs.stiffness * h + fd - f_rotor) / hs.mass;
-      dxdt[ih] = hd(0);
-      dxdt[ih + 1] = hd(1);
-      dxdt[ih + 2] = acc(0);
-      dxdt[ih + 3] = acc(1);
-      p_other -= fd.dot(hd);
-    }
-    if (bb.race_state >= 0) {
-      const double drag = s.inner_race.drag_torque * std::tanh(race / kRaceDragSpeed);
-      dxdt[bb.race_state] = (race_torque - drag) / s.inner_race.inertia;
-      p_other += drag * race;
-    }
-    if (out) out->bb[b] = {fn, k.rel(0), k.rel(1), l.in_contact};
-  }
-
-  // Axial backup bearings (seed eqs. (1)-(5)).
+  // The force elements, in registry order (the order of every sum below).
+  RhsFrame frame;
+  frame.x = x;
+  frame.t = t;
+  frame.failed = failed;
+  frame.phi = x[i_phi_];
+  frame.omega = omega;
+  frame.z = z;
+  frame.zd = zd;
+  frame.pu = pu.data();
+  frame.pud = pud.data();
+  frame.open = ws.open.empty() ? nullptr : ws.open.data();
+  RhsSums sums;
+  sums.dxdt = dxdt;
+  sums.pf = pf.data();
+  sums.scratch = ws.pad_force.data();
+  sums.p_in = qd.dot(gravity_modal_);
+  sums.fz = -0.0;  // the additive identity: the first element's force is kept bit for bit
   if (out) {
-    out->abb_force.assign(abbs_.size(), 0.0);
-    out->abb_z.assign(abbs_.size(), 0.0);
-    out->abb_tilt.assign(abbs_.size(), 0.0);
-    out->abb_pad_force.assign(abbs_.size(), {});
+    const size_t nbb = std::get<std::vector<BackupBearing>>(elements_).size();
+    const size_t nabb = std::get<std::vector<AxialBackupBearing>>(elements_).size();
+    out->bb.assign(nbb, {});
+    out->abb_force.assign(nabb, 0.0);
+    out->abb_z.assign(nabb, 0.0);
+    out->abb_tilt.assign(nabb, 0.0);
+    out->abb_pad_force.assign(nabb, {});
   }
-  for (size_t b = 0; b < abbs_.size(); ++b) {
-    const AxialBackupBearingSpec& s = *abbs_[b].spec;
-    const std::array<int, 4>& port = abbs_[b].port;
-    const Eigen::Vector4d u(pu[port[0]], pu[port[1]], pu[port[2]], pu[port[3]]);
-    const Eigen::Vector4d ud(pud[port[0]], pud[port[1]], pud[port[2]], pud[port[3]]);
-    AbbKinematics k;
-    k.z = z;
-    k.z_rate = zd;
-    k.tilt = u.tail<2>();
-    k.tilt_rate = ud.tail<2>();
-    k.lateral_rate = ud.head<2>();
-    const int ih = abbs_[b].housing_state;
-    if (ih >= 0) k.lateral_rate -= Eigen::Vector2d(x[ih + 2], x[ih + 3]);  // slip on the face
-    k.spin = omega;
-    const AbbLoads l = EvaluateAbb(s, k, ws.pad_force.data(),
-                                   ws.open.empty() ? nullptr : ws.open.data() + abbs_[b].contact);
-    fz += l.axial_force;
-    torque += l.spin_torque;
-    for (int d = 0; d < 4; ++d) pf[port[d]] += l.lateral(d);
-    if (ih >= 0) {  // reaction of the lateral friction on the shared housing (BB loop set acc)
-      dxdt[ih + 2] -= l.lateral(0) / abbs_[b].housing_mass;
-      dxdt[ih + 3] -= l.lateral(1) / abbs_[b].housing_mass;
-    }
-    p_friction += l.friction_power;
-    dxdt[i_energy_ + 4 + bbs_.size() + b] = l.friction_power;
-    p_contact += l.damping_power;
-    if (out) {
-      out->abb_force[b] = l.normal_force;
-      out->abb_z[b] = s.side == AxialBackupBearingSpec::Side::kMinus ? -z : z;
-      out->abb_tilt[b] = l.tilt;
-      out->abb_pad_force[b].assign(ws.pad_force.begin(), ws.pad_force.begin() + s.pads);
-    }
-  }
+  ForEachElement(elements_, [&](const auto& e) { e.Evaluate(frame, sums, out); });
+  double p_in = sums.p_in, p_other = sums.p_other;
+  const double torque = sums.torque, fz = sums.fz;
+  const double p_friction = sums.p_friction, p_contact = sums.p_contact;
 
-  // Unbalance (the angular-acceleration term is neglected, docs/physics.md).
-  for (const Unbalance& ub : unbalances_) {
-    const double a = x[i_phi_] + ub.phase;
-    const Eigen::Vector2d fu =
-        ub.amount * omega * omega * Eigen::Vector2d(std::cos(a), std::sin(a));
-    add2(ub.port, fu);
-    p_in += fu.dot(ud2(ub.port));
-  }
   f.head(n_a_).noalias() += P_a_.transpose() * pf.head(np_a_);
   if (npb > 0) f.tail(nb).noalias() += P_b_.transpose() * pf.tail(npb);
 
@@ -477,26 +303,10 @@ double DropDynamics::MechanicalEnergy(const double* x) const {
   double e = 0.5 * qd.squaredNorm() + 0.5 * q.dot(red_.omega2.cwiseProduct(q));
   e += 0.5 * model_.rotor.Ip * x[i_omega_] * x[i_omega_];
   e += 0.5 * model_.rotor.mass * x[i_zd_] * x[i_zd_];
-  for (const Bb& bb : bbs_) {
-    const BackupBearingSpec& s = *bb.spec;
-    Eigen::Vector2d h = Eigen::Vector2d::Zero();
-    if (bb.housing_state >= 0) {
-      const int ih = bb.housing_state;
-      h << x[ih], x[ih + 1];
-      e += 0.5 * s.housing.mass * (x[ih + 2] * x[ih + 2] + x[ih + 3] * x[ih + 3]);
-      e += 0.5 * s.housing.stiffness * h.squaredNorm();
-    }
-    if (bb.race_state >= 0) e += 0.5 * s.inner_race.inertia * x[bb.race_state] * x[bb.race_state];
-    e += BbElasticEnergy(s.contact, (bb.rows * q - h).norm() - s.clearance);
-  }
-  // ABB contact springs.
-  for (const Abb& ab : abbs_) {
-    const Eigen::Vector4d u = ab.rows * q;
-    AbbKinematics k;
-    k.z = x[i_z_];
-    k.tilt = u.tail<2>();
-    e += EvaluateAbb(*ab.spec, k).elastic_energy;
-  }
+  const EnergyFrame frame(x, i_q_, i_qd_, n_, i_z_);
+  ForEachElement(elements_, [&](const auto& el) {
+    if constexpr (requires { el.AddStoredEnergy(frame, e); }) el.AddStoredEnergy(frame, e);
+  });
   return e;
 }
 
@@ -538,13 +348,10 @@ std::vector<int> DropDynamics::DroppedFeedbackStates() const {
 std::vector<int> DropDynamics::FeedbackStates(bool without_failed_controllers) const {
   std::vector<bool> excluded(size_, false);
   excluded[i_phi_] = excluded[i_omega_] = true;
-  for (const Bb& bb : bbs_)
-    if (bb.race_state >= 0) excluded[bb.race_state] = true;
-  for (const auto* group : {&radial_ambs_, &axial_ambs_})
-    for (const Amb& a : *group)
-      if (without_failed_controllers && a.fails && a.pid_state >= 0)
-        for (int k = 0; k < (a.spec->type == MagneticBearingSpec::Type::kRadial ? 4 : 2); ++k)
-          excluded[a.pid_state + k] = true;
+  ForEachElement(elements_, [&](const auto& e) {
+    if constexpr (requires { e.ExcludeFromFeedback(false, excluded); })
+      e.ExcludeFromFeedback(without_failed_controllers, excluded);
+  });
   std::vector<int> idx;
   for (int i = 0; i < i_energy_; ++i)
     if (!excluded[i]) idx.push_back(i);
@@ -553,6 +360,10 @@ std::vector<int> DropDynamics::FeedbackStates(bool without_failed_controllers) c
 
 std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {
   std::vector<double> a(size_, atol);
+  ForEachElement(elements_, [&](const auto& e) {
+    if constexpr (requires { e.AbsoluteTolerances(atol, a.data()); })
+      e.AbsoluteTolerances(atol, a.data());
+  });
   // Rates: a rate error e_v on a coordinate oscillating at omega_i moves its displacement by
   // about e_v / omega_i, so `modal` gives the rate atol * omega_i (floored at the first flexible
   // frequency, for the rigid-body coordinates); `uniform` gives atol in m/s.
@@ -585,36 +396,15 @@ std::vector<double> DropDynamics::AbsoluteTolerances(double atol) const {
 
 const std::string& DropDynamics::ContactOwner(int j) const {
   TD_CHECK(j >= 0 && j < contacts_, "contact element index out of range");
-  if (j < static_cast<int>(bbs_.size())) return bbs_[j].spec->name;
-  for (size_t b = abbs_.size(); b-- > 0;)
-    if (j >= abbs_[b].contact) return abbs_[b].spec->name;
-  TD_CHECK(false, "contact element without an owner");
-  return bbs_.front().spec->name;
+  return *contact_owner_[j];
 }
 
 void DropDynamics::ContactGaps(const double* x, double* gap, double* gap_rate) const {
-  const Eigen::Map<const Eigen::VectorXd> q(x + i_q_, n_), qd(x + i_qd_, n_);
-  for (size_t b = 0; b < bbs_.size(); ++b) {
-    const Bb& bb = bbs_[b];
-    BbKinematics k;
-    k.rel.noalias() = bb.rows * q;
-    k.rel_rate.noalias() = bb.rows * qd;
-    if (bb.housing_state >= 0) {
-      k.rel -= Eigen::Vector2d(x[bb.housing_state], x[bb.housing_state + 1]);
-      k.rel_rate -= Eigen::Vector2d(x[bb.housing_state + 2], x[bb.housing_state + 3]);
-    }
-    const BbGap g = BbContactGap(*bb.spec, k);
-    gap[b] = g.gap;
-    gap_rate[b] = g.rate;
-  }
-  for (const Abb& ab : abbs_) {
-    AbbKinematics k;
-    k.z = x[i_z_];
-    k.z_rate = x[i_zd_];
-    k.tilt.noalias() = ab.rows.bottomRows<2>() * q;
-    k.tilt_rate.noalias() = ab.rows.bottomRows<2>() * qd;
-    AbbContactGaps(*ab.spec, k, gap + ab.contact, gap_rate + ab.contact);
-  }
+  const EnergyFrame frame(x, i_q_, i_qd_, n_, i_z_);
+  ForEachElement(elements_, [&](const auto& e) {
+    if constexpr (requires { e.ContactGaps(frame, gap, gap_rate); })
+      e.ContactGaps(frame, gap, gap_rate);
+  });
 }
 
 Eigen::Vector4d DropDynamics::EnergyAccounts(const double* x) const {
@@ -627,19 +417,7 @@ std::vector<double> DropDynamics::FrictionEnergies(const double* x) const {
 
 std::vector<std::string> DropDynamics::ChannelNames() const {
   std::vector<std::string> c;
-  for (const Bb& bb : bbs_) {
-    const std::string& n = bb.spec->name;
-    c.insert(c.end(), {n + ".x", n + ".y", n + ".force"});
-    if (bb.race_state >= 0) c.push_back(n + ".inner_race_speed");
-  }
-  for (const Amb& a : radial_ambs_) c.insert(c.end(), {a.spec->name + ".x", a.spec->name + ".y"});
-  for (const Amb& a : axial_ambs_) c.push_back(a.spec->name + ".z");
-  for (const Abb& b : abbs_) {
-    const std::string& n = b.spec->name;
-    c.insert(c.end(), {n + ".z", n + ".tilt", n + ".force"});
-    for (int i = 1; i <= b.spec->pads; ++i) c.push_back(n + ".pad" + std::to_string(i) + ".force");
-  }
-  c.push_back("rotor.speed");
+  for (const ChannelInfo& i : channels_) c.push_back(i.name);
   return c;
 }
 
@@ -647,25 +425,14 @@ void DropDynamics::Channels(const double* x, double t, bool failed, DropWorkspac
                             double* values) const {
   DropOutputs& out = ws.out;
   Rhs(x, ws.scratch.data(), t, failed, ws, &out);
-  int k = 0;
-  for (size_t b = 0; b < bbs_.size(); ++b) {
-    values[k++] = out.bb[b].rel_x;
-    values[k++] = out.bb[b].rel_y;
-    values[k++] = out.bb[b].force;
-    if (bbs_[b].race_state >= 0) values[k++] = x[bbs_[b].race_state];
-  }
-  for (const Amb& a : radial_ambs_) {  // port motions of x, left in ws.u by the Rhs call above
-    values[k++] = ws.u[a.port[0]];
-    values[k++] = ws.u[a.port[1]];
-  }
-  for (size_t a = 0; a < axial_ambs_.size(); ++a) values[k++] = x[i_z_];
-  for (size_t b = 0; b < abbs_.size(); ++b) {
-    values[k++] = out.abb_z[b];
-    values[k++] = out.abb_tilt[b];
-    values[k++] = out.abb_force[b];
-    for (double p : out.abb_pad_force[b]) values[k++] = p;
-  }
-  values[k++] = x[i_omega_];
+  ChannelFrame frame;
+  frame.x = x;
+  frame.pu = ws.u.data();  // port motions of x, left in ws.u by the Rhs call above
+  frame.z = x[i_z_];
+  frame.out = &out;
+  double* v = values;
+  ForEachChannelElement(elements_, [&](const auto& e) { e.ChannelValues(frame, v); });
+  *v++ = x[i_omega_];
 }
 
 }  // namespace touchdown::sim

@@ -6,11 +6,16 @@
 //   q (n), q' (n)            reduced lateral coordinates and rates
 //   phi, Omega               spin angle (rad) and speed (rad/s)
 //   z, z'                    rigid axial position (m, +z) and rate
-//   per BB with housing:     hx, hy, hx', hy'
-//   per rolling BB:          inner race speed (rad/s)
-//   per current-stiffness AMB axis: integral of displacement (m s), filtered displacement (m)
+//   element states           in problem order (sections supports, magnetic_bearings,
+//                            backup_bearings, ...; elements/element.h ElementBuilder): per
+//                            current-stiffness AMB axis the integral of displacement (m s) and
+//                            filtered displacement (m); per BB with housing hx, hy, hx', hy';
+//                            per rolling BB the inner race speed (rad/s)
 //   energy accounts (J):     friction, contact damping, other damping, input work
-//   friction energy (J):     per radial BB, then per ABB
+//   friction energy (J):     per element with a friction account (each radial BB, then ABB)
+//
+// The components are force elements (sim/src/elements/, docs/elements.md): Rhs computes the
+// rotor's modal dynamics and loops over the elements in the fixed order of registry.h.
 #include <Eigen/Core>
 #include <array>
 #include <complex>
@@ -18,25 +23,11 @@
 #include <utility>
 #include <vector>
 
+#include "elements/registry.h"
+#include "touchdown/sim/channel.h"
 #include "touchdown/sim/model.h"
 
 namespace touchdown::sim {
-
-/// Per-BB contact result of one evaluation.
-struct BearingContact {
-  double force = 0;  ///< normal force, N
-  double rel_x = 0;  ///< rotor centre relative to housing centre, m
-  double rel_y = 0;
-  bool in_contact = false;
-};
-
-struct DropOutputs {
-  std::vector<BearingContact> bb;  ///< per radial BB
-  std::vector<double> abb_force;   ///< per ABB total normal force, N
-  std::vector<double> abb_z;       ///< per ABB Z_r, m (toward the + face; for `both`, +z)
-  std::vector<double> abb_tilt;    ///< per ABB tilt phi, rad
-  std::vector<std::vector<double>> abb_pad_force;  ///< per ABB, per pad, N
-};
 
 /// Per-run scratch of the right-hand side (the mjData / pinocchio::Data of a run): one per run
 /// or thread, made by DropDynamics::NewWorkspace; the DropDynamics itself is immutable.
@@ -68,7 +59,9 @@ class DropDynamics {
   void Rhs(const double* x, double* dxdt, double t, bool failed, DropWorkspace& ws,
            DropOutputs* out = nullptr) const;
 
-  /// Output channel names (docs/outputs.md) and their values for a state.
+  /// Output channels (docs/outputs.md): names, units, descriptions, from the elements; and
+  /// their values for a state.
+  const std::vector<ChannelInfo>& ChannelInfos() const { return channels_; }
   std::vector<std::string> ChannelNames() const;
   void Channels(const double* x, double t, bool failed, DropWorkspace& ws, double* values) const;
 
@@ -78,6 +71,10 @@ class DropDynamics {
   Eigen::Vector4d EnergyAccounts(const double* x) const;
   /// Energy dissipated by friction at each radial BB, then each ABB, in problem order, J.
   std::vector<double> FrictionEnergies(const double* x) const;
+  /// The component of each FrictionEnergies entry.
+  const std::vector<std::string>& FrictionAccountNames() const { return friction_names_; }
+  /// The compiled force elements (one vector per kind, registry.h).
+  const ElementSet& elements() const { return elements_; }
 
   /// Stability of the levitated system before the drop: the right-hand side linearised
   /// (central differences) about InitialState() at the spin speed of the drop, on the states
@@ -114,59 +111,16 @@ class DropDynamics {
   // accounts), optionally without the controller states of failed AMBs.
   std::vector<int> FeedbackStates(bool without_failed_controllers) const;
 
-  struct Amb {
-    const MagneticBearingSpec* spec;
-    Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n (x, y) for radial
-    Eigen::Vector2d bias;  // static bias force, N (radial x, y) or (axial, 0)
-    bool fails = false;
-    int pid_state = -1;         // index of the first controller state, -1 if equivalent
-    int node = -1;              // FE node
-    std::array<int, 4> port{};  // x, y, thx, thy rows in the stacked port vector u_
-  };
-  struct Bb {
-    const BackupBearingSpec* spec;
-    Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
-    int housing_state = -1;
-    int race_state = -1;
-    int node = -1;
-    std::array<int, 4> port{};
-  };
-  struct Abb {
-    const AxialBackupBearingSpec* spec;
-    Eigen::Matrix<double, 4, Eigen::Dynamic> rows;  // 4 x n (x, y, thx, thy)
-    int node = -1;
-    std::array<int, 4> port{};
-    // Combined axial-radial BB: the housing state of a radial BB at the same node, -1 if none.
-    // The face then moves with that housing: friction acts on the slip relative to it, and its
-    // reaction on the housing.
-    int housing_state = -1;
-    double housing_mass = 0;  // kg
-    int contact = 0;          // its first contact element (ContactGaps)
-  };
-  struct Unbalance {
-    double amount = 0, phase = 0;
-    int node = -1;
-    std::array<int, 4> port{};
-  };
-  struct Support {
-    const SupportSpec* spec;
-    Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // 2 x n
-    int node = -1;
-    std::array<int, 4> port{};
-  };
-
   void BuildPorts();
-  double AxialForce(double t) const;
 
   const Model& model_;
   const ReducedModel& red_;
   int n_ = 0, size_ = 0;
   int i_q_ = 0, i_qd_ = 0, i_phi_ = 0, i_omega_ = 0, i_z_ = 0, i_zd_ = 0, i_energy_ = 0;
-  std::vector<Amb> radial_ambs_, axial_ambs_;
-  std::vector<Bb> bbs_;
-  std::vector<Abb> abbs_;
-  std::vector<Unbalance> unbalances_;
-  std::vector<Support> supports_;
+  ElementSet elements_;
+  std::vector<ChannelInfo> channels_;
+  std::vector<std::string> friction_names_;
+  std::vector<const std::string*> contact_owner_;  // per contact element
   Eigen::VectorXd gravity_modal_;  // basis^T M (g_x r_x + g_y r_y), N (n)
   Eigen::VectorXd q0_;             // static equilibrium, reduced coordinates
   double axial_bias_ = 0;          // total axial AMB bias force, N
@@ -185,7 +139,7 @@ class DropDynamics {
   bool c_dense_ = true;
   Eigen::VectorXd c_diag_;
   std::vector<std::pair<int, Eigen::MatrixXd>> c_blocks_;  // (first coordinate, block)
-  size_t max_pads_ = 0;                                    // pads of the largest ABB
+  int scratch_ = 0;                                        // element scratch, doubles
   int contacts_ = 0;                                       // contact elements (contacts())
   double omega0_ = 0;                                      // spin speed before the drop, rad/s
 };

@@ -2,6 +2,8 @@
 // summary); docs/physics.md "Integration".
 #include "touchdown/sim/simulator.h"
 
+#include "touchdown/sim/run.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -60,10 +62,13 @@ class SampleClock {
   long k_ = 0, j_ = 0;
 };
 
-/// One run: the per-run data (state, workspace, metrics, sink) on a shared Model.
-class Run {
+}  // namespace
+
+/// One run: the per-run data (state, workspace, metrics, sink) on a shared Model, as a machine
+/// that advances one accepted step at a time (the public Run, run.h).
+struct Run::Impl {
  public:
-  Run(const Model& model, const SimulateOptions& options, SampleSink* sink)
+  Impl(const Model& model, const SimulateOptions& options, SampleSink* sink)
       : model_(model),
         sim_(model.spec.simulation),
         options_(options),
@@ -72,12 +77,54 @@ class Run {
         ws_(dyn_.NewWorkspace()),
         wall0_(std::chrono::steady_clock::now()) {
     summary_.drop_time = model.spec.drop.time;
+    if (!Setup()) {
+      setup_failed_ = true;
+      done_ = true;
+      return;
+    }
+    BeginIntegration();
   }
 
-  SimulationSummary Execute() {
-    if (!Setup()) return Fail(failure_);
-    Integrate();
-    return Finish();
+  bool done() const { return done_; }
+  double time() const { return st_ ? st_->time() : t_; }
+  const State& state() const { return st_ ? st_->state() : x_; }
+  const std::vector<ChannelInfo>& channels() const { return dyn_.ChannelInfos(); }
+  void ChannelValues(double* values) const {
+    // A workspace of its own, with the run's contact modes: the run's scratch stays untouched.
+    if (!read_ws_) read_ws_ = std::make_unique<DropWorkspace>(dyn_.NewWorkspace());
+    read_ws_->open = ws_.open;
+    dyn_.Channels(state().data(), time(), failed_phase_, *read_ws_, values);
+  }
+
+  /// One accepted step (or the transitions that end the run); false when nothing was left.
+  bool Advance() {
+    while (!done_) {
+      if (!(st_->time() < seg_end_ && !stopped_)) {
+        ClosePiece();
+        continue;
+      }
+      if (StepPiece()) ClosePiece();
+      return true;
+    }
+    return false;
+  }
+
+  SimulationSummary Finish() {
+    if (finished_) return summary_;
+    finished_ = true;
+    if (setup_failed_) return Fail(failure_);
+    if (!done_) {
+      // Ended by the caller: keep the state reached.
+      t_ = st_->time();
+      x_ = st_->state();
+      summary_.integration.rejected_steps += st_->rejected_steps();
+      st_.reset();
+      failure_ = "run finished by the caller at t = " + std::to_string(t_) +
+                 " s; the samples and metrics up to then are kept";
+      done_ = true;
+    }
+    summary_ = Summarize();
+    return summary_;
   }
 
  private:
@@ -204,11 +251,12 @@ class Run {
 
   // Stage 2: two segments, before the drop and after it (the drop is a discontinuity, so no
   // step crosses it). With simulation.contact_events, every located contact start ends a piece of
-  // a segment and the integrator restarts there (docs/physics.md, Integration).
-  void Integrate() {
+  // a segment and the integrator restarts there (docs/physics.md, Integration). Advance() takes
+  // one accepted step of the current piece at a time; the pieces and segments follow on.
+  void BeginIntegration() {
     SampleUpTo(0.0, 0.0, nullptr);  // the samples at t = 0, before any step
     const double max_step = sim_.max_step > 0 ? sim_.max_step : kDefaultMaxStep;
-    StepperSettings settings{dyn_.AbsoluteTolerances(sim_.atol), sim_.rtol, max_step, 1e-6};
+    settings_ = StepperSettings{dyn_.AbsoluteTolerances(sim_.atol), sim_.rtol, max_step, 1e-6};
     next_progress_ = options_.progress_interval;
     events_ = sim_.contact_events && dyn_.contacts() > 0;
     if (events_ || options_.track_contact_starts) {
@@ -216,18 +264,41 @@ class Run {
       summary_.integration.contact_starts_counted = true;
     }
     if (events_) ws_.open.assign(dyn_.contacts(), 0);
-    for (int segment = 0; segment < 2 && failure_.empty() && sink_error_.empty() && !stopped_;
-         ++segment) {
-      failed_phase_ = segment == 1;
-      const double seg_end = failed_phase_ ? t_end_ : t_drop_;
-      if (!(seg_end > t_)) continue;  // a zero-length segment: nothing to integrate
-      StartPiece(-1);
-      settings.first_step = 1e-6;
-      while (IntegratePiece(seg_end, settings)) {
+    segment_ = -1;
+    NextSegment();
+  }
+
+  /// The next segment with a length (its first piece open), or the end of the integration.
+  void NextSegment() {
+    while (true) {
+      ++segment_;
+      if (segment_ >= 2 || !failure_.empty() || !sink_error_.empty() || stopped_) {
+        if (failure_.empty() && !sink_error_.empty()) failure_ = sink_error_;
+        done_ = true;
+        return;
       }
-      if (!failure_.empty()) break;
+      failed_phase_ = segment_ == 1;
+      seg_end_ = failed_phase_ ? t_end_ : t_drop_;
+      if (!(seg_end_ > t_)) continue;  // a zero-length segment: nothing to integrate
+      StartPiece(-1);
+      settings_.first_step = 1e-6;
+      OpenPiece();
+      return;
     }
-    if (failure_.empty() && !sink_error_.empty()) failure_ = sink_error_;
+  }
+
+  /// A stepper for one piece of a segment from (t_, x_) to seg_end_, or to the first contact
+  /// start located in it.
+  void OpenPiece() {
+    const bool failed_phase = failed_phase_;
+    st_ = MakeDopriStepper(
+        [this, failed_phase](const double* x, double* dxdt, double t) {
+          dyn_.Rhs(x, dxdt, t, failed_phase, ws_);
+        },
+        settings_, x_, t_);
+    rejected_in_piece_ = 0;
+    event_.reset();
+    piece_steps_ = 0;
   }
 
   /// Contact modes at the start of a piece from the gaps at x_ (open where > 0); `closing` (an
@@ -283,79 +354,85 @@ class Run {
     return hit;
   }
 
-  /// One piece of a segment from (t_, x_) to seg_end, or to the first contact start located in
-  /// it (then true: x_, t_ and the modes are set for the restart).
-  bool IntegratePiece(double seg_end, StepperSettings& settings) {
-    const bool failed_phase = failed_phase_;
-    std::unique_ptr<SegmentStepper> st = MakeDopriStepper(
-        [this, failed_phase](const double* x, double* dxdt, double t) {
-          dyn_.Rhs(x, dxdt, t, failed_phase, ws_);
-        },
-        settings, x_, t_);
-    rejected_in_piece_ = 0;
-    std::optional<ContactCrossing> event;
-    long steps = 0;
-    while (st->time() < seg_end && !stopped_) {
-      try {
-        st->Step();
-      } catch (const std::exception& e) {
-        failure_ = "integrator gave up near t = " + std::to_string(st->time()) + " s: " + e.what();
-        break;
-      }
-      ++summary_.steps;
-      ++steps;
-      failure_ = CheckStep(*st);
-      if (!failure_.empty()) break;
-      const std::optional<ContactCrossing> hit = ObserveContacts(*st, seg_end);
-      const double reach = hit ? hit->time : std::min(st->time(), seg_end);
-      SampleUpTo(reach, hit ? hit->time : seg_end, st.get());
-      if (!metrics_->invalid().empty()) failure_ = metrics_->invalid();
-      if (!sink_error_.empty()) failure_ = sink_error_;
-      if (failure_.empty() && hit && chatter_events_ >= kCollapseSteps)
-        failure_ = "contact chatter: " + std::to_string(kCollapseSteps) +
-                   " contact starts in a row, each within " + Sig(chatter_gap_) +
-                   " s (1e-3 of the fastest basis period) of the previous one, the last of " +
-                   dyn_.ContactOwner(hit->element) + " at t = " + std::to_string(hit->time) +
-                   " s: the contact is far stiffer or more damped than the structure (check "
-                   "units: damping in N s/m, stiffness in N/m), or run without "
-                   "simulation.contact_events";
-      if (failure_.empty()) failure_ = CheckBudget(*st);
-      if (!failure_.empty()) break;
-      if ((summary_.steps & 255) == 0 && options_.progress && Wall() >= next_progress_) {
-        options_.progress(st->time(), t_end_);
-        next_progress_ = Wall() + options_.progress_interval;
-      }
-      if (hit) {
-        event = hit;
-        break;
-      }
-      if (events_) {  // release: a closed element open at the step end (both laws give 0 there)
-        const std::vector<double>& g1 = locator_->end_gaps();
-        for (int j = 0; j < dyn_.contacts(); ++j)
-          if (g1[j] > 0) ws_.open[j] = 1;
-      }
-      if (locator_) locator_->Advance();
+  /// One step of the piece; true when the piece ends with it (a failure, a located contact
+  /// start, the budget), as the end of the segment or a stop end it in Advance.
+  bool StepPiece() {
+    SegmentStepper* st = st_.get();
+    const double seg_end = seg_end_;
+    try {
+      st->Step();
+    } catch (const std::exception& e) {
+      failure_ = "integrator gave up near t = " + std::to_string(st->time()) + " s: " + e.what();
+      return true;
     }
+    ++summary_.steps;
+    ++piece_steps_;
+    failure_ = CheckStep(*st);
+    if (!failure_.empty()) return true;
+    const std::optional<ContactCrossing> hit = ObserveContacts(*st, seg_end);
+    const double reach = hit ? hit->time : std::min(st->time(), seg_end);
+    SampleUpTo(reach, hit ? hit->time : seg_end, st);
+    if (!metrics_->invalid().empty()) failure_ = metrics_->invalid();
+    if (!sink_error_.empty()) failure_ = sink_error_;
+    if (failure_.empty() && hit && chatter_events_ >= kCollapseSteps)
+      failure_ = "contact chatter: " + std::to_string(kCollapseSteps) +
+                 " contact starts in a row, each within " + Sig(chatter_gap_) +
+                 " s (1e-3 of the fastest basis period) of the previous one, the last of " +
+                 dyn_.ContactOwner(hit->element) + " at t = " + std::to_string(hit->time) +
+                 " s: the contact is far stiffer or more damped than the structure (check "
+                 "units: damping in N s/m, stiffness in N/m), or run without "
+                 "simulation.contact_events";
+    if (failure_.empty()) failure_ = CheckBudget(*st);
+    if (!failure_.empty()) return true;
+    if ((summary_.steps & 255) == 0 && options_.progress && Wall() >= next_progress_) {
+      options_.progress(st->time(), t_end_);
+      next_progress_ = Wall() + options_.progress_interval;
+    }
+    if (hit) {
+      event_ = hit;
+      return true;
+    }
+    if (events_) {  // release: a closed element open at the step end (both laws give 0 there)
+      const std::vector<double>& g1 = locator_->end_gaps();
+      for (int j = 0; j < dyn_.contacts(); ++j)
+        if (g1[j] > 0) ws_.open[j] = 1;
+    }
+    if (locator_) locator_->Advance();
+    return false;
+  }
+
+  /// The end of a piece: (t_, x_) at its end, then the next piece (after a located contact
+  /// start), the next segment, or the end of the integration (a failure).
+  void ClosePiece() {
+    std::unique_ptr<SegmentStepper> st = std::move(st_);
+    const double seg_end = seg_end_;
     summary_.integration.rejected_steps += st->rejected_steps();
-    if (steps == 0) return false;  // no step taken: x_ and t_ are those of the start
-    if (!failure_.empty()) {
+    bool next_piece = false;
+    if (piece_steps_ == 0) {
+      // no step taken: x_ and t_ are those of the start
+    } else if (!failure_.empty()) {
       t_ = st->time();
       x_ = st->state();  // speed_final and energies at the failure, not the drop
-      return false;
-    }
-    if (event && !stopped_) {
-      t_ = event->time;
+    } else if (event_ && !stopped_) {
+      t_ = event_->time;
       st->StateAt(t_, &x_);
       // The restart's trial step: the step the controller proposed before the event (a smaller
       // one saves about one rejection per event and costs more steps than it saves).
-      settings.first_step = std::min(st->step_size(), settings.max_step);
-      StartPiece(event->element);
-      return t_ < seg_end;
+      settings_.first_step = std::min(st->step_size(), settings_.max_step);
+      StartPiece(event_->element);
+      next_piece = t_ < seg_end;
+    } else {
+      t_ = std::min(st->time(), seg_end);
+      if (stopped_ && metrics_->stop_time()) t_ = *metrics_->stop_time();
+      st->StateAt(t_, &x_);
     }
-    t_ = std::min(st->time(), seg_end);
-    if (stopped_ && metrics_->stop_time()) t_ = *metrics_->stop_time();
-    st->StateAt(t_, &x_);
-    return false;
+    if (next_piece) {
+      OpenPiece();
+    } else if (!failure_.empty()) {
+      done_ = true;
+    } else {
+      NextSegment();
+    }
   }
 
   void EndSink() {
@@ -368,7 +445,7 @@ class Run {
   }
 
   // Stage 4: the summary.
-  SimulationSummary Finish() {
+  SimulationSummary Summarize() {
     SimulationSummary& s = summary_;
     s.end_time = t_;
     s.speed_final = dyn_.SpinSpeed(x_.data());
@@ -383,12 +460,8 @@ class Run {
     s.energy_change = dyn_.MechanicalEnergy(x_.data()) - e0_;
     s.energy_balance_error = s.energy_change - (acc(3) - acc(0) - acc(1) - acc(2));
     const std::vector<double> friction = dyn_.FrictionEnergies(x_.data());
-    const ProblemSpec& spec = model_.spec;
-    for (size_t b = 0; b < spec.backup_bearings.size(); ++b)
-      s.friction_energy[spec.backup_bearings[b].name] = friction[b];
-    for (size_t b = 0; b < spec.axial_backup_bearings.size(); ++b)
-      s.friction_energy[spec.axial_backup_bearings[b].name] =
-          friction[spec.backup_bearings.size() + b];
+    const std::vector<std::string>& owners = dyn_.FrictionAccountNames();
+    for (size_t b = 0; b < friction.size(); ++b) s.friction_energy[owners[b]] = friction[b];
     const bool finite_energy =
         std::isfinite(s.energy_change) && acc.allFinite() && std::isfinite(s.energy_balance_error);
     EndSink();
@@ -420,7 +493,7 @@ class Run {
 
   const Model& model_;
   const SimulationSpec& sim_;
-  const SimulateOptions& options_;
+  const SimulateOptions options_;
   SampleSink* sink_;
   const DropDynamics& dyn_;
   DropWorkspace ws_;  // this run's scratch; the model is shared
@@ -444,9 +517,16 @@ class Run {
   double last_event_ = -HUGE_VAL;  // s, time of the last located contact start
   long chatter_events_ = 0;        // consecutive events within chatter_gap_ of the previous
   std::string failure_, sink_error_;
+  // The stepping machine (Advance).
+  StepperSettings settings_;
+  std::unique_ptr<SegmentStepper> st_;      // the current piece's stepper; null when done
+  int segment_ = -1;                        // 0 before the drop, 1 after
+  double seg_end_ = 0;                      // s, end of the current segment
+  long piece_steps_ = 0;                    // accepted steps in the current piece
+  std::optional<ContactCrossing> event_;    // the contact start that ends the piece
+  bool done_ = false, setup_failed_ = false, finished_ = false;
+  mutable std::unique_ptr<DropWorkspace> read_ws_;  // for ChannelValues
 };
-
-}  // namespace
 
 const char* ToString(SimulationStatus s) {
   switch (s) {
@@ -482,8 +562,33 @@ bool SimulateOptions::IsValid(std::string* why) const {
 
 std::vector<std::string> ChannelNames(const Model& model) { return model.dynamics->ChannelNames(); }
 
+std::vector<ChannelInfo> Channels(const Model& model) { return model.dynamics->ChannelInfos(); }
+
+Run::Run(const Model& model, const SimulateOptions& options, SampleSink* sink)
+    : impl_(std::make_unique<Impl>(model, options, sink)) {}
+Run::~Run() = default;
+Run::Run(Run&&) noexcept = default;
+Run& Run::operator=(Run&&) noexcept = default;
+bool Run::done() const { return impl_->done(); }
+long Run::Step(long steps) {
+  long taken = 0;
+  while (taken < steps && impl_->Advance()) ++taken;
+  return taken;
+}
+bool Run::AdvanceTo(double t) {
+  while (!impl_->done() && impl_->time() < t) impl_->Advance();
+  return !impl_->done();
+}
+double Run::time() const { return impl_->time(); }
+const std::vector<double>& Run::state() const { return impl_->state(); }
+const std::vector<ChannelInfo>& Run::channels() const { return impl_->channels(); }
+void Run::ChannelValues(double* values) const { impl_->ChannelValues(values); }
+SimulationSummary Run::Finish() { return impl_->Finish(); }
+
 SimulationSummary Simulate(const Model& model, const SimulateOptions& options, SampleSink* sink) {
-  return Run(model, options, sink).Execute();
+  Run run(model, options, sink);
+  while (!run.done()) run.Step();
+  return run.Finish();
 }
 
 }  // namespace touchdown::sim

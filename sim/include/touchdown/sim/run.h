@@ -1,0 +1,81 @@
+#pragma once
+/// The per-run data of one rotor drop on a shared Model (after MuJoCo's mjData): start a run,
+/// step it, read its state and channels, finish it. Simulate() (simulator.h) is exactly
+///
+///   Run run(model, options, sink);
+///   while (!run.done()) run.Step();
+///   return run.Finish();
+///
+/// so that a driver stepping a run itself (Python bindings, campaign drivers, a co-simulation)
+/// gets bitwise the results of Simulate. Like Simulate, a Run does not throw for run failures
+/// (invalid options, step-size collapse, NaN, budgets, a sink error): the run becomes done()
+/// and Finish() returns a summary with status kFailed and the reason.
+///
+/// Example (docs/run-api.md; compiled by tests/sim/run_test.cc):
+///
+///   touchdown::sim::Run run(*model);
+///   run.AdvanceTo(0.05);                                  // s
+///   std::vector<double> v(run.channels().size());
+///   run.ChannelValues(v.data());                          // units: run.channels()[i].unit
+///   while (!run.done()) run.Step(100);
+///   const touchdown::sim::SimulationSummary s = run.Finish();
+///
+/// A Run is not thread-safe; any number of runs may share one Model concurrently.
+#include <memory>
+#include <vector>
+
+#include "touchdown/sim/channel.h"
+#include "touchdown/sim/model.h"
+#include "touchdown/sim/sample_sink.h"
+#include "touchdown/sim/simulator.h"
+
+namespace touchdown::sim {
+
+class Run {
+ public:
+  /// Starts a run on `model` (which must outlive the run): checks the options, begins the
+  /// sink, sets the initial state (static equilibrium, levitated) and takes the samples at
+  /// t = 0. `options` is copied; `sink` (may be null) must outlive the run.
+  explicit Run(const Model& model, const SimulateOptions& options = {},
+               SampleSink* sink = nullptr);
+  ~Run();
+  Run(Run&&) noexcept;
+  Run& operator=(Run&&) noexcept;
+  Run(const Run&) = delete;
+  Run& operator=(const Run&) = delete;
+
+  /// True once the run has ended: simulation.duration reached, the rotor stopped, or a
+  /// failure (then Finish() says why). Nothing more happens in Step or AdvanceTo.
+  bool done() const;
+  /// Up to `steps` accepted integrator steps (with their samples, checks and contact events);
+  /// returns the number taken (fewer only when the run becomes done).
+  long Step(long steps = 1);
+  /// Steps until time() >= t (s) or done; returns !done(). The run may end slightly past t
+  /// (on the step that crosses it); samples are taken on their own grid either way.
+  bool AdvanceTo(double t);
+
+  /// Simulated time of the current state, s.
+  double time() const;
+  /// The current state (size of the model's state vector; layout in docs/elements.md), at
+  /// time(). Valid until the next Step, AdvanceTo or Finish.
+  const std::vector<double>& state() const;
+  /// The output channels: name, unit, description (the columns of timeseries.csv after time).
+  const std::vector<ChannelInfo>& channels() const;
+  /// The channel values of the current state, in channels() order (`values` has
+  /// channels().size() entries). Reading them changes nothing in the run.
+  void ChannelValues(double* values) const;
+
+  /// Ends the run and returns its summary. Called before done(), the run ends at time() with
+  /// status kFailed and "finished by the caller" in the message. Later calls return the same
+  /// summary.
+  SimulationSummary Finish();
+
+ private:
+  struct Impl;  // sim/src/simulator.cc
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The channels a run of `model` writes (name, unit, description), in order, without `time`.
+std::vector<ChannelInfo> Channels(const Model& model);
+
+}  // namespace touchdown::sim

@@ -1,0 +1,113 @@
+#include "axial_backup_bearing.h"
+
+#include <string>
+
+#include "touchdown/sim/error.h"
+
+namespace touchdown::sim {
+
+void AxialBackupBearing::Build(const Model& model, ElementBuilder& b,
+                               std::vector<AxialBackupBearing>& out) {
+  const ProblemSpec& spec = model.spec;
+  out.reserve(spec.axial_backup_bearings.size());
+  for (size_t i = 0; i < spec.axial_backup_bearings.size(); ++i) {
+    const AxialBackupBearingSpec& s = spec.axial_backup_bearings[i];
+    AxialBackupBearing e;
+    e.spec = &s;
+    e.index = static_cast<int>(i);
+    e.port.node = model.Find(s.name)->node;
+    e.port.dofs = 4;
+    e.rows = model.reduced.NodeRows(e.port.node);
+    // The combined axial-radial bearing: a radial BB with a housing at the same node.
+    bool shared = false;
+    for (size_t j = 0; j < spec.backup_bearings.size(); ++j) {
+      const BackupBearingSpec& bb = spec.backup_bearings[j];
+      if (model.Find(bb.name)->node != e.port.node || !bb.housing.present) continue;
+      if (shared)
+        throw InputError(SourceLocation{spec.source_file}, "axial_backup_bearings." + s.name,
+                         "at most one radial backup bearing with a housing at the ABB's node "
+                         "(the combined bearing's housing)",
+                         "two or more at node " + std::to_string(e.port.node),
+                         "give the housing to one of them only");
+      shared = true;
+      e.housing_mass = bb.housing.mass;
+      b.StateOf(ElementBuilder::kBackupBearings, static_cast<int>(j), 0,
+                [&out, i](int first) { out[i].housing_state = first; });
+    }
+    e.contacts = AbbContactCount(s);
+    e.contact = b.Contacts(e.contacts);
+    b.FrictionAccount(s.name, [&out, i](int k) { out[i].friction_state = k; });
+    b.Scratch(s.pads);
+    out.push_back(e);
+  }
+}
+
+void AxialBackupBearing::Evaluate(const RhsFrame& f, RhsSums& s, DropOutputs* out) const {
+  const double* pu = f.pu;
+  const double* pud = f.pud;
+  const Eigen::Vector4d u(pu[port.row[0]], pu[port.row[1]], pu[port.row[2]], pu[port.row[3]]);
+  const Eigen::Vector4d ud(pud[port.row[0]], pud[port.row[1]], pud[port.row[2]],
+                           pud[port.row[3]]);
+  AbbKinematics k;
+  k.z = f.z;
+  k.z_rate = f.zd;
+  k.tilt = u.tail<2>();
+  k.tilt_rate = ud.tail<2>();
+  k.lateral_rate = ud.head<2>();
+  const int ih = housing_state;
+  if (ih >= 0) k.lateral_rate -= Eigen::Vector2d(f.x[ih + 2], f.x[ih + 3]);  // slip on the face
+  k.spin = f.omega;
+  const AbbLoads l = EvaluateAbb(*spec, k, s.scratch, f.open ? f.open + contact : nullptr);
+  s.fz += l.axial_force;
+  s.torque += l.spin_torque;
+  for (int d = 0; d < 4; ++d) s.pf[port.row[d]] += l.lateral(d);
+  if (ih >= 0) {  // reaction of the lateral friction on the shared housing (after the BB's rates)
+    s.dxdt[ih + 2] -= l.lateral(0) / housing_mass;
+    s.dxdt[ih + 3] -= l.lateral(1) / housing_mass;
+  }
+  s.p_friction += l.friction_power;
+  s.dxdt[friction_state] = l.friction_power;
+  s.p_contact += l.damping_power;
+  if (out) {
+    out->abb_force[index] = l.normal_force;
+    out->abb_z[index] = spec->side == AxialBackupBearingSpec::Side::kMinus ? -f.z : f.z;
+    out->abb_tilt[index] = l.tilt;
+    out->abb_pad_force[index].assign(s.scratch, s.scratch + spec->pads);
+  }
+}
+
+void AxialBackupBearing::AddStoredEnergy(const EnergyFrame& f, double& e) const {
+  const Eigen::Vector4d u = rows * f.q;
+  AbbKinematics k;
+  k.z = f.z;
+  k.tilt = u.tail<2>();
+  e += EvaluateAbb(*spec, k).elastic_energy;
+}
+
+void AxialBackupBearing::ContactGaps(const EnergyFrame& f, double* gap, double* gap_rate) const {
+  AbbKinematics k;
+  k.z = f.z;
+  k.z_rate = f.zd;
+  k.tilt.noalias() = rows.bottomRows<2>() * f.q;
+  k.tilt_rate.noalias() = rows.bottomRows<2>() * f.qd;
+  AbbContactGaps(*spec, k, gap + contact, gap_rate + contact);
+}
+
+void AxialBackupBearing::ChannelInfos(std::vector<ChannelInfo>& c) const {
+  const std::string& n = spec->name;
+  c.push_back({n + ".z", "m", "axial displacement of the rotor at this component"});
+  c.push_back({n + ".tilt", "rad", "tilt of the rotor's runner at the axial backup bearing"});
+  c.push_back({n + ".force", "N", "contact force magnitude on the rotor at this bearing"});
+  for (int i = 1; i <= spec->pads; ++i)
+    c.push_back({n + ".pad" + std::to_string(i) + ".force", "N",
+                 "axial contact force on one pad of the axial backup bearing"});
+}
+
+void AxialBackupBearing::ChannelValues(const ChannelFrame& f, double*& v) const {
+  *v++ = f.out->abb_z[index];
+  *v++ = f.out->abb_tilt[index];
+  *v++ = f.out->abb_force[index];
+  for (double p : f.out->abb_pad_force[index]) *v++ = p;
+}
+
+}  // namespace touchdown::sim

@@ -1,0 +1,38 @@
+#pragma once
+// Private to touchdown_sim: an axial backup bearing (axial_backup_bearings[]) in its ring, pads
+// or distributed form, on the rigid axial DOF and the x, y, thx, thy of its node, by the law of
+// abb_contact.h. No state of its own; combined with a radial BB that has a housing at the same
+// node, its face moves with that housing (friction acts on the slip relative to it, and its
+// reaction on the housing). AbbContactCount contact elements, one friction account. Stored
+// energy: the contact springs. Channels <name>.z (m), .tilt (rad), .force (N),
+// .pad<i>.force (N, per pad).
+#include <vector>
+
+#include "element.h"
+#include "touchdown/sim/abb_contact.h"
+
+namespace touchdown::sim {
+
+class AxialBackupBearing {
+ public:
+  static void Build(const Model& model, ElementBuilder& b, std::vector<AxialBackupBearing>& out);
+  void Evaluate(const RhsFrame& f, RhsSums& s, DropOutputs* out) const;
+  void AddStoredEnergy(const EnergyFrame& f, double& e) const;
+  void ContactGaps(const EnergyFrame& f, double* gap, double* gap_rate) const;
+  void ChannelInfos(std::vector<ChannelInfo>& c) const;
+  void ChannelValues(const ChannelFrame& f, double*& v) const;
+  const std::string& name() const { return spec->name; }
+  int contact_count() const { return contacts; }
+
+  const AxialBackupBearingSpec* spec = nullptr;
+  Eigen::Matrix<double, 4, Eigen::Dynamic> rows;  // basis rows x, y, thx, thy (4 x n)
+  int index = 0;            // among the ABBs (DropOutputs::abb_*)
+  int contact = 0;          // its first contact element
+  int contacts = 0;         // AbbContactCount
+  int housing_state = -1;   // the combined bearing's housing (a radial BB's), -1 if none
+  double housing_mass = 0;  // kg
+  int friction_state = -1;
+  Port port;
+};
+
+}  // namespace touchdown::sim

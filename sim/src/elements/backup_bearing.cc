@@ -1,0 +1,131 @@
+#include "backup_bearing.h"
+
+#include <cmath>
+
+namespace touchdown::sim {
+
+void BackupBearing::Build(const Model& model, ElementBuilder& b, std::vector<BackupBearing>& out) {
+  const ProblemSpec& spec = model.spec;
+  out.reserve(spec.backup_bearings.size());
+  for (size_t i = 0; i < spec.backup_bearings.size(); ++i) {
+    const BackupBearingSpec& s = spec.backup_bearings[i];
+    BackupBearing e;
+    e.spec = &s;
+    e.index = static_cast<int>(i);
+    e.port.node = model.Find(s.name)->node;
+    e.port.dofs = 2;
+    e.rows = model.reduced.NodeRows(e.port.node).topRows(2);
+    const int pos = static_cast<int>(i);
+    if (s.housing.present)
+      b.States(ElementBuilder::kBackupBearings, pos, 0, 4,
+               [&out, i](int first) { out[i].housing_state = first; });
+    if (s.type == BackupBearingSpec::Type::kRolling)
+      b.States(ElementBuilder::kBackupBearings, pos, 1, 1,
+               [&out, i](int first) { out[i].race_state = first; });
+    e.contact = b.Contacts(1);
+    b.FrictionAccount(s.name, [&out, i](int k) { out[i].friction_state = k; });
+    out.push_back(e);
+  }
+}
+
+void BackupBearing::Evaluate(const RhsFrame& f, RhsSums& s, DropOutputs* out) const {
+  const double* x = f.x;
+  double* dxdt = s.dxdt;
+  const Eigen::Vector2d u = f.U2(port), ud = f.Ud2(port);
+  Eigen::Vector2d h = Eigen::Vector2d::Zero(), hd = Eigen::Vector2d::Zero();
+  if (housing_state >= 0) {
+    h << x[housing_state], x[housing_state + 1];
+    hd << x[housing_state + 2], x[housing_state + 3];
+  }
+  BbKinematics k;
+  k.rel = u - h;
+  k.rel_rate = ud - hd;
+  k.spin = f.omega;
+  const double race = race_state >= 0 ? x[race_state] : 0.0;
+  k.race_speed = race;
+  // A contact held open (simulation.contact_events) carries no load.
+  const BbLoads l = f.open && f.open[contact] ? BbLoads{} : EvaluateBb(*spec, k);
+  const Eigen::Vector2d f_rotor = l.force;
+  const double fn = l.normal_force, race_torque = l.race_torque;
+  if (l.in_contact) {
+    s.torque += l.spin_torque;
+    s.p_friction += l.friction_power;
+    dxdt[friction_state] = l.friction_power;
+    s.p_contact += l.damping_power;
+  }
+  s.Add2(port, f_rotor);
+  if (housing_state >= 0) {
+    const int ih = housing_state;
+    const HousingSpec& hs = spec->housing;
+    const Eigen::Vector2d fd = -hs.damping * hd;
+    const Eigen::Vector2d acc = (-hs.stiffness * h + fd - f_rotor) / hs.mass;
+    dxdt[ih] = hd(0);
+    dxdt[ih + 1] = hd(1);
+    dxdt[ih + 2] = acc(0);
+    dxdt[ih + 3] = acc(1);
+    s.p_other -= fd.dot(hd);
+  }
+  if (race_state >= 0) {
+    const double drag = spec->inner_race.drag_torque * std::tanh(race / kRaceDragSpeed);
+    dxdt[race_state] = (race_torque - drag) / spec->inner_race.inertia;
+    s.p_other += drag * race;
+  }
+  if (out) out->bb[index] = {fn, k.rel(0), k.rel(1), l.in_contact};
+}
+
+void BackupBearing::AddStoredEnergy(const EnergyFrame& f, double& e) const {
+  const double* x = f.x;
+  Eigen::Vector2d h = Eigen::Vector2d::Zero();
+  if (housing_state >= 0) {
+    const int ih = housing_state;
+    h << x[ih], x[ih + 1];
+    e += 0.5 * spec->housing.mass * (x[ih + 2] * x[ih + 2] + x[ih + 3] * x[ih + 3]);
+    e += 0.5 * spec->housing.stiffness * h.squaredNorm();
+  }
+  if (race_state >= 0) e += 0.5 * spec->inner_race.inertia * x[race_state] * x[race_state];
+  e += BbElasticEnergy(spec->contact, (rows * f.q - h).norm() - spec->clearance);
+}
+
+void BackupBearing::ContactGaps(const EnergyFrame& f, double* gap, double* gap_rate) const {
+  BbKinematics k;
+  k.rel.noalias() = rows * f.q;
+  k.rel_rate.noalias() = rows * f.qd;
+  if (housing_state >= 0) {
+    k.rel -= Eigen::Vector2d(f.x[housing_state], f.x[housing_state + 1]);
+    k.rel_rate -= Eigen::Vector2d(f.x[housing_state + 2], f.x[housing_state + 3]);
+  }
+  const BbGap g = BbContactGap(*spec, k);
+  gap[contact] = g.gap;
+  gap_rate[contact] = g.rate;
+}
+
+void BackupBearing::ChannelInfos(std::vector<ChannelInfo>& c) const {
+  const std::string& n = spec->name;
+  const char* lateral =
+      "lateral displacement of the rotor relative to the housing at this component";
+  c.push_back({n + ".x", "m", lateral});
+  c.push_back({n + ".y", "m", lateral});
+  c.push_back({n + ".force", "N", "contact force magnitude on the rotor at this bearing"});
+  if (race_state >= 0)
+    c.push_back({n + ".inner_race_speed", "rad/s", "spin speed of the backup bearing's inner race"});
+}
+
+void BackupBearing::ChannelValues(const ChannelFrame& f, double*& v) const {
+  const BearingContact& b = f.out->bb[index];
+  *v++ = b.rel_x;
+  *v++ = b.rel_y;
+  *v++ = b.force;
+  if (race_state >= 0) *v++ = f.x[race_state];
+}
+
+void BackupBearing::ExcludeFromFeedback(bool, std::vector<bool>& excluded) const {
+  if (race_state >= 0) excluded[race_state] = true;  // the race speed does not feed back
+}
+
+void BackupBearing::AbsoluteTolerances(double atol, double* a) const {
+  if (housing_state >= 0)
+    for (int k = 0; k < 4; ++k) a[housing_state + k] = atol;  // m, m/s
+  if (race_state >= 0) a[race_state] = atol;                  // rad/s
+}
+
+}  // namespace touchdown::sim
