@@ -121,9 +121,9 @@ class DropDynamics {
   std::vector<ChannelInfo> channels_;
   std::vector<std::string> friction_names_;
   std::vector<const std::string*> contact_owner_;  // per contact element
-  Eigen::VectorXd gravity_modal_;  // basis^T M (g_x r_x + g_y r_y), N (n)
-  Eigen::VectorXd q0_;             // static equilibrium, reduced coordinates
-  double axial_bias_ = 0;          // total axial AMB bias force, N
+  Eigen::VectorXd gravity_modal_;                  // basis^T M (g_x r_x + g_y r_y), N (n)
+  Eigen::VectorXd q0_;                             // static equilibrium, reduced coordinates
+  double axial_bias_ = 0;                          // total axial AMB bias force, N
   // Stacked port rows: for every node where a component acts, its x, y (and thx, thy where an
   // ABB acts) rows of the basis, so that all port motions are two products and all port forces
   // one. With the basis split into bending planes (ReducedModel::plane_a), the rows of plane A

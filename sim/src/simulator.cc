@@ -65,8 +65,8 @@ class SampleClock {
 }  // namespace
 
 /// One run: the per-run data (state, workspace, metrics, sink) on a shared Model, as a machine
-/// that advances one accepted step at a time (the public Run, run.h).
-struct Run::Impl {
+/// that advances one accepted step at a time (the public DropRun, run.h).
+struct DropRun::Impl {
  public:
   Impl(const Model& model, const SimulateOptions& options, SampleSink* sink)
       : model_(model),
@@ -519,11 +519,11 @@ struct Run::Impl {
   std::string failure_, sink_error_;
   // The stepping machine (Advance).
   StepperSettings settings_;
-  std::unique_ptr<SegmentStepper> st_;      // the current piece's stepper; null when done
-  int segment_ = -1;                        // 0 before the drop, 1 after
-  double seg_end_ = 0;                      // s, end of the current segment
-  long piece_steps_ = 0;                    // accepted steps in the current piece
-  std::optional<ContactCrossing> event_;    // the contact start that ends the piece
+  std::unique_ptr<SegmentStepper> st_;    // the current piece's stepper; null when done
+  int segment_ = -1;                      // 0 before the drop, 1 after
+  double seg_end_ = 0;                    // s, end of the current segment
+  long piece_steps_ = 0;                  // accepted steps in the current piece
+  std::optional<ContactCrossing> event_;  // the contact start that ends the piece
   bool done_ = false, setup_failed_ = false, finished_ = false;
   mutable std::unique_ptr<DropWorkspace> read_ws_;  // for ChannelValues
 };
@@ -564,29 +564,29 @@ std::vector<std::string> ChannelNames(const Model& model) { return model.dynamic
 
 std::vector<ChannelInfo> Channels(const Model& model) { return model.dynamics->ChannelInfos(); }
 
-Run::Run(const Model& model, const SimulateOptions& options, SampleSink* sink)
+DropRun::DropRun(const Model& model, const SimulateOptions& options, SampleSink* sink)
     : impl_(std::make_unique<Impl>(model, options, sink)) {}
-Run::~Run() = default;
-Run::Run(Run&&) noexcept = default;
-Run& Run::operator=(Run&&) noexcept = default;
-bool Run::done() const { return impl_->done(); }
-long Run::Step(long steps) {
+DropRun::~DropRun() = default;
+DropRun::DropRun(DropRun&&) noexcept = default;
+DropRun& DropRun::operator=(DropRun&&) noexcept = default;
+bool DropRun::done() const { return impl_->done(); }
+long DropRun::Step(long steps) {
   long taken = 0;
   while (taken < steps && impl_->Advance()) ++taken;
   return taken;
 }
-bool Run::AdvanceTo(double t) {
+bool DropRun::AdvanceTo(double t) {
   while (!impl_->done() && impl_->time() < t) impl_->Advance();
   return !impl_->done();
 }
-double Run::time() const { return impl_->time(); }
-const std::vector<double>& Run::state() const { return impl_->state(); }
-const std::vector<ChannelInfo>& Run::channels() const { return impl_->channels(); }
-void Run::ChannelValues(double* values) const { impl_->ChannelValues(values); }
-SimulationSummary Run::Finish() { return impl_->Finish(); }
+double DropRun::time() const { return impl_->time(); }
+const std::vector<double>& DropRun::state() const { return impl_->state(); }
+const std::vector<ChannelInfo>& DropRun::channels() const { return impl_->channels(); }
+void DropRun::ChannelValues(double* values) const { impl_->ChannelValues(values); }
+SimulationSummary DropRun::Finish() { return impl_->Finish(); }
 
 SimulationSummary Simulate(const Model& model, const SimulateOptions& options, SampleSink* sink) {
-  Run run(model, options, sink);
+  DropRun run(model, options, sink);
   while (!run.done()) run.Step();
   return run.Finish();
 }

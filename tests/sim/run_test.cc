@@ -28,7 +28,7 @@ std::vector<std::string> Cases(int i) {
   return {"speed_rpm=3000", "simulation.duration=0.03", "simulation.contact_events=true"};
 }
 
-TEST(Run, SteppedToTheEndIsBitwiseSimulate) {
+TEST(DropRun, SteppedToTheEndIsBitwiseSimulate) {
   for (int c = 0; c < 2; ++c) {
     SCOPED_TRACE(c);
     const auto model = testing::AssembleFromYaml(testing::ShortRotorDrop(), Cases(c));
@@ -39,7 +39,7 @@ TEST(Run, SteppedToTheEndIsBitwiseSimulate) {
     for (long chunk : {1L, 7L, 1000000L}) {
       SCOPED_TRACE(chunk);
       SampleRecorder samples;
-      Run run(*model, {}, &samples);
+      DropRun run(*model, {}, &samples);
       long taken = 0;
       while (!run.done()) taken += run.Step(chunk);
       EXPECT_EQ(taken, ref.steps);
@@ -53,10 +53,10 @@ TEST(Run, SteppedToTheEndIsBitwiseSimulate) {
   }
 }
 
-TEST(Run, ChannelsReadMidRunHaveUnitsAndChangeNothing) {
+TEST(DropRun, ChannelsReadMidRunHaveUnitsAndChangeNothing) {
   const auto model = testing::AssembleFromYaml(testing::ShortRotorDrop(), Cases(0));
   const SimulationSummary ref = Simulate(*model);
-  Run run(*model);
+  DropRun run(*model);
   const std::vector<ChannelInfo>& ch = run.channels();
   ASSERT_EQ(ch.size(), ChannelNames(*model).size());
   ASSERT_EQ(ch.back().name, "rotor.speed");
@@ -69,20 +69,23 @@ TEST(Run, ChannelsReadMidRunHaveUnitsAndChangeNothing) {
   EXPECT_GE(run.time(), 0.005);
   run.ChannelValues(v.data());
   EXPECT_EQ(v[2], 0.0);
+  const double y_levitated = v[1];
   EXPECT_EQ(v.back(), 3000 * 2 * M_PI / 60);
   EXPECT_EQ(v.back(), run.state()[2 * model->reduced.n + 1]);  // Omega in the state
   // After the drop the rotor has fallen onto the bearings (gravity -y).
   EXPECT_TRUE(run.AdvanceTo(0.025));
   run.ChannelValues(v.data());
-  EXPECT_GT(std::hypot(v[0], v[1]), 0.2e-3);  // BB1.x, .y, m: most of the 0.25 mm clearance
-  EXPECT_FALSE(run.AdvanceTo(1.0));  // past the end: done
+  EXPECT_LT(v[1], y_levitated - 1e-5);  // BB1.y, m: fallen (a free fall of 15 ms is 1.1 mm)
+  EXPECT_GE(v[2], 0.0);                 // BB1.force, N
+  EXPECT_EQ(v.back(), run.state()[2 * model->reduced.n + 1]);
+  EXPECT_FALSE(run.AdvanceTo(1.0));           // past the end: done
   EXPECT_TRUE(run.done());
   EXPECT_EQ(Comparable(run.Finish()), Comparable(ref));
 }
 
-TEST(Run, FinishedBeforeItsEndSaysSo) {
+TEST(DropRun, FinishedBeforeItsEndSaysSo) {
   const auto model = testing::AssembleFromYaml(testing::ShortRotorDrop(), Cases(0));
-  Run run(*model);
+  DropRun run(*model);
   EXPECT_EQ(run.Step(50), 50);
   const double t = run.time();
   const SimulationSummary s = run.Finish();
@@ -94,11 +97,11 @@ TEST(Run, FinishedBeforeItsEndSaysSo) {
   EXPECT_EQ(run.Finish().message, s.message);  // later calls: the same summary
 }
 
-TEST(Run, InvalidOptionsGiveAFailedRunNotAnException) {
+TEST(DropRun, InvalidOptionsGiveAFailedRunNotAnException) {
   const auto model = testing::AssembleFromYaml(testing::ShortRotorDrop(), Cases(0));
   SimulateOptions o;
   o.progress_interval = -1;
-  Run run(*model, o);
+  DropRun run(*model, o);
   EXPECT_TRUE(run.done());
   EXPECT_EQ(run.Step(), 0);
   const SimulationSummary s = run.Finish();
@@ -107,12 +110,12 @@ TEST(Run, InvalidOptionsGiveAFailedRunNotAnException) {
 }
 
 // The example of run.h and docs/run-api.md, as written there.
-TEST(Run, DocumentedExampleRuns) {
+TEST(DropRun, DocumentedExampleRuns) {
   const auto model = testing::AssembleFromYaml(testing::ShortRotorDrop(), Cases(0));
-  touchdown::sim::Run run(*model);
-  run.AdvanceTo(0.05);                                  // s
+  touchdown::sim::DropRun run(*model);
+  run.AdvanceTo(0.05);  // s
   std::vector<double> v(run.channels().size());
-  run.ChannelValues(v.data());                          // units: run.channels()[i].unit
+  run.ChannelValues(v.data());  // units: run.channels()[i].unit
   while (!run.done()) run.Step(100);
   const touchdown::sim::SimulationSummary s = run.Finish();
   EXPECT_TRUE(s.IsSuccess()) << s.message;

@@ -46,8 +46,7 @@ void AxialBackupBearing::Evaluate(const RhsFrame& f, RhsSums& s, DropOutputs* ou
   const double* pu = f.pu;
   const double* pud = f.pud;
   const Eigen::Vector4d u(pu[port.row[0]], pu[port.row[1]], pu[port.row[2]], pu[port.row[3]]);
-  const Eigen::Vector4d ud(pud[port.row[0]], pud[port.row[1]], pud[port.row[2]],
-                           pud[port.row[3]]);
+  const Eigen::Vector4d ud(pud[port.row[0]], pud[port.row[1]], pud[port.row[2]], pud[port.row[3]]);
   AbbKinematics k;
   k.z = f.z;
   k.z_rate = f.zd;

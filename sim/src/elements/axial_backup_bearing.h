@@ -26,9 +26,9 @@ class AxialBackupBearing {
 
   const AxialBackupBearingSpec* spec = nullptr;
   Eigen::Matrix<double, 4, Eigen::Dynamic> rows;  // basis rows x, y, thx, thy (4 x n)
-  int index = 0;            // among the ABBs (DropOutputs::abb_*)
-  int contact = 0;          // its first contact element
-  int contacts = 0;         // AbbContactCount
+  int index = 0;                                  // among the ABBs (DropOutputs::abb_*)
+  int contact = 0;                                // its first contact element
+  int contacts = 0;                               // AbbContactCount
   int housing_state = -1;   // the combined bearing's housing (a radial BB's), -1 if none
   double housing_mass = 0;  // kg
   int friction_state = -1;

@@ -107,7 +107,8 @@ void BackupBearing::ChannelInfos(std::vector<ChannelInfo>& c) const {
   c.push_back({n + ".y", "m", lateral});
   c.push_back({n + ".force", "N", "contact force magnitude on the rotor at this bearing"});
   if (race_state >= 0)
-    c.push_back({n + ".inner_race_speed", "rad/s", "spin speed of the backup bearing's inner race"});
+    c.push_back(
+        {n + ".inner_race_speed", "rad/s", "spin speed of the backup bearing's inner race"});
 }
 
 void BackupBearing::ChannelValues(const ChannelFrame& f, double*& v) const {

@@ -30,10 +30,10 @@ class BackupBearing {
 
   const BackupBearingSpec* spec = nullptr;
   Eigen::Matrix<double, 2, Eigen::Dynamic> rows;  // basis rows x, y of its node (2 x n)
-  int index = 0;           // among the BBs (DropOutputs::bb)
-  int contact = 0;         // its contact element
-  int housing_state = -1;  // hx, hy, hx', hy'; -1 without a housing
-  int race_state = -1;     // inner race speed; -1 for a sliding BB
+  int index = 0;                                  // among the BBs (DropOutputs::bb)
+  int contact = 0;                                // its contact element
+  int housing_state = -1;                         // hx, hy, hx', hy'; -1 without a housing
+  int race_state = -1;                            // inner race speed; -1 for a sliding BB
   int friction_state = -1;
   Port port;
 };

@@ -10,8 +10,7 @@ void ElementBuilder::States(Section section, int position, int sub, int count,
   requests_.push_back({section, position, sub, order, count, std::move(set)});
 }
 
-void ElementBuilder::StateOf(Section section, int position, int sub,
-                             std::function<void(int)> set) {
+void ElementBuilder::StateOf(Section section, int position, int sub, std::function<void(int)> set) {
   links_.push_back({section, position, sub, std::move(set)});
 }
 

@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
-#include "touchdown/sim/model.h"
 #include "touchdown/sim/channel.h"
+#include "touchdown/sim/model.h"
 
 namespace touchdown::sim {
 
@@ -66,11 +66,11 @@ struct Port {
 
 /// Read-only inputs of one right-hand-side evaluation.
 struct RhsFrame {
-  const double* x = nullptr;  ///< the whole state (element states at their own indices)
-  double t = 0;               ///< s
-  bool failed = false;        ///< post-drop physics
-  double phi = 0, omega = 0;  ///< spin angle (rad) and speed (rad/s)
-  double z = 0, zd = 0;       ///< rigid axial position (m) and rate (m/s)
+  const double* x = nullptr;    ///< the whole state (element states at their own indices)
+  double t = 0;                 ///< s
+  bool failed = false;          ///< post-drop physics
+  double phi = 0, omega = 0;    ///< spin angle (rad) and speed (rad/s)
+  double z = 0, zd = 0;         ///< rigid axial position (m) and rate (m/s)
   const double* pu = nullptr;   ///< stacked port displacements (m, rad)
   const double* pud = nullptr;  ///< stacked port rates (m/s, rad/s)
   /// Per contact element, non-zero = held open (simulation.contact_events); null = all follow
@@ -82,14 +82,14 @@ struct RhsFrame {
 
 /// What the elements add to, in element order (the order of the sums is part of the results).
 struct RhsSums {
-  double* dxdt = nullptr;  ///< the whole derivative (element states at their own indices)
-  double* pf = nullptr;    ///< stacked port forces, N (N m for rotations)
-  double p_in = 0;         ///< power of the loads and conservative springs on the rotor, W
-  double p_friction = 0;   ///< friction power, W (>= 0)
-  double p_contact = 0;    ///< contact damping power, W (>= 0)
-  double p_other = 0;      ///< other damping and drag power, W (>= 0)
-  double torque = 0;       ///< torque on the spin, N m
-  double fz = 0;           ///< axial force on the rigid axial DOF, N
+  double* dxdt = nullptr;     ///< the whole derivative (element states at their own indices)
+  double* pf = nullptr;       ///< stacked port forces, N (N m for rotations)
+  double p_in = 0;            ///< power of the loads and conservative springs on the rotor, W
+  double p_friction = 0;      ///< friction power, W (>= 0)
+  double p_contact = 0;       ///< contact damping power, W (>= 0)
+  double p_other = 0;         ///< other damping and drag power, W (>= 0)
+  double torque = 0;          ///< torque on the spin, N m
+  double fz = 0;              ///< axial force on the rigid axial DOF, N
   double* scratch = nullptr;  ///< per-run scratch (ElementBuilder::Scratch doubles)
   void Add2(const Port& p, const Eigen::Vector2d& v) {
     pf[p.row[0]] += v(0);
@@ -122,8 +122,13 @@ class ElementBuilder {
  public:
   /// Spec section ranks for the state layout (states are laid out by (section, position,
   /// request order), the order of the problem file).
-  enum Section { kSupports = 0, kMagneticBearings = 1, kBackupBearings = 2,
-                 kAxialBackupBearings = 3, kLoads = 4 };
+  enum Section {
+    kSupports = 0,
+    kMagneticBearings = 1,
+    kBackupBearings = 2,
+    kAxialBackupBearings = 3,
+    kLoads = 4
+  };
   explicit ElementBuilder(const Model& model) : model_(model) {}
   /// `count` states for the component at `position` in `section`; `set` receives the index of
   /// the first once the layout is known (after every kind is built).
@@ -137,7 +142,11 @@ class ElementBuilder {
   int scratch() const { return scratch_; }
   /// A contact element block of `count` (gaps, event modes); returns the first index. Kinds
   /// built later come later (registry order).
-  int Contacts(int count) { const int first = contacts_; contacts_ += count; return first; }
+  int Contacts(int count) {
+    const int first = contacts_;
+    contacts_ += count;
+    return first;
+  }
   /// One friction-energy account (J) for component `name`; `set` receives its state index once
   /// the layout is known. Accounts follow the element states and the four energy accounts, in
   /// build (registry) order.
@@ -173,11 +182,10 @@ class ElementBuilder {
 
 /// The interface above, as far as a concept can say it.
 template <typename E>
-concept ForceElement = requires(const E& e, const Model& m, ElementBuilder& b,
-                                std::vector<E>& v, const RhsFrame& f, RhsSums& s,
-                                DropOutputs* o) {
-  { E::Build(m, b, v) };
-  { e.Evaluate(f, s, o) };
+concept ForceElement = requires(const E& e, const Model& m, ElementBuilder& b, std::vector<E>& v,
+                                const RhsFrame& f, RhsSums& s, DropOutputs* o) {
+  {E::Build(m, b, v)};
+  {e.Evaluate(f, s, o)};
 };
 
 }  // namespace touchdown::sim

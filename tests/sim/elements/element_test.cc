@@ -5,6 +5,7 @@
 // terms) equals the input power minus the friction, contact-damping and other-damping powers
 // the elements book (the energy-account rates), at states in contact, spinning, off-centre.
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,7 @@ backup_bearings:
         inner_race: {inertia: 2e-3, drag_torque: 0.05}}
 axial_backup_bearings:
   ABB: {at: 0.05, side: +z, radius: 0.08, airgap: 0.2e-3, stiffness: 1e8, damping: 2e4,
-        friction: 0.2, pads: 2}
+        friction: 0.2, pads: 3}
 loads:
   gravity: [0, 0, 0]
 speed_rpm: 0
@@ -47,9 +48,9 @@ TEST(ForceElements, StatesAreLaidOutInProblemOrderAcrossKinds) {
   const int n = model->reduced.n, first = 2 * n + 4;  // after q, q', phi, Omega, z, z'
   ASSERT_EQ(std::get<std::vector<AxialAmb>>(e).size(), 1u);
   ASSERT_EQ(std::get<std::vector<RadialAmb>>(e).size(), 2u);
-  EXPECT_EQ(std::get<std::vector<AxialAmb>>(e)[0].pid_state, first);          // AAMB: 2
-  EXPECT_EQ(std::get<std::vector<RadialAmb>>(e)[0].pid_state, first + 2);     // AMB1: 4
-  EXPECT_EQ(std::get<std::vector<RadialAmb>>(e)[1].pid_state, -1);            // equivalent
+  EXPECT_EQ(std::get<std::vector<AxialAmb>>(e)[0].pid_state, first);       // AAMB: 2
+  EXPECT_EQ(std::get<std::vector<RadialAmb>>(e)[0].pid_state, first + 2);  // AMB1: 4
+  EXPECT_EQ(std::get<std::vector<RadialAmb>>(e)[1].pid_state, -1);         // equivalent
   const BackupBearing& bb = std::get<std::vector<BackupBearing>>(e)[0];
   EXPECT_EQ(bb.housing_state, first + 6);  // 4 housing states, then the race
   EXPECT_EQ(bb.race_state, first + 10);
@@ -61,11 +62,10 @@ TEST(ForceElements, StatesAreLaidOutInProblemOrderAcrossKinds) {
   EXPECT_EQ(abb.friction_state, first + 16);
   EXPECT_EQ(dyn.size(), first + 17);
   EXPECT_EQ(dyn.FrictionAccountNames(), (std::vector<std::string>{"BB1", "ABB"}));
-  // Contact elements: BB1, then the ABB's 2 pads.
-  ASSERT_EQ(dyn.contacts(), 3);
+  // Contact elements: BB1, then the ABB's 3 pads.
+  ASSERT_EQ(dyn.contacts(), 4);
   EXPECT_EQ(dyn.ContactOwner(0), "BB1");
-  EXPECT_EQ(dyn.ContactOwner(1), "ABB");
-  EXPECT_EQ(dyn.ContactOwner(2), "ABB");
+  for (int j = 1; j < 4; ++j) EXPECT_EQ(dyn.ContactOwner(j), "ABB") << j;
 }
 
 TEST(ForceElements, ChannelsCarryTheirUnits) {
@@ -78,12 +78,14 @@ TEST(ForceElements, ChannelsCarryTheirUnits) {
   // Column order: the BBs, radial AMBs, axial AMBs, ABBs (registry.h ChannelKinds), then the
   // rotor speed; each kind's instances in problem order.
   const std::vector<std::pair<std::string, std::string>> want = {
-      {"BB1.x", "m"},          {"BB1.y", "m"},           {"BB1.force", "N"},
-      {"BB1.inner_race_speed", "rad/s"},                 {"AMB1.x", "m"},
-      {"AMB1.y", "m"},         {"AMB2.x", "m"},          {"AMB2.y", "m"},
-      {"AAMB.z", "m"},         {"ABB.z", "m"},           {"ABB.tilt", "rad"},
-      {"ABB.force", "N"},      {"ABB.pad1.force", "N"},  {"ABB.pad2.force", "N"},
-      {"rotor.speed", "rad/s"}};
+      {"BB1.x", "m"},          {"BB1.y", "m"},
+      {"BB1.force", "N"},      {"BB1.inner_race_speed", "rad/s"},
+      {"AMB1.x", "m"},         {"AMB1.y", "m"},
+      {"AMB2.x", "m"},         {"AMB2.y", "m"},
+      {"AAMB.z", "m"},         {"ABB.z", "m"},
+      {"ABB.tilt", "rad"},     {"ABB.force", "N"},
+      {"ABB.pad1.force", "N"}, {"ABB.pad2.force", "N"},
+      {"ABB.pad3.force", "N"}, {"rotor.speed", "rad/s"}};
   EXPECT_EQ(got, want);
   EXPECT_EQ(model->dynamics->ChannelNames().size(), want.size());
 }
@@ -94,8 +96,8 @@ struct BalanceCase {
   std::vector<std::string> sets;
   double t = 0.02;  // s, after the drop (failed physics) unless before it
   bool failed = true;
-  double dy = 0;    // m, rigid lateral offset in y (contact with the BBs beyond 0.25 mm)
-  double z = 0;     // m, axial position (contact with the ABB beyond the 0.2 mm airgap)
+  double dy = 0;       // m, rigid lateral offset in y (contact with the BBs beyond 0.25 mm)
+  double z = 0;        // m, axial position (contact with the ABB beyond the 0.2 mm airgap)
   double omega = 300;  // rad/s
 };
 
@@ -130,22 +132,44 @@ std::vector<BalanceCase> BalanceCases() {
   c.push_back({"BB with housing", BbYaml(housing), {}, 0.02, true, -0.3e-3});
   c.push_back({"rolling BB", BbYaml(rolling), {}, 0.02, true, -0.3e-3});
   c.push_back({"radial AMBs (levitated, driven)", BbYaml(sliding), {}, 0.0, false, 0.1e-3});
-  c.push_back({"unbalance", BbYaml(sliding),
-               {"loads.unbalance={U1:{at:0.25,amount:1e-3,phase_deg:30}}"}, 0.0, false, 0.1e-3});
-  c.push_back({"supports", BbYaml(sliding),
-               {"supports={S1:{at:0.25,kxx:1e7,kyy:2e7,kxy:1e6,kyx:1e6,cxx:100,cyy:200}}"},
-               0.02, true, 0.1e-3});
+  c.push_back({"unbalance",
+               BbYaml(sliding),
+               {"loads.unbalance={U1: {at: 0.25, amount: 1e-3, phase_deg: 30}}"},
+               0.0,
+               false,
+               0.1e-3});
+  c.push_back(
+      {"supports",
+       BbYaml(sliding),
+       {"supports={S1: {at: 0.25, kxx: 1e7, kyy: 2e7, kxy: 1e6, kyx: 1e6, cxx: 100, cyy: 200}}"},
+       0.02,
+       true,
+       0.1e-3});
   const std::string axial = testing::AxialShortRotorYaml();
   c.push_back({"ABB ring", axial, {}, 0.02, true, 0, 0.21e-3});
   c.push_back({"ABB pads", axial, {"axial_backup_bearings.ABB.pads=4"}, 0.02, true, 0, 0.21e-3});
-  c.push_back({"ABB distributed", axial, {"axial_backup_bearings.ABB.ring_model=distributed"},
-               0.02, true, 0, 0.21e-3});
-  c.push_back({"axial AMB with PID (levitated)", axial,
-               {"magnetic_bearings.AAMB={type:axial,at:0.4,ki:100,ks:-2e5,"
-                "pid:{kp:1e4,ki:1e5,kd:60,tf:1e-4}}"},
-               0.0, false, 0, 0.05e-3});
-  c.push_back({"axial load table", axial,
-               {"loads.axial_force={table:[[0,1000],[0.1,3000]]}"}, 0.02, true, 0, 0.05e-3});
+  c.push_back({"ABB distributed",
+               axial,
+               {"axial_backup_bearings.ABB.ring_model=distributed"},
+               0.02,
+               true,
+               0,
+               0.21e-3});
+  c.push_back({"axial AMB with PID (levitated)",
+               axial,
+               {"magnetic_bearings.AAMB={type: axial, at: 0.4, ki: 100, ks: -2e5, "
+                "pid: {kp: 1e4, ki: 1e5, kd: 60, tf: 1e-4}}"},
+               0.0,
+               false,
+               0,
+               0.05e-3});
+  c.push_back({"axial load table",
+               axial,
+               {"loads.axial_force={table: [[0, 1000], [0.1, 3000]]}"},
+               0.02,
+               true,
+               0,
+               0.05e-3});
   return c;
 }
 
@@ -164,29 +188,42 @@ TEST(ForceElements, EnergyRateEqualsBookedPowersForEveryKind) {
       x[i] += shift(i) + 2e-6 * std::sin(1.0 + i);
       x[n + i] = 3e-3 * std::cos(2.0 + i);
     }
-    x[2 * n] = 0.4;             // phi, rad
-    x[2 * n + 1] = bc.omega;    // rad/s
-    x[2 * n + 2] = bc.z;        // m
-    x[2 * n + 3] = 2e-3;        // m/s
+    x[2 * n] = 0.4;           // phi, rad
+    x[2 * n + 1] = bc.omega;  // rad/s
+    x[2 * n + 2] = bc.z;      // m
+    x[2 * n + 3] = 2e-3;      // m/s
     for (int i = 2 * n + 4; i < size; ++i) x[i] = 1e-6 * std::cos(3.0 * i);
-    for (const BackupBearing& b : std::get<std::vector<BackupBearing>>(dyn.elements()))
+    for (const BackupBearing& b : std::get<std::vector<BackupBearing>>(dyn.elements())) {
       if (b.race_state >= 0) x[b.race_state] = 50;  // rad/s
+      if (b.housing_state >= 0) {  // m, m/s: a moving, displaced housing (its damper works)
+        x[b.housing_state] = 2e-6;
+        x[b.housing_state + 1] = -1e-6;
+        x[b.housing_state + 2] = 0.03;
+        x[b.housing_state + 3] = -0.02;
+      }
+    }
     std::vector<double> f(size);
     dyn.Rhs(x.data(), f.data(), bc.t, bc.failed, ws);
     const Eigen::Vector4d p = dyn.EnergyAccounts(f.data());  // friction, contact, other, input
-    // dE/dt along the flow by central differences.
-    const double h = 1e-7;  // s
-    std::vector<double> xp(x), xm(x);
-    for (int i = 0; i < size; ++i) {
-      xp[i] += h * f[i];
-      xm[i] -= h * f[i];
-    }
-    const double de = (dyn.MechanicalEnergy(xp.data()) - dyn.MechanicalEnergy(xm.data())) / (2 * h);
+    // dE/dt along the flow, the directional derivative grad E . f by the fourth-order central
+    // difference (h: truncation ~ (h omega_max)^4 and rounding of the spin energy ~1e-16 E / h
+    // both far below the tolerance).
+    const double h = 1e-6;  // s
+    auto energy_at = [&](double s) {
+      std::vector<double> y(x);
+      for (int i = 0; i < size; ++i) y[i] += s * f[i];
+      return dyn.MechanicalEnergy(y.data());
+    };
+    const double de =
+        (-energy_at(2 * h) + 8 * energy_at(h) - 8 * energy_at(-h) + energy_at(-2 * h)) / (12 * h);
     const double scale = std::abs(p(0)) + std::abs(p(1)) + std::abs(p(2)) + std::abs(p(3));
     ASSERT_GT(scale, 0.0);
     EXPECT_NEAR(de, p(3) - p(0) - p(1) - p(2), 1e-5 * scale)
-        << "powers: friction " << p(0) << ", contact " << p(1) << ", other " << p(2)
-        << ", input " << p(3);
+        << "powers: friction " << p(0) << ", contact " << p(1) << ", other " << p(2) << ", input "
+        << p(3);
+    std::printf("%-32s %d contacts, dE/dt %+.6e W, booked %+.6e W, residual/scale %.1e\n",
+                bc.name.c_str(), dyn.contacts(), de, p(3) - p(0) - p(1) - p(2),
+                std::abs(de - (p(3) - p(0) - p(1) - p(2))) / scale);
     // Friction and damping powers are dissipative.
     for (int k = 0; k < 3; ++k) EXPECT_GE(p(k), 0.0) << k;
   }

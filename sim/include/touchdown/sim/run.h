@@ -2,25 +2,25 @@
 /// The per-run data of one rotor drop on a shared Model (after MuJoCo's mjData): start a run,
 /// step it, read its state and channels, finish it. Simulate() (simulator.h) is exactly
 ///
-///   Run run(model, options, sink);
+///   DropRun run(model, options, sink);
 ///   while (!run.done()) run.Step();
 ///   return run.Finish();
 ///
 /// so that a driver stepping a run itself (Python bindings, campaign drivers, a co-simulation)
-/// gets bitwise the results of Simulate. Like Simulate, a Run does not throw for run failures
+/// gets bitwise the results of Simulate. Like Simulate, a DropRun does not throw for run failures
 /// (invalid options, step-size collapse, NaN, budgets, a sink error): the run becomes done()
 /// and Finish() returns a summary with status kFailed and the reason.
 ///
 /// Example (docs/run-api.md; compiled by tests/sim/run_test.cc):
 ///
-///   touchdown::sim::Run run(*model);
+///   touchdown::sim::DropRun run(*model);
 ///   run.AdvanceTo(0.05);                                  // s
 ///   std::vector<double> v(run.channels().size());
 ///   run.ChannelValues(v.data());                          // units: run.channels()[i].unit
 ///   while (!run.done()) run.Step(100);
 ///   const touchdown::sim::SimulationSummary s = run.Finish();
 ///
-/// A Run is not thread-safe; any number of runs may share one Model concurrently.
+/// A DropRun is not thread-safe; any number of runs may share one Model concurrently.
 #include <memory>
 #include <vector>
 
@@ -31,18 +31,18 @@
 
 namespace touchdown::sim {
 
-class Run {
+class DropRun {
  public:
   /// Starts a run on `model` (which must outlive the run): checks the options, begins the
   /// sink, sets the initial state (static equilibrium, levitated) and takes the samples at
   /// t = 0. `options` is copied; `sink` (may be null) must outlive the run.
-  explicit Run(const Model& model, const SimulateOptions& options = {},
-               SampleSink* sink = nullptr);
-  ~Run();
-  Run(Run&&) noexcept;
-  Run& operator=(Run&&) noexcept;
-  Run(const Run&) = delete;
-  Run& operator=(const Run&) = delete;
+  explicit DropRun(const Model& model, const SimulateOptions& options = {},
+                   SampleSink* sink = nullptr);
+  ~DropRun();
+  DropRun(DropRun&&) noexcept;
+  DropRun& operator=(DropRun&&) noexcept;
+  DropRun(const DropRun&) = delete;
+  DropRun& operator=(const DropRun&) = delete;
 
   /// True once the run has ended: simulation.duration reached, the rotor stopped, or a
   /// failure (then Finish() says why). Nothing more happens in Step or AdvanceTo.
