@@ -91,6 +91,10 @@ struct DropRun::Impl {
   const std::vector<ChannelInfo>& channels() const { return dyn_.ChannelInfos(); }
   void ChannelValues(double* values) const {
     // A workspace of its own, with the run's contact modes: the run's scratch stays untouched.
+    if (state().empty()) {  // a run that failed in its setup has no state
+      std::fill(values, values + dyn_.ChannelInfos().size(), std::nan(""));
+      return;
+    }
     if (!read_ws_) read_ws_ = std::make_unique<DropWorkspace>(dyn_.NewWorkspace());
     read_ws_->open = ws_.open;
     dyn_.Channels(state().data(), time(), failed_phase_, *read_ws_, values);

@@ -104,6 +104,9 @@ TEST(DropRun, InvalidOptionsGiveAFailedRunNotAnException) {
   DropRun run(*model, o);
   EXPECT_TRUE(run.done());
   EXPECT_EQ(run.Step(), 0);
+  std::vector<double> v(run.channels().size(), 0.0);
+  run.ChannelValues(v.data());  // no state: NaN
+  for (double c : v) EXPECT_TRUE(std::isnan(c));
   const SimulationSummary s = run.Finish();
   EXPECT_EQ(s.status, SimulationStatus::kFailed);
   EXPECT_NE(s.message.find("invalid SimulateOptions"), std::string::npos) << s.message;

@@ -57,12 +57,14 @@ class DropRun {
   /// Simulated time of the current state, s.
   double time() const;
   /// The current state (size of the model's state vector; layout in docs/elements.md), at
-  /// time(). Valid until the next Step, AdvanceTo or Finish.
+  /// time(); empty for a run that failed in its setup. Valid until the next Step, AdvanceTo or
+  /// Finish.
   const std::vector<double>& state() const;
   /// The output channels: name, unit, description (the columns of timeseries.csv after time).
   const std::vector<ChannelInfo>& channels() const;
   /// The channel values of the current state, in channels() order (`values` has
-  /// channels().size() entries). Reading them changes nothing in the run.
+  /// channels().size() entries). Reading them changes nothing in the run. NaN for a run that
+  /// failed before it had a state (invalid options).
   void ChannelValues(double* values) const;
 
   /// Ends the run and returns its summary. Called before done(), the run ends at time() with
