@@ -78,7 +78,7 @@ TEST(DropRun, ChannelsReadMidRunHaveUnitsAndChangeNothing) {
   EXPECT_LT(v[1], y_levitated - 1e-5);  // BB1.y, m: fallen (a free fall of 15 ms is 1.1 mm)
   EXPECT_GE(v[2], 0.0);                 // BB1.force, N
   EXPECT_EQ(v.back(), run.state()[2 * model->reduced.n + 1]);
-  EXPECT_FALSE(run.AdvanceTo(1.0));           // past the end: done
+  EXPECT_FALSE(run.AdvanceTo(1.0));  // past the end: done
   EXPECT_TRUE(run.done());
   EXPECT_EQ(Comparable(run.Finish()), Comparable(ref));
 }
