@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "touchdown/sim/error.h"
+#include "touchdown/core/error.h"
 
 namespace touchdown::sim {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "drop_dynamics.h"
+#include "dynamics/drop_dynamics.h"
 #include "elements/registry.h"
 #include "util/spec_builders.h"
 #include "util/test_util.h"

@@ -11,7 +11,7 @@
 /// (invalid options, step-size collapse, NaN, budgets, a sink error): the run becomes done()
 /// and Finish() returns a summary with status kFailed and the reason.
 ///
-/// Example (docs/run-api.md; compiled by tests/sim/run_test.cc):
+/// Example (docs/run-api.md; compiled by tests/sim/dynamics/run_test.cc):
 ///
 ///   touchdown::sim::DropRun run(*model);
 ///   run.AdvanceTo(0.05);                                  // s
