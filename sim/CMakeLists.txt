@@ -1,6 +1,7 @@
 # Sources by concern: src/format (problem files), src/model (rotor FE model and assembly),
-# src/analysis (modes, statics), src/laws (contact and AMB laws), src/dynamics (the drop: right-hand
-# side, integrator, simulator), src/output (metrics, summary, sinks).
+# src/analysis (modes, statics), src/laws (contact and AMB laws), src/elements (the force element
+# of each component kind, docs/elements.md), src/dynamics (the drop: right-hand side, integrator,
+# simulator), src/output (metrics, summary, sinks).
 file(GLOB_RECURSE TOUCHDOWN_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 add_library(touchdown_sim ${TOUCHDOWN_SIM_SOURCES})
 add_library(touchdown::sim ALIAS touchdown_sim)
