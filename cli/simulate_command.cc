@@ -119,7 +119,8 @@ int RunSimulate(const SimulateCliOptions& o) {
   Stage stage("writing " + out.dir());
   std::error_code ec;
   if (std::filesystem::exists(out.Path("timeseries.csv"), ec)) {
-    nlohmann::json units = TimeseriesUnitsJson(ReadCsvHeader(out.Path("timeseries.csv")), sim::Channels(*model));
+    nlohmann::json units =
+        TimeseriesUnitsJson(ReadCsvHeader(out.Path("timeseries.csv")), sim::Channels(*model));
     units["provenance"] = record.Provenance();
     out.WriteJson("timeseries.units.json", units);
     written.insert(written.begin(), {"timeseries.csv", "timeseries.units.json"});

@@ -387,6 +387,8 @@ bool Matches(const std::vector<Step>& steps, const std::vector<std::string>& pre
                    DidYouMeanHint(std::string(path), known));
 }
 
+}  // namespace
+
 ProblemSpec PrototypeSpec() {
   ProblemSpec p;
   p.rotor.shaft.resize(1);
@@ -398,8 +400,6 @@ ProblemSpec PrototypeSpec() {
   p.loads.unbalance.resize(1);
   return p;
 }
-
-}  // namespace
 
 Catalog MakeCatalog(ProblemSpec& spec, bool docs) {
   Catalog catalog;

@@ -77,6 +77,10 @@ Catalog MakeCatalog(ProblemSpec& spec, bool docs = true);
 /// format has (patterns; the accessors are not for use).
 const Catalog& FormatCatalog();
 
+/// A spec with one of every list element (shaft section, disk, support, magnetic bearing,
+/// backup bearing, ABB, unbalance): the shape that every key of the format can be found in.
+ProblemSpec PrototypeSpec();
+
 /// Resolves `path` in the catalog of `spec`; InputError (unknown component, unknown key with
 /// "did you mean", key not in use) otherwise. `require_active`: a key of a form not in use is an
 /// error.

@@ -149,14 +149,7 @@ class DocArchive {
 }  // namespace
 
 std::vector<DocTable> DocTables() {
-  ProblemSpec p;
-  p.rotor.shaft.resize(1);
-  p.rotor.disks.resize(1);
-  p.supports.resize(1);
-  p.magnetic_bearings.resize(1);
-  p.backup_bearings.resize(1);
-  p.axial_backup_bearings.resize(1);
-  p.loads.unbalance.resize(1);
+  ProblemSpec p = PrototypeSpec();
   std::vector<DocTable> tables;
   DocArchive archive(&tables);
   archive.Begin("top");
