@@ -1,4 +1,4 @@
-// Model reduction for the time simulation (sim/src/reduction.cc): free-free modes plus static
+// Model reduction for the time simulation (sim/src/model/reduction.cc): free-free modes plus static
 // correction, and the split of the basis into the two bending planes.
 #include <gtest/gtest.h>
 

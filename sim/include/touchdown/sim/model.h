@@ -95,7 +95,7 @@ struct Rotor {
   int NodeAt(double z) const;
 };
 
-class DropDynamics;  // private: the compiled right-hand side (sim/src/drop_dynamics.h)
+class DropDynamics;  // private: the compiled right-hand side (sim/src/dynamics/drop_dynamics.h)
 
 /// A problem compiled on a Rotor: the spec, the attachments and the compiled right-hand side.
 /// Built by AssembleModel, immutable, shared read-only by any number of concurrent Simulate

@@ -1,7 +1,8 @@
 #pragma once
-/// The problem schema: one registry of every key of a problem file (dotted path, type, range,
-/// unit, one-line doc) shared by the loader, the validator, the YAML writer, typed get/set and the
-/// "did you mean" hints. See docs/problem-format.md.
+/// The problem schema: typed get/set by dotted path and the list of every key of a problem file
+/// (path, type, range, unit, one-line doc). Like the loader, the validator, the YAML writer and
+/// the "did you mean" hints, it walks the one description of the format
+/// (sim/src/format/describe.h). See docs/problem-format.md.
 ///
 /// Paths are the ones `--set` uses: map keys joined by '.', components addressed by name
 /// (`backup_bearings.BB1.contact.stiffness`, `loads.unbalance.U1.phase_deg`), sequence items as
@@ -49,7 +50,7 @@ struct FieldInfo {
   std::string Expected() const;
 };
 
-/// Every key the schema knows, in file order (the registry, with placeholders).
+/// Every key the schema knows, in file order (from the description, with placeholders).
 const std::vector<FieldInfo>& ProblemFields();
 
 /// The description of the key at `path` in `spec` (throws InputError for an unknown path).

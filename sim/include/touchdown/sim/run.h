@@ -73,7 +73,7 @@ class DropRun {
   SimulationSummary Finish();
 
  private:
-  struct Impl;  // sim/src/simulator.cc
+  struct Impl;  // sim/src/dynamics/simulator.cc
   std::unique_ptr<Impl> impl_;
 };
 
