@@ -1,5 +1,6 @@
-// Contact starts as integration events (simulation.contact_events, sim/src/dynamics/contact_events.cc):
-// known answers, convergence and agreement with the default scheme (docs/validation.md).
+// Contact starts as integration events (simulation.contact_events,
+// sim/src/dynamics/contact_events.cc): known answers, convergence and agreement with the default
+// scheme (docs/validation.md).
 #include "dynamics/contact_events.h"
 
 #include <algorithm>

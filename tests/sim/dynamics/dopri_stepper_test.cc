@@ -1,5 +1,5 @@
-// The Boost.Odeint dopri5 SegmentStepper (sim/src/dynamics/dopri_stepper.cc): dense output, and its count
-// of rejected trial steps, which the contact-event benchmarks rely on (docs/performance.md).
+// The Boost.Odeint dopri5 SegmentStepper (sim/src/dynamics/dopri_stepper.cc): dense output, and its
+// count of rejected trial steps, which the contact-event benchmarks rely on (docs/performance.md).
 #include <cmath>
 #include <vector>
 
