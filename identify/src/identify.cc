@@ -402,12 +402,13 @@ FitResult EquationError(const IdentificationSpec& spec) {
         p->lower = std::min(p->lower, p->initial);
         p->upper = std::max(p->upper, p->initial);
       }
-    data.push_back(LoadMeasuredData(test.file, ChannelNames(problem)));
+    const std::shared_ptr<const sim::Model> model = sim::AssembleModel(problem);
+    data.push_back(LoadMeasuredData(test.file, sim::ChannelNames(*model)));
     AbbDropData d;
     d.data = &data.back();
     d.windows = test.windows.empty() ? spec.windows : test.windows;
     d.abb = *it;
-    d.polar_inertia = sim::AssembleModel(problem)->rotor.Ip;
+    d.polar_inertia = model->rotor.Ip;
     drops.push_back(d);
   }
   FitResult r = FitAbbEquationError(drops, o, "axial_backup_bearings." + abb + ".");
